@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.25)
+project(gyrosphere VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+add_compile_options(-Wall -Wextra)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Test)
+
+# The physics: Eigen and Boost.Odeint only, no Qt.
+add_library(gyrosphere_core STATIC
+  core/parameters.cpp core/model.cpp core/steppers.cpp core/simulation.cpp core/presets.cpp)
+target_include_directories(gyrosphere_core PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(gyrosphere_core PUBLIC Eigen3::Eigen Boost::headers)
+
+# The command line and the headless runner.
+add_library(gyrosphere_app STATIC app/cli.cpp app/headless.cpp)
+target_link_libraries(gyrosphere_app PUBLIC gyrosphere_core Qt6::Core)
+
+add_executable(gyrosphere app/main.cpp)
+target_compile_definitions(gyrosphere PRIVATE GYROSPHERE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(gyrosphere PRIVATE gyrosphere_app)
+
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(bench)

@@ -1,0 +1,229 @@
+#include "headless.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <ostream>
+
+namespace gyro::app {
+
+namespace {
+
+// Writes to PATH.part and renames it to PATH when done, so that a reader never sees half a file.
+class AtomicFile {
+public:
+    AtomicFile(const std::string& option, const std::string& path) : m_path(path), m_temp(path + ".part") {
+        if (path.empty()) return;
+        m_stream.open(m_temp, std::ios::out | std::ios::trunc);
+        if (!m_stream)
+            throw InputError("option " + option + ": cannot write '" + path + "' (" + std::strerror(errno) + ")");
+    }
+    ~AtomicFile() {
+        if (m_stream.is_open()) {
+            m_stream.close();
+            std::remove(m_temp.c_str());
+        }
+    }
+    bool active() const { return m_stream.is_open(); }
+    std::ostream& stream() { return m_stream; }
+    bool commit(std::string& error) {
+        if (!active()) return true;
+        m_stream.flush();
+        const bool ok = static_cast<bool>(m_stream);
+        m_stream.close();
+        std::error_code ec;
+        if (ok) std::filesystem::rename(m_temp, m_path, ec);
+        if (!ok || ec) {
+            error = "cannot write '" + m_path + "'" + (ec ? " (" + ec.message() + ")" : std::string(" (write failed)"));
+            std::remove(m_temp.c_str());
+            return false;
+        }
+        return true;
+    }
+
+private:
+    std::string m_path, m_temp;
+    std::ofstream m_stream;
+};
+
+QJsonArray toJson(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+QJsonObject parametersJson(const Parameters& p) {
+    QJsonObject o;
+    for (const auto& spec : parameterTable())
+        o[spec.name] = QString::fromStdString(formatParameter(p, spec));
+    return o;
+}
+
+QJsonObject stateJson(const Sample& s) {
+    QJsonObject o;
+    o["t"] = s.t;
+    o["position"] = toJson(vec3At(s.x, idx::r0));
+    o["velocity"] = toJson(vec3At(s.x, idx::v));
+    o["shell_angular_velocity"] = toJson(vec3At(s.x, idx::w1));
+    o["case_angular_velocity"] = toJson(vec3At(s.x, idx::w2));
+    o["theta_dot"] = s.x[idx::thd];
+    o["tilt_eta"] = s.diagnostics.tilt;
+    o["angular_momentum"] = toJson(s.diagnostics.angularMomentum);
+    o["energy"] = s.diagnostics.energy;
+    QJsonArray raw;
+    for (double v : s.x) raw.append(v);
+    o["state"] = raw;
+    return o;
+}
+
+const char* statusName(RunStatus s) {
+    switch (s) {
+    case RunStatus::Running:
+    case RunStatus::Finished: return "finished";
+    case RunStatus::LiftOff: return "lift_off";
+    case RunStatus::IntegratorFailure: return "integrator_failure";
+    }
+    return "?";
+}
+
+}  // namespace
+
+const char* csvHeader() {
+    return "t,x,y,z,vx,vy,vz,w10x,w10y,w10z,w20x,w20y,w20z,theta_dot,p0,p1,p2,p3,q0,q1,q2,q3,"
+           "axis_x,axis_y,axis_z,eta,Hx,Hy,Hz,energy,normal_force,friction_x,friction_y,slipping,"
+           "tau2_x,tau2_y,tau2_z,theta,slip_speed";
+}
+
+void writeCsvRow(std::ostream& out, const Sample& s) {
+    char buf[1600];
+    int n = std::snprintf(buf, sizeof buf, "%.15g", s.t);
+    const auto put = [&](double v) { n += std::snprintf(buf + n, sizeof buf - n, ",%.15g", v); };
+    for (int i = 0; i < 3; ++i) put(s.x[idx::r0 + i]);
+    for (int i = 0; i < 3; ++i) put(s.x[idx::v + i]);
+    for (int i = 0; i < 3; ++i) put(s.x[idx::w1 + i]);
+    for (int i = 0; i < 3; ++i) put(s.x[idx::w2 + i]);
+    put(s.x[idx::thd]);
+    for (int i = 0; i < 4; ++i) put(s.x[idx::p + i]);
+    for (int i = 0; i < 4; ++i) put(s.x[idx::q + i]);
+    for (int i = 0; i < 3; ++i) put(s.diagnostics.spinAxis[i]);
+    put(s.diagnostics.tilt);
+    for (int i = 0; i < 3; ++i) put(s.diagnostics.angularMomentum[i]);
+    put(s.diagnostics.energy);
+    put(s.contact.normalForce);
+    put(s.contact.frictionForce.x());
+    put(s.contact.frictionForce.y());
+    put(s.slipping ? 1.0 : 0.0);
+    for (int i = 0; i < 3; ++i) put(s.contact.motorTorque[i]);
+    put(s.x[idx::theta]);
+    put(s.slipVelocity.norm());
+    out << buf << '\n';
+}
+
+int runHeadless(const CommandLine& cl, std::ostream& out, std::ostream& err) {
+    AtomicFile csv("--csv", cl.csvPath);
+    AtomicFile summary("--summary", cl.summaryPath);
+    if (csv.active()) csv.stream() << csvHeader() << '\n';
+
+    Simulation sim(cl.parameters, cl.settings);
+    bool haveFirst = false;
+    Sample first, last;
+    double maxHDrift = 0, maxEnergyChange = 0;
+    const auto sink = [&](const Sample& s) {
+        if (!haveFirst) {
+            first = s;
+            haveFirst = true;
+        }
+        last = s;
+        maxHDrift = std::max(maxHDrift, (s.diagnostics.angularMomentum - first.diagnostics.angularMomentum).norm());
+        maxEnergyChange = std::max(maxEnergyChange, std::abs(s.diagnostics.energy - first.diagnostics.energy));
+        if (csv.active()) writeCsvRow(csv.stream(), s);
+    };
+    const auto start = std::chrono::steady_clock::now();
+    const RunStatus status = sim.advanceTo(cl.runDuration, sink);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const bool early = status == RunStatus::LiftOff || status == RunStatus::IntegratorFailure;
+    const Sample final = sim.sampleAt(sim.time());
+    const double h0 = first.diagnostics.angularMomentum.norm();
+    const double hDriftRelative = h0 > 0 ? maxHDrift / h0 : maxHDrift;
+    const double e0 = std::abs(first.diagnostics.energy);
+    const double energyDriftRelative = e0 > 0 ? maxEnergyChange / e0 : maxEnergyChange;
+    const Diagnostics endDiag = diagnose(final.x, cl.parameters);
+
+    const auto& integ = cl.settings.integrator;
+    if (summary.active()) {
+        QJsonObject o;
+        o["program"] = "gyrosphere";
+        o["preset"] = QString::fromStdString(cl.preset->name);
+        o["parameters"] = parametersJson(cl.parameters);
+        o["stepper"] = stepperName(integ.stepper);
+        o["rtol"] = integ.rtol;
+        o["atol"] = integ.atol;
+        o["dt"] = integ.dt;
+        o["sample_dt"] = cl.settings.sampleInterval;
+        o["duration"] = cl.runDuration;
+        o["status"] = statusName(status);
+        o["stop_reason"] = QString::fromStdString(sim.stopReason());
+        o["steps"] = static_cast<double>(sim.steps());
+        o["rhs_evaluations"] = static_cast<double>(sim.evaluations());
+        o["wall_time_s"] = wall;
+        QJsonArray events;
+        for (const auto& e : sim.events())
+            events.append(QJsonObject{{"t", e.t}, {"kind", eventName(e.kind)}, {"detail", QString::fromStdString(e.detail)}});
+        o["events"] = events;
+        o["final_state"] = stateJson(final);
+        o["H_drift_max"] = maxHDrift;
+        o["H_drift_relative"] = hDriftRelative;
+        o["energy_change_max"] = maxEnergyChange;
+        o["energy_drift_relative"] = energyDriftRelative;
+        o["nutation_period_estimate"] = nutationPeriodEstimate(cl.parameters);
+        o["nutation_period_exact_final"] = nutationPeriodExact(cl.parameters, endDiag.innerMomentum.norm());
+        summary.stream() << QJsonDocument(o).toJson(QJsonDocument::Indented).toStdString();
+    } else {
+        char line[400];
+        std::snprintf(line, sizeof line, "gyrosphere %s: %s, %g s simulated with %s (rtol %g, atol %g)\n",
+                      cl.preset->name.c_str(), cl.preset->title.c_str(), cl.runDuration, stepperName(integ.stepper),
+                      integ.rtol, integ.atol);
+        out << line;
+        std::snprintf(line, sizeof line, "%s at t = %.6g s: %ld steps, %ld right-hand-side evaluations, %.3f s wall time\n",
+                      early ? "stopped" : "finished", sim.time(), sim.steps(), sim.evaluations(), wall);
+        out << line;
+        const Vec3 pos = vec3At(final.x, idx::r0), vel = vec3At(final.x, idx::v);
+        std::snprintf(line, sizeof line,
+                      "final: position (%.6f, %.6f) m, speed %.6f m/s, shell spin about the vertical %.6f rad/s, "
+                      "gyro tilt eta %.4f deg\n",
+                      pos.x(), pos.y(), vel.norm(), final.x[idx::w1 + 2], endDiag.tilt * 180.0 / M_PI);
+        out << line;
+        std::snprintf(line, sizeof line, "H about the contact point: max drift %.3e (relative %.3e); energy: max change %.6g J\n",
+                      maxHDrift, hDriftRelative, maxEnergyChange);
+        out << line;
+        std::snprintf(line, sizeof line, "nutation period: estimate %.6f s, free dual-spin with |h| at the end %.6f s\n",
+                      nutationPeriodEstimate(cl.parameters), nutationPeriodExact(cl.parameters, endDiag.innerMomentum.norm()));
+        out << line;
+        int contactEvents = 0;
+        for (const auto& e : sim.events()) {
+            if (contactEvents++ < 20) {
+                std::snprintf(line, sizeof line, "event at t = %.9f s: %s (%s)\n", e.t, eventName(e.kind), e.detail.c_str());
+                out << line;
+            }
+        }
+        if (contactEvents == 0) out << "events: none (the contact stuck throughout)\n";
+        else if (contactEvents > 20) out << "... " << contactEvents - 20 << " more events\n";
+    }
+    std::string error;
+    bool ok = csv.commit(error);
+    if (!ok) err << "gyrosphere: error: option --csv: " << error << "\n";
+    if (!summary.commit(error)) {
+        err << "gyrosphere: error: option --summary: " << error << "\n";
+        ok = false;
+    }
+    if (early) {
+        err << "gyrosphere: the run stopped early: " << sim.stopReason() << "\n";
+        return kExitStoppedEarly;
+    }
+    return ok ? kExitOk : kExitBadInput;
+}
+
+}  // namespace gyro::app

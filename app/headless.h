@@ -1,0 +1,21 @@
+// The headless runner: one scripted run, its CSV and JSON summary, and a human summary.
+#pragma once
+
+#include "cli.h"
+
+#include <iosfwd>
+
+namespace gyro::app {
+
+// Exit codes of the program.
+constexpr int kExitOk = 0;
+constexpr int kExitBadInput = 2;
+constexpr int kExitStoppedEarly = 3;
+
+int runHeadless(const CommandLine& cl, std::ostream& out, std::ostream& err);
+
+// The CSV header of the exports (the contract's columns first).
+const char* csvHeader();
+void writeCsvRow(std::ostream& out, const Sample& s);
+
+}  // namespace gyro::app

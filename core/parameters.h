@@ -1,0 +1,110 @@
+// The one parameter table of gyrosphere (MODEL.md sections 1, 3, 5, 6).
+//
+// Every consumer reads this table: validation, the command line's --set and --list-params,
+// presets and (later) the sliders and session files. Adding a parameter is one row in
+// parameters.cpp plus its field here.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace gyro {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+
+enum class ControllerKind { None = 0, Impulse = 1, Feedback = 2 };
+
+// The full parameter set. Units and frames are those of the table rows in parameters.cpp.
+struct Parameters {
+    double m1 = 0, m2 = 0, m3 = 0;  // kg: shell, gyro case, rotor
+    Vec3 J1 = Vec3::Zero();         // kg m^2, principal inertia of the shell about its mass centre, a^(1)
+    Vec3 J2 = Vec3::Zero();         // kg m^2, gyro case, a^(2)
+    Vec3 J3 = Vec3::Zero();         // kg m^2, rotor, a^(3) (spin axis a3)
+    double r = 0;                   // m, shell radius
+    double g = 0;                   // m/s^2, gravity along -a3^(0)
+    Vec3 R1 = Vec3::Zero();         // m, geometric centre -> shell mass centre, in a^(1)
+    Vec3 R2 = Vec3::Zero();         // m, geometric centre -> case mass centre, in a^(2)
+    Vec3 R3 = Vec3::Zero();         // m, geometric centre -> rotor mass centre, in a^(2)
+    double mu = 0;                  // static friction coefficient
+    double mu_k = 0;                // kinetic friction coefficient mu'
+    double mu_r = 0;                // m, rolling friction
+    double mu_z = 0;                // m s, spin friction about the vertical
+    double mu_i = 0;                // kg m^2/s, internal (drive) friction
+    double v_eps = 0;               // m/s, regularisation of |r0_dot| in the rolling friction law
+    ControllerKind controller = ControllerKind::None;
+    double K1 = 0, K2 = 0;          // N m s/rad, feedback gains of controller 2
+    double theta_dot0 = 0;          // rad/s, initial rotor rate relative to the case
+    Vec3 w_d = Vec3::Zero();        // rad/s, desired shell angular velocity omega_10d, inertial
+    double t_d = 0;                 // s, time at which omega_10d steps to zero
+    Vec3 impulse = Vec3::Zero();    // N m, impulse motor torque tau2, in a^(2)
+    double impulse_t = 0;           // s, impulse duration
+    double impulse_start = 0;       // s, impulse start time
+    Vec3 w10_0 = Vec3::Zero();      // rad/s, initial shell angular velocity (rolling), inertial
+    bool friction_sliding = false;
+    bool friction_rolling = false;
+    bool friction_spin = false;
+    bool friction_internal = false;
+
+    // The table's defaults: MODEL.md's values with parameter set 1 and controller 2.
+    static Parameters defaults();
+};
+
+enum class ParamKind { Scalar, Vector, Diagonal, Switch, Choice };
+enum class Applies { Live, AtReset };
+
+using ParamField = std::variant<double Parameters::*, Vec3 Parameters::*, bool Parameters::*,
+                                ControllerKind Parameters::*>;
+
+struct ParamSpec {
+    const char* name;         // as on the command line and in files
+    const char* symbol;       // as in MODEL.md
+    const char* unit;         // SI unit ("" for none)
+    ParamKind kind;
+    const char* defaultValue; // text, parsed like user input: one source for the defaults
+    double min;               // allowed range of each component
+    double max;
+    bool minExclusive;        // min itself is not allowed (masses, radius, inertias)
+    const char* description;
+    Applies applies;
+    ParamField field;
+};
+
+// Bad input: names the field, the value and what is allowed.
+class InputError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+const std::vector<ParamSpec>& parameterTable();
+const ParamSpec* findParameter(const std::string& name);
+
+// The closest table name to a mistyped one, if any is close enough to be a likely typo.
+std::optional<std::string> suggestParameter(const std::string& name);
+
+// Parses "NAME=VALUE" text for one row and stores it; throws InputError naming the row.
+void setParameter(Parameters& p, const std::string& name, const std::string& value);
+void applyAssignment(Parameters& p, const std::string& assignment);
+
+// Copies one row's value from src to dst; tells whether one row differs between two sets.
+void copyParameter(Parameters& dst, const Parameters& src, const ParamSpec& spec);
+bool sameParameter(const Parameters& a, const Parameters& b, const ParamSpec& spec);
+
+// The value of one row as text that setParameter reads back exactly.
+std::string formatParameter(const Parameters& p, const ParamSpec& spec);
+
+// What a row allows, in words ("a number in (0, 1000]", "on or off", ...).
+std::string allowedText(const ParamSpec& spec);
+
+// Checks the physical rules across the whole set (ranges, triangle inequalities, offsets
+// inside the shell, mu_k <= mu); throws InputError naming the parameter, value and rule.
+void validate(const Parameters& p);
+
+const char* controllerName(ControllerKind c);
+
+}  // namespace gyro

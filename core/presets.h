@@ -1,0 +1,23 @@
+// The reference cases of MODEL.md section 6 and a free-play set, as assignments to the table.
+#pragma once
+
+#include "parameters.h"
+
+#include <string>
+#include <vector>
+
+namespace gyro {
+
+struct Preset {
+    std::string name;         // as on the command line
+    std::string title;        // for menus
+    std::string lookFor;      // one or two sentences: what the preset demonstrates
+    double duration;          // s, the run length of the reference case
+    std::vector<std::string> assignments;  // NAME=VALUE over the table's defaults
+};
+
+const std::vector<Preset>& presets();
+const Preset* findPreset(const std::string& name);
+Parameters presetParameters(const Preset& preset);
+
+}  // namespace gyro

@@ -1,0 +1,324 @@
+#include "simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace gyro {
+
+namespace {
+
+constexpr double kEventTimeTolerance = 1e-12;  // s: bracket width at which an event is located
+constexpr int kMaxEventsAtOneInstant = 50;     // more switches than this within 1e-9 s: chattering
+constexpr double kNormDriftLimit = 1e-9;       // |p|, |q| drift that triggers a correction
+
+double timeSlack(double t) { return 1e-12 * std::max(1.0, std::abs(t)); }
+
+std::string fmt(const char* format, double a, double b = 0, double c = 0) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, format, a, b, c);
+    return buf;
+}
+
+bool finite(const State& x) {
+    return std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); });
+}
+
+}  // namespace
+
+const char* eventName(EventKind kind) {
+    switch (kind) {
+    case EventKind::StickToSlip: return "stick_to_slip";
+    case EventKind::SlipToStick: return "slip_to_stick";
+    case EventKind::LiftOff: return "lift_off";
+    case EventKind::ParameterChange: return "parameter_change";
+    case EventKind::Failure: return "integrator_failure";
+    }
+    return "?";
+}
+
+Sample makeSample(double t, const State& x, const SegmentContext& ctx) {
+    Sample s;
+    s.t = t;
+    s.x = x;
+    State dxdt;
+    Model::derivative(x, dxdt, ctx, &s.contact);
+    s.diagnostics = diagnose(x, *ctx.params);
+    s.slipVelocity = Model::contactSlipVelocity(x, *ctx.params);
+    s.slipping = ctx.mode == ContactMode::Slip;
+    return s;
+}
+
+Simulation::Simulation(const Parameters& params, const SimulationSettings& settings)
+    : m_params(params), m_settings(settings) {
+    m_context.params = &m_params;
+    m_stepper = makeStepper(m_settings.integrator);
+    reset();
+}
+
+Simulation::~Simulation() = default;
+
+double Simulation::time() const { return m_stepper->time(); }
+double Simulation::previousStepTime() const { return m_stepper->previousTime(); }
+
+void Simulation::reset() {
+    m_stepper = makeStepper(m_settings.integrator);
+    m_status = RunStatus::Running;
+    m_stopReason.clear();
+    m_events.clear();
+    m_nextSample = 0;
+    m_eventsAtOneInstant = 0;
+    const State x0 = Model::initialState(m_params);
+    updateControllerContext(0.0);
+    chooseContactMode(x0);
+    restart(x0, 0.0);
+    ContactSolution c;
+    State dxdt;
+    Model::derivative(x0, dxdt, m_context, &c);
+    if (!(c.normalForce > 0))
+        stop(RunStatus::LiftOff,
+             fmt("lift-off at t = 0 s: the normal force would be %.6g N; the model needs the shell on the floor",
+                 c.normalForce),
+             0.0);
+}
+
+void Simulation::updateControllerContext(double t) {
+    // Controller inputs are constant over a segment; t is the segment's start.
+    m_context.impulseActive = t >= m_params.impulse_start && t < m_params.impulse_start + m_params.impulse_t;
+    m_context.desiredShellRate = t < m_params.t_d ? m_params.w_d : Vec3::Zero();
+}
+
+void Simulation::chooseContactMode(const State& x) {
+    if (!m_params.friction_sliding) {
+        m_context.mode = ContactMode::Frictionless;
+        return;
+    }
+    const Vec3 psi = Model::contactSlipVelocity(x, m_params);
+    const double speed = std::hypot(psi.x(), psi.y());
+    if (speed > 1e-9) {
+        // Sliding: keep slipping along Psi.
+        m_context.mode = ContactMode::Slip;
+        m_context.slipReference = Vec3(psi.x(), psi.y(), 0) / speed;
+        m_context.slipStartFrictionDirection = -m_context.slipReference;
+        return;
+    }
+    SegmentContext stick = m_context;
+    stick.mode = ContactMode::Stick;
+    ContactSolution c;
+    State dxdt;
+    Model::derivative(x, dxdt, stick, &c);
+    const double tangential = c.frictionForce.norm();
+    if (tangential <= m_params.mu * c.normalForce) {
+        m_context.mode = ContactMode::Stick;
+    } else {
+        // Kinetic friction starts along the stick force that could not be held.
+        const Vec3 d = tangential > 0 ? Vec3(c.frictionForce / tangential) : Vec3(-Vec3::UnitX());
+        m_context.mode = ContactMode::Slip;
+        m_context.slipStartFrictionDirection = d;
+        m_context.slipReference = -d;
+    }
+}
+
+void Simulation::project(State& x) const {
+    // Constraint drift is corrected only at segment boundaries, never inside the right-hand side.
+    Quat p = quatAt(x, idx::p), q = quatAt(x, idx::q);
+    putQuat(x, idx::p, p.normalized());
+    putQuat(x, idx::q, q.normalized());
+    x[idx::r0 + 2] = m_params.r;
+    x[idx::v + 2] = 0.0;
+    if (m_context.mode == ContactMode::Stick) {
+        const Vec3 rolling = -vec3At(x, idx::w1).cross(Vec3(0, 0, -m_params.r));
+        x[idx::v] = rolling.x();
+        x[idx::v + 1] = rolling.y();
+    }
+}
+
+void Simulation::restart(State x, double t) {
+    updateControllerContext(t);
+    project(x);
+    m_stepper->start(x, t);
+    m_firstStepOfSegment = true;
+    for (int i = 0; i < 2; ++i) m_eventStart[i] = eventValue(x, i);
+}
+
+double Simulation::eventValue(const State& x, int which) const {
+    // Convention: the event happens where the value goes from negative to >= 0.
+    if (which == 0 && m_context.mode == ContactMode::Frictionless) return -1.0;
+    ContactSolution c;
+    State dxdt;
+    Model::derivative(x, dxdt, m_context, &c);
+    if (which == 1) return -c.normalForce;  // lift-off: lambda_Phi reaches zero
+    if (m_context.mode == ContactMode::Stick) return c.frictionForce.norm() - m_params.mu * c.normalForce;
+    return -Model::contactSlipVelocity(x, m_params).dot(m_context.slipReference);  // Psi reaches zero
+}
+
+double Simulation::nextBoundary(double t, double tEnd) const {
+    double next = tEnd;
+    const auto consider = [&](double b) {
+        if (b > t + timeSlack(t) && b < next) next = b;
+    };
+    if (m_params.controller == ControllerKind::Impulse) {
+        consider(m_params.impulse_start);
+        consider(m_params.impulse_start + m_params.impulse_t);
+    } else if (m_params.controller == ControllerKind::Feedback) {
+        consider(m_params.t_d);
+    }
+    return next;
+}
+
+Sample Simulation::sampleAt(double t) {
+    State x;
+    const double lo = m_stepper->previousTime(), hi = m_stepper->time();
+    const Rhs rhs{&m_context, &m_evaluations};
+    m_stepper->stateAt(rhs, std::clamp(t, lo, hi), x);
+    return makeSample(t, x, m_context);
+}
+
+void Simulation::emitSamples(double upTo, const SampleSink& sink) {
+    const double h = m_settings.sampleInterval;
+    while (true) {
+        const double ts = static_cast<double>(m_nextSample) * h;  // exact multiples, never accumulated
+        if (ts > upTo + timeSlack(upTo)) break;
+        if (sink) sink(sampleAt(ts));
+        ++m_nextSample;
+    }
+}
+
+void Simulation::stop(RunStatus status, const std::string& reason, double t) {
+    m_status = status;
+    m_stopReason = reason;
+    m_events.push_back({t, status == RunStatus::LiftOff ? EventKind::LiftOff : EventKind::Failure, reason});
+}
+
+bool Simulation::handleEvents(const SampleSink& sink) {
+    const double t0 = m_stepper->previousTime(), t1 = m_stepper->time();
+    const Rhs rhs{&m_context, &m_evaluations};
+    double g1[2];
+    for (int i = 0; i < 2; ++i) g1[i] = eventValue(m_stepper->state(), i);
+    double tEvent = INFINITY;
+    int which = -1;
+    State x;
+    for (int i = 0; i < 2; ++i) {
+        // Right after a stick->slip switch Psi = 0: the slip event starts from "before".
+        const bool before = m_eventStart[i] < 0 || (i == 0 && m_firstStepOfSegment && m_context.mode == ContactMode::Slip);
+        if (!before || g1[i] < 0) continue;
+        double lo = t0, hi = t1;  // g(lo) < 0 <= g(hi)
+        while (hi - lo > kEventTimeTolerance) {
+            const double mid = 0.5 * (lo + hi);
+            if (mid <= lo || mid >= hi) break;
+            m_stepper->stateAt(rhs, mid, x);
+            (eventValue(x, i) >= 0 ? hi : lo) = mid;
+        }
+        if (hi < tEvent) {
+            tEvent = hi;
+            which = i;
+        }
+    }
+    m_firstStepOfSegment = false;
+    if (which < 0) {
+        std::copy(g1, g1 + 2, m_eventStart);
+        m_eventsAtOneInstant = 0;
+        return false;
+    }
+
+    emitSamples(tEvent, sink);
+    m_stepper->stateAt(rhs, tEvent, x);
+    ContactSolution c;
+    State dxdt;
+    Model::derivative(x, dxdt, m_context, &c);
+    if (which == 1) {
+        stop(RunStatus::LiftOff,
+             fmt("lift-off at t = %.9f s: the normal force fell to zero (the robot would leave the floor, which "
+                 "the model does not cover)",
+                 tEvent),
+             tEvent);
+        return true;
+    }
+    if (++m_eventsAtOneInstant > kMaxEventsAtOneInstant) {
+        stop(RunStatus::IntegratorFailure,
+             fmt("stick/slip chattering at t = %.9f s: more than 50 switches without progress", tEvent), tEvent);
+        return true;
+    }
+    if (m_context.mode == ContactMode::Stick) {
+        const double tangential = c.frictionForce.norm();
+        m_events.push_back({tEvent, EventKind::StickToSlip,
+                            fmt("|lambda_Psi| = %.9g N reached mu lambda_Phi = %.9g N", tangential,
+                                m_params.mu * c.normalForce)});
+        const Vec3 d = c.frictionForce / tangential;
+        m_context.mode = ContactMode::Slip;
+        m_context.slipStartFrictionDirection = d;
+        m_context.slipReference = -d;
+    } else {
+        // |Psi| reached zero: stick if the stick solution is admissible there.
+        m_context.mode = ContactMode::Stick;
+        project(x);
+        chooseContactMode(x);
+        if (m_context.mode == ContactMode::Stick) {
+            m_events.push_back({tEvent, EventKind::SlipToStick, "|Psi| reached zero; the stick force is admissible"});
+        }
+    }
+    restart(x, tEvent);
+    return true;
+}
+
+RunStatus Simulation::advanceTo(double tEnd, const SampleSink& sink) {
+    if (m_status != RunStatus::Running) return m_status;
+    emitSamples(std::min(time(), tEnd), sink);
+    const Rhs rhs{&m_context, &m_evaluations};
+    while (time() < tEnd - timeSlack(tEnd)) {
+        const double boundary = nextBoundary(time(), tEnd);
+        try {
+            m_stepper->step(rhs, boundary);
+        } catch (const std::exception& e) {
+            stop(RunStatus::IntegratorFailure,
+                 fmt("integrator failure at t = %.9f s: ", time()) + e.what(), time());
+            return m_status;
+        }
+        if (!finite(m_stepper->state())) {
+            stop(RunStatus::IntegratorFailure,
+                 fmt("integrator failure at t = %.9f s: the state became non-finite", m_stepper->previousTime()),
+                 m_stepper->previousTime());
+            return m_status;
+        }
+        if (handleEvents(sink)) {
+            if (m_status != RunStatus::Running) return m_status;
+            continue;
+        }
+        emitSamples(std::min(time(), tEnd), sink);
+        const State& x = m_stepper->state();
+        const double drift = std::max(std::abs(quatAt(x, idx::p).norm() - 1), std::abs(quatAt(x, idx::q).norm() - 1));
+        const bool atBoundary = time() >= boundary - timeSlack(boundary);
+        if (atBoundary && boundary < tEnd)
+            restart(x, boundary);  // a discontinuity: the controller input changes here
+        else if (atBoundary)
+            restart(x, tEnd);
+        else if (drift > kNormDriftLimit)
+            restart(x, time());
+    }
+    return RunStatus::Finished;
+}
+
+bool Simulation::setParameters(const Parameters& p, std::string* error) {
+    try {
+        validate(p);
+    } catch (const InputError& e) {
+        if (error) *error = e.what();
+        return false;
+    }
+    std::string changes;
+    for (const auto& spec : parameterTable()) {
+        if (spec.applies != Applies::Live || sameParameter(m_params, p, spec)) continue;
+        changes += std::string(changes.empty() ? "" : "; ") + spec.name + ": " + formatParameter(m_params, spec) +
+                   " -> " + formatParameter(p, spec);
+        copyParameter(m_params, p, spec);
+    }
+    if (changes.empty()) return true;
+    const double t = time();
+    m_events.push_back({t, EventKind::ParameterChange, changes});
+    State x = m_stepper->state();
+    chooseContactMode(x);
+    restart(x, t);
+    return true;
+}
+
+}  // namespace gyro

@@ -1,0 +1,104 @@
+// The hybrid simulation: integration segments between discontinuities, stick/slip and lift-off
+// events located on the stepper's dense output, and samples at exact multiples of the sample
+// interval (MODEL.md sections 4 and 5).
+#pragma once
+
+#include "model.h"
+#include "steppers.h"
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace gyro {
+
+// One sampled instant with everything the exports and the views show.
+struct Sample {
+    double t = 0;              // s
+    State x{};                 // the integrated state
+    ContactSolution contact;   // normal and tangential force, motor torque
+    Diagnostics diagnostics;   // H, energy, gyro axis, tilt
+    Vec3 slipVelocity = Vec3::Zero();  // m/s, Psi, inertial
+    bool slipping = false;
+};
+
+enum class EventKind { StickToSlip, SlipToStick, LiftOff, ParameterChange, Failure };
+
+struct Event {
+    double t;          // s
+    EventKind kind;
+    std::string detail;
+};
+
+const char* eventName(EventKind kind);
+
+enum class RunStatus { Running, Finished, LiftOff, IntegratorFailure };
+
+struct SimulationSettings {
+    IntegratorSettings integrator;
+    double sampleInterval = 0.01;  // s
+};
+
+class Simulation {
+public:
+    using SampleSink = std::function<void(const Sample&)>;
+
+    // The parameters must have passed validate(); the settings must be positive and finite.
+    Simulation(const Parameters& params, const SimulationSettings& settings);
+    ~Simulation();
+
+    // Back to the initial state of the current parameter set.
+    void reset();
+
+    // Integrates until time() reaches tEnd (exactly: tEnd is a segment boundary) or the run
+    // stops. Every sample with t <= tEnd not emitted before goes to sink, in order.
+    RunStatus advanceTo(double tEnd, const SampleSink& sink);
+
+    // Applies a new (validated) parameter set now, at the current step boundary; the stepper
+    // restarts. Returns false and leaves everything as it was when p fails validation.
+    bool setParameters(const Parameters& p, std::string* error = nullptr);
+
+    // The sample at time t of the last step (previousStepTime() <= t <= time()).
+    Sample sampleAt(double t);
+
+    double time() const;
+    double previousStepTime() const;
+    const Parameters& parameters() const { return m_params; }
+    const SimulationSettings& settings() const { return m_settings; }
+    ContactMode contactMode() const { return m_context.mode; }
+    RunStatus status() const { return m_status; }
+    const std::string& stopReason() const { return m_stopReason; }
+    const std::vector<Event>& events() const { return m_events; }
+    long steps() const { return m_stepper->steps(); }
+    long evaluations() const { return m_evaluations; }
+
+private:
+    void restart(State x, double t);
+    void chooseContactMode(const State& x);
+    void updateControllerContext(double t);
+    double nextBoundary(double t, double tEnd) const;
+    void emitSamples(double upTo, const SampleSink& sink);
+    double eventValue(const State& x, int which) const;
+    bool handleEvents(const SampleSink& sink);
+    void stop(RunStatus status, const std::string& reason, double t);
+    void project(State& x) const;
+
+    Parameters m_params;
+    SimulationSettings m_settings;
+    SegmentContext m_context;
+    std::unique_ptr<StepperDriver> m_stepper;
+    long m_evaluations = 0;
+    long m_nextSample = 0;
+    bool m_firstStepOfSegment = true;
+    double m_eventStart[2] = {0, 0};  // event functions at the current step's start
+    RunStatus m_status = RunStatus::Running;
+    std::string m_stopReason;
+    std::vector<Event> m_events;
+    int m_eventsAtOneInstant = 0;
+};
+
+// Sample from a bare state (used for the first sample and by sampleAt).
+Sample makeSample(double t, const State& x, const SegmentContext& ctx);
+
+}  // namespace gyro

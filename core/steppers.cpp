@@ -1,0 +1,159 @@
+#include "steppers.h"
+
+// odeint's steppers keep std::array scratch states that are default-constructed without values
+// and copied when a stepper is built; g++ 12 reports those copies as -Wmaybe-uninitialized.
+// They are overwritten before any read, so the warning is silenced for odeint alone.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <boost/numeric/odeint.hpp>
+
+#include <algorithm>
+
+namespace gyro {
+
+namespace odeint = boost::numeric::odeint;
+
+const std::vector<std::pair<StepperKind, const char*>>& stepperNames() {
+    static const std::vector<std::pair<StepperKind, const char*>> names = {
+        {StepperKind::Dopri5, "dopri5"},
+        {StepperKind::Rkck54, "rkck54"},
+        {StepperKind::Rkf78, "rkf78"},
+        {StepperKind::BulirschStoer, "bulirsch_stoer"},
+        {StepperKind::Rk4, "rk4"},
+    };
+    return names;
+}
+
+const char* stepperName(StepperKind kind) {
+    for (const auto& [k, name] : stepperNames())
+        if (k == kind) return name;
+    return "?";
+}
+
+bool parseStepper(const std::string& name, StepperKind& out) {
+    for (const auto& [k, n] : stepperNames()) {
+        if (name == n) {
+            out = k;
+            return true;
+        }
+    }
+    return false;
+}
+
+namespace {
+
+// Steppers with their own dense output: dopri5 and Bulirsch-Stoer.
+template <class Dense>
+class DenseDriver final : public StepperDriver {
+public:
+    DenseDriver(Dense dense, double firstStep) : m_dense(std::move(dense)), m_trialStep(firstStep) {}
+
+    void start(const State& x, double t) override {
+        m_dense.initialize(x, t, m_trialStep);
+        m_started = true;
+    }
+    void step(const Rhs& rhs, double tMax) override {
+        const double t = m_dense.current_time();
+        // Clip the trial step so that the step ends on tMax at the latest.
+        if (t + m_dense.current_time_step() > tMax) m_dense.initialize(m_dense.current_state(), t, tMax - t);
+        m_dense.do_step(rhs);
+        // A clipped step says little about the step size the dynamics allow: keep the larger.
+        m_trialStep = std::max(m_dense.current_time_step(), m_trialStep * 0.5);
+        ++m_steps;
+    }
+    void stateAt(const Rhs&, double t, State& out) override {
+        if (t == m_dense.current_time())
+            out = m_dense.current_state();
+        else
+            m_dense.calc_state(t, out);
+    }
+    double time() const override { return m_dense.current_time(); }
+    double previousTime() const override { return m_dense.previous_time(); }
+    const State& state() const override { return m_dense.current_state(); }
+
+private:
+    Dense m_dense;
+    double m_trialStep;
+    bool m_started = false;
+};
+
+// Steppers without dense output. The state inside the last step comes from one fresh step of
+// the same method from the step's start: as accurate as the method's own steps.
+template <class Stepper, bool Controlled>
+class ResteppingDriver final : public StepperDriver {
+public:
+    ResteppingDriver(Stepper stepper, double step) : m_stepper(std::move(stepper)), m_stepSize(step) {}
+
+    void start(const State& x, double t) override {
+        m_x = m_previous = x;
+        m_t = m_tPrevious = t;
+    }
+    void step(const Rhs& rhs, double tMax) override {
+        m_previous = m_x;
+        m_tPrevious = m_t;
+        if constexpr (Controlled) {
+            double dt = std::min(m_stepSize, tMax - m_t);
+            const double requested = dt;
+            odeint::failed_step_checker failures;
+            while (m_stepper.try_step(rhs, m_x, m_t, dt) == odeint::fail) failures();
+            // try_step proposes the next step; a clipped step's proposal is kept only if larger.
+            if (requested >= m_stepSize || dt > m_stepSize) m_stepSize = dt;
+        } else {
+            const double dt = std::min(m_stepSize, tMax - m_t);
+            m_stepper.do_step(rhs, m_x, m_t, dt);
+            m_t = (dt == tMax - m_tPrevious) ? tMax : m_t + dt;
+        }
+        ++m_steps;
+    }
+    void stateAt(const Rhs& rhs, double t, State& out) override {
+        if (t == m_t) {
+            out = m_x;
+        } else if (t == m_tPrevious) {
+            out = m_previous;
+        } else if constexpr (Controlled) {
+            m_stepper.stepper().do_step(rhs, m_previous, m_tPrevious, out, t - m_tPrevious);
+        } else {
+            m_stepper.do_step(rhs, m_previous, m_tPrevious, out, t - m_tPrevious);
+        }
+    }
+    double time() const override { return m_t; }
+    double previousTime() const override { return m_tPrevious; }
+    const State& state() const override { return m_x; }
+
+private:
+    Stepper m_stepper;
+    double m_stepSize;
+    State m_x{}, m_previous{};
+    double m_t = 0, m_tPrevious = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<StepperDriver> makeStepper(const IntegratorSettings& s) {
+    switch (s.stepper) {
+    case StepperKind::Dopri5: {
+        auto dense = odeint::make_dense_output(s.atol, s.rtol, odeint::runge_kutta_dopri5<State>());
+        return std::make_unique<DenseDriver<decltype(dense)>>(dense, s.dt);
+    }
+    case StepperKind::BulirschStoer: {
+        odeint::bulirsch_stoer_dense_out<State> dense(s.atol, s.rtol);
+        return std::make_unique<DenseDriver<decltype(dense)>>(dense, s.dt);
+    }
+    case StepperKind::Rkck54: {
+        auto controlled = odeint::make_controlled(s.atol, s.rtol, odeint::runge_kutta_cash_karp54<State>());
+        return std::make_unique<ResteppingDriver<decltype(controlled), true>>(controlled, s.dt);
+    }
+    case StepperKind::Rkf78: {
+        auto controlled = odeint::make_controlled(s.atol, s.rtol, odeint::runge_kutta_fehlberg78<State>());
+        return std::make_unique<ResteppingDriver<decltype(controlled), true>>(controlled, s.dt);
+    }
+    case StepperKind::Rk4:
+        return std::make_unique<ResteppingDriver<odeint::runge_kutta4<State>, false>>(odeint::runge_kutta4<State>(),
+                                                                                      s.dt);
+    }
+    return nullptr;
+}
+
+#pragma GCC diagnostic pop
+
+}  // namespace gyro
