@@ -100,7 +100,8 @@ const char* csvHeader() {
 void writeCsvRow(std::ostream& out, const Sample& s) {
     char buf[1600];
     int n = std::snprintf(buf, sizeof buf, "%.15g", s.t);
-    const auto put = [&](double v) { n += std::snprintf(buf + n, sizeof buf - n, ",%.15g", v); };
+    // Adding +0.0 turns -0 into 0.
+    const auto put = [&](double v) { n += std::snprintf(buf + n, sizeof buf - n, ",%.15g", v + 0.0); };
     for (int i = 0; i < 3; ++i) put(s.x[idx::r0 + i]);
     for (int i = 0; i < 3; ++i) put(s.x[idx::v + i]);
     for (int i = 0; i < 3; ++i) put(s.x[idx::w1 + i]);
@@ -145,7 +146,7 @@ int runHeadless(const CommandLine& cl, std::ostream& out, std::ostream& err) {
     const RunStatus status = sim.advanceTo(cl.runDuration, sink);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const bool early = status == RunStatus::LiftOff || status == RunStatus::IntegratorFailure;
-    const Sample final = sim.sampleAt(sim.time());
+    const Sample final = sim.sampleAt(sim.endTime());
     const double h0 = first.diagnostics.angularMomentum.norm();
     const double hDriftRelative = h0 > 0 ? maxHDrift / h0 : maxHDrift;
     const double e0 = std::abs(first.diagnostics.energy);
@@ -178,8 +179,10 @@ int runHeadless(const CommandLine& cl, std::ostream& out, std::ostream& err) {
         o["H_drift_relative"] = hDriftRelative;
         o["energy_change_max"] = maxEnergyChange;
         o["energy_drift_relative"] = energyDriftRelative;
-        o["nutation_period_estimate"] = nutationPeriodEstimate(cl.parameters);
-        o["nutation_period_exact_final"] = nutationPeriodExact(cl.parameters, endDiag.innerMomentum.norm());
+        // JSON has no infinity: a stopped gyro has no nutation period.
+        const auto finiteOrNull = [](double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); };
+        o["nutation_period_estimate"] = finiteOrNull(nutationPeriodEstimate(cl.parameters));
+        o["nutation_period_exact_final"] = finiteOrNull(nutationPeriodExact(cl.parameters, endDiag.innerMomentum.norm()));
         summary.stream() << QJsonDocument(o).toJson(QJsonDocument::Indented).toStdString();
     } else {
         char line[400];
@@ -188,7 +191,7 @@ int runHeadless(const CommandLine& cl, std::ostream& out, std::ostream& err) {
                       integ.rtol, integ.atol);
         out << line;
         std::snprintf(line, sizeof line, "%s at t = %.6g s: %ld steps, %ld right-hand-side evaluations, %.3f s wall time\n",
-                      early ? "stopped" : "finished", sim.time(), sim.steps(), sim.evaluations(), wall);
+                      early ? "stopped" : "finished", sim.endTime(), sim.steps(), sim.evaluations(), wall);
         out << line;
         const Vec3 pos = vec3At(final.x, idx::r0), vel = vec3At(final.x, idx::v);
         std::snprintf(line, sizeof line,
@@ -199,9 +202,14 @@ int runHeadless(const CommandLine& cl, std::ostream& out, std::ostream& err) {
         std::snprintf(line, sizeof line, "H about the contact point: max drift %.3e (relative %.3e); energy: max change %.6g J\n",
                       maxHDrift, hDriftRelative, maxEnergyChange);
         out << line;
-        std::snprintf(line, sizeof line, "nutation period: estimate %.6f s, free dual-spin with |h| at the end %.6f s\n",
-                      nutationPeriodEstimate(cl.parameters), nutationPeriodExact(cl.parameters, endDiag.innerMomentum.norm()));
-        out << line;
+        if (std::isfinite(nutationPeriodEstimate(cl.parameters))) {
+            std::snprintf(line, sizeof line, "nutation period: estimate %.6f s, free dual-spin with |h| at the end %.6f s\n",
+                          nutationPeriodEstimate(cl.parameters),
+                          nutationPeriodExact(cl.parameters, endDiag.innerMomentum.norm()));
+            out << line;
+        } else {
+            out << "nutation period: none (theta_dot0 = 0: the rotor does not spin)\n";
+        }
         int contactEvents = 0;
         for (const auto& e : sim.events()) {
             if (contactEvents++ < 20) {
@@ -209,7 +217,9 @@ int runHeadless(const CommandLine& cl, std::ostream& out, std::ostream& err) {
                 out << line;
             }
         }
-        if (contactEvents == 0) out << "events: none (the contact stuck throughout)\n";
+        if (contactEvents == 0)
+            out << (cl.parameters.friction_sliding ? "events: none (the contact stuck throughout)\n"
+                                                   : "events: none (frictionless contact)\n");
         else if (contactEvents > 20) out << "... " << contactEvents - 20 << " more events\n";
     }
     std::string error;

@@ -11,6 +11,9 @@ namespace {
 constexpr double kEventTimeTolerance = 1e-12;  // s: bracket width at which an event is located
 constexpr int kMaxEventsAtOneInstant = 50;     // more switches than this within 1e-9 s: chattering
 constexpr double kNormDriftLimit = 1e-9;       // |p|, |q| drift that triggers a correction
+constexpr int kEventCount = 3;                 // contact switch, lift-off, slip speed floor
+// s: the longest extrapolation from the slip-speed floor to |Psi| = 0 (see eventValue).
+constexpr double kMaxStickExtrapolation = 1e-6;
 
 double timeSlack(double t) { return 1e-12 * std::max(1.0, std::abs(t)); }
 
@@ -70,7 +73,7 @@ void Simulation::reset() {
     m_eventsAtOneInstant = 0;
     const State x0 = Model::initialState(m_params);
     updateControllerContext(0.0);
-    chooseContactMode(x0);
+    chooseContactMode(x0, 0.0, true);
     restart(x0, 0.0);
     ContactSolution c;
     State dxdt;
@@ -88,7 +91,7 @@ void Simulation::updateControllerContext(double t) {
     m_context.desiredShellRate = t < m_params.t_d ? m_params.w_d : Vec3::Zero();
 }
 
-void Simulation::chooseContactMode(const State& x) {
+void Simulation::chooseContactMode(const State& x, double t, bool previousWasStick) {
     if (!m_params.friction_sliding) {
         m_context.mode = ContactMode::Frictionless;
         return;
@@ -111,6 +114,10 @@ void Simulation::chooseContactMode(const State& x) {
     if (tangential <= m_params.mu * c.normalForce) {
         m_context.mode = ContactMode::Stick;
     } else {
+        if (previousWasStick)
+            m_events.push_back({t, EventKind::StickToSlip,
+                                fmt("the stick force |lambda_Psi| = %.9g N would exceed mu lambda_Phi = %.9g N",
+                                    tangential, m_params.mu * c.normalForce)});
         // Kinetic friction starts along the stick force that could not be held.
         const Vec3 d = tangential > 0 ? Vec3(c.frictionForce / tangential) : Vec3(-Vec3::UnitX());
         m_context.mode = ContactMode::Slip;
@@ -135,15 +142,29 @@ void Simulation::project(State& x) const {
 
 void Simulation::restart(State x, double t) {
     updateControllerContext(t);
+    // A step in the controller input can make the stick force inadmissible at once.
+    if (m_context.mode == ContactMode::Stick) chooseContactMode(x, t, true);
     project(x);
     m_stepper->start(x, t);
     m_firstStepOfSegment = true;
-    for (int i = 0; i < 2; ++i) m_eventStart[i] = eventValue(x, i);
+    for (int i = 0; i < kEventCount; ++i) m_eventStart[i] = eventValue(x, i);
+}
+
+double Simulation::slipSpeedFloor(const State& x) const {
+    // Close to Psi = 0 the slip direction turns ever faster (its rate grows like 1/|Psi|), and
+    // the adaptive steppers crawl once |Psi| nears their own error level. Below this floor, a
+    // safe margin above that error level, the remaining approach to Psi = 0 is extrapolated.
+    const auto& s = m_settings.integrator;
+    return 1e-8 + 1e3 * (s.atol + s.rtol * vec3At(x, idx::v).norm());
 }
 
 double Simulation::eventValue(const State& x, int which) const {
     // Convention: the event happens where the value goes from negative to >= 0.
     if (which == 0 && m_context.mode == ContactMode::Frictionless) return -1.0;
+    if (which == 2) {
+        if (m_context.mode != ContactMode::Slip) return -1.0;
+        return slipSpeedFloor(x) - Model::contactSlipVelocity(x, m_params).norm();  // |Psi| falls to the floor
+    }
     ContactSolution c;
     State dxdt;
     Model::derivative(x, dxdt, m_context, &c);
@@ -187,18 +208,19 @@ void Simulation::emitSamples(double upTo, const SampleSink& sink) {
 void Simulation::stop(RunStatus status, const std::string& reason, double t) {
     m_status = status;
     m_stopReason = reason;
+    m_stopTime = t;
     m_events.push_back({t, status == RunStatus::LiftOff ? EventKind::LiftOff : EventKind::Failure, reason});
 }
 
 bool Simulation::handleEvents(const SampleSink& sink) {
     const double t0 = m_stepper->previousTime(), t1 = m_stepper->time();
     const Rhs rhs{&m_context, &m_evaluations};
-    double g1[2];
-    for (int i = 0; i < 2; ++i) g1[i] = eventValue(m_stepper->state(), i);
+    double g1[kEventCount];
+    for (int i = 0; i < kEventCount; ++i) g1[i] = eventValue(m_stepper->state(), i);
     double tEvent = INFINITY;
     int which = -1;
     State x;
-    for (int i = 0; i < 2; ++i) {
+    for (int i = 0; i < kEventCount; ++i) {
         // Right after a stick->slip switch Psi = 0: the slip event starts from "before".
         const bool before = m_eventStart[i] < 0 || (i == 0 && m_firstStepOfSegment && m_context.mode == ContactMode::Slip);
         if (!before || g1[i] < 0) continue;
@@ -216,7 +238,16 @@ bool Simulation::handleEvents(const SampleSink& sink) {
     }
     m_firstStepOfSegment = false;
     if (which < 0) {
-        std::copy(g1, g1 + 2, m_eventStart);
+        if (m_context.mode == ContactMode::Slip) {
+            // The next step continues the friction direction from here.
+            const Vec3 psi = Model::contactSlipVelocity(m_stepper->state(), m_params);
+            const double speed = std::hypot(psi.x(), psi.y());
+            if (speed > kSlipSpeedFloor) {
+                m_context.slipReference = Vec3(psi.x(), psi.y(), 0) / speed;
+                g1[0] = eventValue(m_stepper->state(), 0);
+            }
+        }
+        std::copy(g1, g1 + kEventCount, m_eventStart);
         m_eventsAtOneInstant = 0;
         return false;
     }
@@ -226,6 +257,17 @@ bool Simulation::handleEvents(const SampleSink& sink) {
     ContactSolution c;
     State dxdt;
     Model::derivative(x, dxdt, m_context, &c);
+    if (which == 2) {
+        // |Psi| reached the floor: extrapolate linearly to |Psi| = 0 (second-order accurate in
+        // the remaining time, which is below 1e-6 s), then treat it as the Psi = 0 event.
+        const Vec3 psi = Model::contactSlipVelocity(x, m_params);
+        const Vec3 psiRate = vec3At(dxdt, idx::v) + vec3At(dxdt, idx::w1).cross(Vec3(0, 0, -m_params.r));
+        const double closing = -psi.dot(psiRate) / std::max(psi.norm(), kSlipSpeedFloor);
+        const double remaining = closing > 0 ? std::min(psi.norm() / closing, kMaxStickExtrapolation) : 0.0;
+        for (int k = 0; k < kStateSize; ++k) x[k] += remaining * dxdt[k];
+        tEvent += remaining;
+        which = 0;
+    }
     if (which == 1) {
         stop(RunStatus::LiftOff,
              fmt("lift-off at t = %.9f s: the normal force fell to zero (the robot would leave the floor, which "
@@ -252,7 +294,7 @@ bool Simulation::handleEvents(const SampleSink& sink) {
         // |Psi| reached zero: stick if the stick solution is admissible there.
         m_context.mode = ContactMode::Stick;
         project(x);
-        chooseContactMode(x);
+        chooseContactMode(x, tEvent, false);
         if (m_context.mode == ContactMode::Stick) {
             m_events.push_back({tEvent, EventKind::SlipToStick, "|Psi| reached zero; the stick force is admissible"});
         }
@@ -316,7 +358,7 @@ bool Simulation::setParameters(const Parameters& p, std::string* error) {
     const double t = time();
     m_events.push_back({t, EventKind::ParameterChange, changes});
     State x = m_stepper->state();
-    chooseContactMode(x);
+    chooseContactMode(x, t, m_context.mode == ContactMode::Stick);
     restart(x, t);
     return true;
 }

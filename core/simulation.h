@@ -69,13 +69,17 @@ public:
     ContactMode contactMode() const { return m_context.mode; }
     RunStatus status() const { return m_status; }
     const std::string& stopReason() const { return m_stopReason; }
+    // Where the run ended: the event time of a stop, else the current time.
+    double endTime() const { return m_status == RunStatus::Running ? time() : m_stopTime; }
     const std::vector<Event>& events() const { return m_events; }
     long steps() const { return m_stepper->steps(); }
     long evaluations() const { return m_evaluations; }
 
 private:
     void restart(State x, double t);
-    void chooseContactMode(const State& x);
+    // Stick where the stick force is admissible, else slip; previousWasStick logs a switch.
+    void chooseContactMode(const State& x, double t, bool previousWasStick);
+    double slipSpeedFloor(const State& x) const;
     void updateControllerContext(double t);
     double nextBoundary(double t, double tEnd) const;
     void emitSamples(double upTo, const SampleSink& sink);
@@ -91,9 +95,10 @@ private:
     long m_evaluations = 0;
     long m_nextSample = 0;
     bool m_firstStepOfSegment = true;
-    double m_eventStart[2] = {0, 0};  // event functions at the current step's start
+    double m_eventStart[3] = {0, 0, 0};  // event functions at the current step's start
     RunStatus m_status = RunStatus::Running;
     std::string m_stopReason;
+    double m_stopTime = 0;
     std::vector<Event> m_events;
     int m_eventsAtOneInstant = 0;
 };

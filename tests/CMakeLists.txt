@@ -1,1 +1,18 @@
+# One QtTest executable per concept; all run on the offscreen platform.
+function(gyro_add_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN} Qt6::Test)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
+endfunction()
 
+gyro_add_test(test_kinematics gyrosphere_core)
+gyro_add_test(test_parameters gyrosphere_core)
+gyro_add_test(test_case1 gyrosphere_core)
+gyro_add_test(test_contact gyrosphere_core)
+gyro_add_test(test_pendulum gyrosphere_core)
+gyro_add_test(test_steppers gyrosphere_core)
+gyro_add_test(test_cli gyrosphere_app)
+target_compile_definitions(test_cli PRIVATE GYROSPHERE_EXE="$<TARGET_FILE:gyrosphere>")
+add_dependencies(test_cli gyrosphere)

@@ -1,0 +1,161 @@
+// The floor contact: rolling constraint, stick/slip switching, kinetic friction, frictionless
+// contact (MODEL.md sections 3 and 4).
+#include "support.h"
+
+#include <QtTest>
+
+using namespace gyro;
+using namespace gyro::test;
+
+namespace {
+
+// A shell with a low mass centre rocking hard with the gyro stopped: the stick force swings
+// through the friction cone mid-run, so the contact slips and sticks again on its own.
+Parameters rockingSlipper() {
+    return presetWith("case1", {"controller=none", "theta_dot0=0", "R1=0,0,-0.1", "w10_0=0,4,0", "mu=0.05",
+                                "mu_k=0.04"});
+}
+
+// The stick solution (what the floor would have to supply to keep Psi = 0) at a state.
+ContactSolution stickSolution(const State& x, const Parameters& p) {
+    SegmentContext ctx;
+    ctx.params = &p;
+    ctx.mode = ContactMode::Stick;
+    ContactSolution c;
+    State dxdt;
+    Model::derivative(x, dxdt, ctx, &c);
+    return c;
+}
+
+const Event* firstEvent(const Run& run, EventKind kind, double after = -1) {
+    for (const auto& e : run.events)
+        if (e.kind == kind && e.t > after) return &e;
+    return nullptr;
+}
+
+}  // namespace
+
+class TestContact : public QObject {
+    Q_OBJECT
+
+private slots:
+    void rollingConstraintHolds_data();
+    void rollingConstraintHolds();
+    void slipStartsAtTheFrictionCone();
+    void kineticFrictionWhileSlipping();
+    void sticksAgain();
+    void frictionlessContactIsNormal();
+    void stepAtBoundaryCanStartSlip();
+};
+
+void TestContact::rollingConstraintHolds_data() {
+    QTest::addColumn<QString>("preset");
+    QTest::addColumn<double>("duration");
+    QTest::newRow("case1") << "case1" << 10.0;
+    QTest::newRow("case2") << "case2" << 10.0;
+    QTest::newRow("case3") << "case3" << 20.0;
+}
+
+void TestContact::rollingConstraintHolds() {
+    // While sticking, Psi = v + w1 x r_s = 0 is kept by the acceleration-level constraint; with
+    // inertial speeds in the state it is linear, so Runge-Kutta keeps it to round-off (< 1e-9).
+    QFETCH(QString, preset);
+    QFETCH(double, duration);
+    const Parameters p = presetWith(preset.toStdString());
+    const Run run = simulate(p, duration);
+    QVERIFY(run.status == RunStatus::Finished);
+    double worstPsi = 0, worstZ = 0;
+    for (const auto& s : run.samples) {
+        QVERIFY(!s.slipping);
+        worstPsi = std::max(worstPsi, Model::contactSlipVelocity(s.x, p).norm());
+        worstZ = std::max(worstZ, std::abs(s.x[idx::r0 + 2] - p.r));
+        QVERIFY(s.contact.normalForce > 0);
+    }
+    QVERIFY2(worstPsi < 1e-9, qPrintable(QString("|Psi| %1").arg(worstPsi)));
+    QVERIFY(worstZ < 1e-12);
+}
+
+void TestContact::slipStartsAtTheFrictionCone() {
+    // The stick->slip switch sits where |lambda_Psi| = mu lambda_Phi, located to 1e-9 s: just
+    // before it the stick force is inside the cone, just after it outside.
+    const Parameters p = rockingSlipper();
+    const Run run = simulate(p, 1.0);
+    const Event* slip = firstEvent(run, EventKind::StickToSlip, 0.0);
+    QVERIFY(slip != nullptr);
+    QVERIFY(slip->t > 0.05);  // a mid-run switch, not the start
+    const auto stateAt = [&](double t) {
+        Simulation sim(p, SimulationSettings{});
+        sim.advanceTo(t, nullptr);
+        return sim.sampleAt(t).x;
+    };
+    const ContactSolution before = stickSolution(stateAt(slip->t - 1e-9), p);
+    const ContactSolution at = stickSolution(stateAt(slip->t), p);
+    QVERIFY(before.frictionForce.norm() < p.mu * before.normalForce);
+    QVERIFY2(std::abs(at.frictionForce.norm() / at.normalForce - p.mu) < 1e-7 * p.mu,
+             qPrintable(QString("ratio %1").arg(at.frictionForce.norm() / at.normalForce, 0, 'g', 12)));
+}
+
+void TestContact::kineticFrictionWhileSlipping() {
+    // While slipping the tangential force is mu_k lambda_Phi, opposite the slip velocity Psi
+    // (round-off tolerance: it is computed as that product).
+    const Parameters p = rockingSlipper();
+    const Run run = simulate(p, 3.0);
+    int slipping = 0;
+    for (const auto& s : run.samples) {
+        if (!s.slipping) continue;
+        ++slipping;
+        const double f = s.contact.frictionForce.norm();
+        QVERIFY(std::abs(f - p.mu_k * s.contact.normalForce) < 1e-12 * f);
+        const Vec3 psi = s.slipVelocity;
+        if (psi.norm() > 1e-6) QVERIFY(s.contact.frictionForce.dot(psi) < -0.999999 * f * psi.norm());
+    }
+    QVERIFY(slipping > 20);
+}
+
+void TestContact::sticksAgain() {
+    // After slipping, |Psi| reaches zero and the contact sticks again: rolling without slip.
+    const Parameters p = rockingSlipper();
+    const Run run = simulate(p, 3.0);
+    const Event* slip = firstEvent(run, EventKind::StickToSlip, 0.0);
+    QVERIFY(slip != nullptr);
+    const Event* stick = firstEvent(run, EventKind::SlipToStick, slip->t);
+    QVERIFY(stick != nullptr);
+    for (const auto& s : run.samples) {
+        if (s.t <= stick->t + 1e-9 || s.slipping) continue;
+        QVERIFY(Model::contactSlipVelocity(s.x, p).norm() < 1e-9);
+        QVERIFY(s.contact.frictionForce.norm() <= p.mu * s.contact.normalForce * (1 + 1e-12));
+    }
+    // Energy falls only while slipping: kinetic friction dissipates, rolling does not.
+    double previous = run.samples.front().diagnostics.energy;
+    for (const auto& s : run.samples) {
+        QVERIFY(s.diagnostics.energy <= previous + 1e-9);
+        previous = s.diagnostics.energy;
+    }
+}
+
+void TestContact::frictionlessContactIsNormal() {
+    // Sliding off: the floor pushes only vertically, so with R = 0 no horizontal force ever acts
+    // and the centre stays at rest while the impulse spins the shell: the shell slides.
+    const Parameters p = presetWith("case1", {"friction_sliding=off"});
+    const Run run = simulate(p, 2.0);
+    QVERIFY(run.status == RunStatus::Finished);
+    for (const auto& s : run.samples) {
+        QCOMPARE(s.contact.frictionForce.norm(), 0.0);
+        QVERIFY(vec3At(s.x, idx::v).norm() < 1e-12);
+    }
+    QVERIFY(run.samples.back().slipVelocity.norm() > 0.05);
+}
+
+void TestContact::stepAtBoundaryCanStartSlip() {
+    // A step in the controller input (feedback set-point at t_d) that asks for more than
+    // mu lambda_Phi switches to slip exactly at the boundary.
+    const Parameters p = presetWith("case2", {"mu=0.02", "mu_k=0.01", "K1=0.2"});
+    const Run run = simulate(p, 6.0);
+    const Event* atStep = firstEvent(run, EventKind::StickToSlip, 1.0);
+    QVERIFY(atStep != nullptr);
+    QCOMPARE(atStep->t, p.t_d);
+    QVERIFY(firstEvent(run, EventKind::SlipToStick, p.t_d) != nullptr);
+}
+
+QTEST_APPLESS_MAIN(TestContact)
+#include "test_contact.moc"
