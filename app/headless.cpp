@@ -199,7 +199,7 @@ int runHeadless(const CommandLine& cl, std::ostream& out, std::ostream& err) {
                       "gyro tilt eta %.4f deg\n",
                       pos.x(), pos.y(), vel.norm(), final.x[idx::w1 + 2], endDiag.tilt * 180.0 / M_PI);
         out << line;
-        std::snprintf(line, sizeof line, "H about the contact point: max drift %.3e (relative %.3e); energy: max change %.6g J\n",
+        std::snprintf(line, sizeof line, "H about the contact point: max change %.3e kg m^2/s (relative %.3e); energy: max change %.6g J\n",
                       maxHDrift, hDriftRelative, maxEnergyChange);
         out << line;
         if (std::isfinite(nutationPeriodEstimate(cl.parameters))) {

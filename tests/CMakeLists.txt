@@ -16,3 +16,11 @@ gyro_add_test(test_steppers gyrosphere_core)
 gyro_add_test(test_cli gyrosphere_app)
 target_compile_definitions(test_cli PRIVATE GYROSPHERE_EXE="$<TARGET_FILE:gyrosphere>")
 add_dependencies(test_cli gyrosphere)
+
+# The headless runner's contract, checked by the shared script when it lies beside the project.
+set(GYRO_CONTRACT ${CMAKE_SOURCE_DIR}/../shared/checks/contract.py)
+if(EXISTS ${GYRO_CONTRACT})
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME contract COMMAND ${Python3_EXECUTABLE} ${GYRO_CONTRACT} $<TARGET_FILE:gyrosphere>)
+  set_tests_properties(contract PROPERTIES TIMEOUT 600)
+endif()

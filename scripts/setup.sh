@@ -1,0 +1,43 @@
+# Sourced by scripts/run and scripts/test: installs what is missing, configures, builds.
+# Debian 12 packages only; as root they are installed with apt-get, otherwise the one
+# apt-get line that is needed is printed.
+set -euo pipefail
+
+GYRO_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+GYRO_BUILD="${GYRO_BUILD:-$GYRO_ROOT/build}"
+GYRO_PACKAGES=(cmake g++ make python3 qt6-base-dev qt6-3d-dev libqcustomplot-dev libeigen3-dev libboost-dev
+               xvfb xauth libgl1-mesa-dri)
+
+gyro_missing_packages() {
+    local pkg
+    for pkg in "${GYRO_PACKAGES[@]}"; do
+        dpkg-query -W -f='${Status}\n' "$pkg" 2>/dev/null | grep -q "install ok installed" || echo "$pkg"
+    done
+}
+
+gyro_install() {
+    local missing
+    missing=$(gyro_missing_packages | tr '\n' ' ')
+    [ -z "${missing// /}" ] && return 0
+    if [ "$(id -u)" -eq 0 ]; then
+        echo "gyrosphere: installing $missing" >&2
+        export DEBIAN_FRONTEND=noninteractive
+        apt-get update -q >&2
+        # shellcheck disable=SC2086
+        apt-get install -y -q $missing >&2
+    else
+        echo "gyrosphere: missing packages; install them with:" >&2
+        echo "  sudo apt-get install $missing" >&2
+        exit 1
+    fi
+}
+
+gyro_build() {
+    if [ ! -f "$GYRO_BUILD/CMakeCache.txt" ]; then
+        cmake -S "$GYRO_ROOT" -B "$GYRO_BUILD" -DCMAKE_BUILD_TYPE="${GYRO_BUILD_TYPE:-Release}" >&2
+    fi
+    cmake --build "$GYRO_BUILD" -j "$(nproc)" >&2
+}
+
+gyro_install
+gyro_build
