@@ -73,6 +73,9 @@ struct ParamSpec {
     const char* description;
     Applies applies;
     ParamField field;
+    const char* group;        // where the GUI shows it: "controller", "mass centres", "friction", "bodies"
+    double sliderMin;         // the slider's span: the range worth exploring, inside [min, max]
+    double sliderMax;
 };
 
 // Bad input: names the field, the value and what is allowed.

@@ -70,6 +70,7 @@ void Simulation::reset() {
     m_stopReason.clear();
     m_events.clear();
     m_nextSample = 0;
+    m_pendingSamples.clear();
     m_eventsAtOneInstant = 0;
     const State x0 = Model::initialState(m_params);
     updateControllerContext(0.0);
@@ -197,6 +198,11 @@ Sample Simulation::sampleAt(double t) {
 
 void Simulation::emitSamples(double upTo, const SampleSink& sink) {
     const double h = m_settings.sampleInterval;
+    while (!m_pendingSamples.empty() && m_pendingSamples.front().t <= upTo + timeSlack(upTo)) {
+        if (sink) sink(m_pendingSamples.front());
+        m_pendingSamples.pop_front();
+    }
+    if (!m_pendingSamples.empty()) return;
     while (true) {
         const double ts = static_cast<double>(m_nextSample) * h;  // exact multiples, never accumulated
         if (ts > upTo + timeSlack(upTo)) break;
@@ -303,12 +309,13 @@ bool Simulation::handleEvents(const SampleSink& sink) {
     return true;
 }
 
-RunStatus Simulation::advanceTo(double tEnd, const SampleSink& sink) {
+RunStatus Simulation::advanceTo(double tEnd, const SampleSink& sink, bool stopExactly) {
     if (m_status != RunStatus::Running) return m_status;
     emitSamples(std::min(time(), tEnd), sink);
     const Rhs rhs{&m_context, &m_evaluations};
+    const double limit = stopExactly ? tEnd : INFINITY;
     while (time() < tEnd - timeSlack(tEnd)) {
-        const double boundary = nextBoundary(time(), tEnd);
+        const double boundary = nextBoundary(time(), limit);
         try {
             m_stepper->step(rhs, boundary);
         } catch (const std::exception& e) {
@@ -330,14 +337,34 @@ RunStatus Simulation::advanceTo(double tEnd, const SampleSink& sink) {
         const State& x = m_stepper->state();
         const double drift = std::max(std::abs(quatAt(x, idx::p).norm() - 1), std::abs(quatAt(x, idx::q).norm() - 1));
         const bool atBoundary = time() >= boundary - timeSlack(boundary);
-        if (atBoundary && boundary < tEnd)
-            restart(x, boundary);  // a discontinuity: the controller input changes here
-        else if (atBoundary)
-            restart(x, tEnd);
+        if (atBoundary)
+            restart(x, boundary);  // a discontinuity (or the exact end): the stepper restarts here
         else if (drift > kNormDriftLimit)
             restart(x, time());
     }
     return RunStatus::Finished;
+}
+
+void Simulation::holdPendingSamples() {
+    // A restart forgets the last step; samples inside it that were not yet emitted are kept.
+    const double h = m_settings.sampleInterval;
+    while (static_cast<double>(m_nextSample) * h <= time() + timeSlack(time())) {
+        m_pendingSamples.push_back(sampleAt(static_cast<double>(m_nextSample) * h));
+        ++m_nextSample;
+    }
+}
+
+void Simulation::setIntegratorSettings(const IntegratorSettings& settings) {
+    holdPendingSamples();
+    const State x = m_stepper->state();
+    const double t = time();
+    m_settings.integrator = settings;
+    m_stepper = makeStepper(settings);
+    char detail[160];
+    std::snprintf(detail, sizeof detail, "integrator: %s, rtol %g, atol %g, dt %g", stepperName(settings.stepper),
+                  settings.rtol, settings.atol, settings.dt);
+    m_events.push_back({t, EventKind::ParameterChange, detail});
+    restart(x, t);
 }
 
 bool Simulation::setParameters(const Parameters& p, std::string* error) {
@@ -356,6 +383,7 @@ bool Simulation::setParameters(const Parameters& p, std::string* error) {
     }
     if (changes.empty()) return true;
     const double t = time();
+    holdPendingSamples();
     m_events.push_back({t, EventKind::ParameterChange, changes});
     State x = m_stepper->state();
     chooseContactMode(x, t, m_context.mode == ContactMode::Stick);

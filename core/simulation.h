@@ -6,6 +6,7 @@
 #include "model.h"
 #include "steppers.h"
 
+#include <deque>
 #include <functional>
 #include <memory>
 #include <string>
@@ -51,9 +52,16 @@ public:
     // Back to the initial state of the current parameter set.
     void reset();
 
-    // Integrates until time() reaches tEnd (exactly: tEnd is a segment boundary) or the run
-    // stops. Every sample with t <= tEnd not emitted before goes to sink, in order.
-    RunStatus advanceTo(double tEnd, const SampleSink& sink);
+    // Integrates until time() reaches tEnd or the run stops. Every sample with t <= tEnd not
+    // emitted before goes to sink, in order. With stopExactly, tEnd is a segment boundary (the
+    // last step is clipped there and the stepper restarts); without, the steps are those of
+    // an uninterrupted run and the last one ends at or after tEnd, so that the state at tEnd
+    // comes from the dense output (sampleAt) and a run paced frame by frame takes the very
+    // same steps as one made in a single call.
+    RunStatus advanceTo(double tEnd, const SampleSink& sink, bool stopExactly = true);
+
+    // Changes the stepper or its tolerances now, at the current step boundary.
+    void setIntegratorSettings(const IntegratorSettings& settings);
 
     // Applies a new (validated) parameter set now, at the current step boundary; the stepper
     // restarts. Returns false and leaves everything as it was when p fails validation.
@@ -87,6 +95,7 @@ private:
     bool handleEvents(const SampleSink& sink);
     void stop(RunStatus status, const std::string& reason, double t);
     void project(State& x) const;
+    void holdPendingSamples();
 
     Parameters m_params;
     SimulationSettings m_settings;
@@ -94,6 +103,7 @@ private:
     std::unique_ptr<StepperDriver> m_stepper;
     long m_evaluations = 0;
     long m_nextSample = 0;
+    std::deque<Sample> m_pendingSamples;  // taken before an external restart, not yet emitted
     bool m_firstStepOfSegment = true;
     double m_eventStart[3] = {0, 0, 0};  // event functions at the current step's start
     RunStatus m_status = RunStatus::Running;

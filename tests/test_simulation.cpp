@@ -1,0 +1,79 @@
+// The simulation driver: pacing in frames takes the same steps as one run; parameter and
+// integrator changes are logged boundaries; samples stay at exact multiples through them.
+#include "support.h"
+
+#include <QtTest>
+
+using namespace gyro;
+using namespace gyro::test;
+
+class TestSimulation : public QObject {
+    Q_OBJECT
+
+private slots:
+    void framePacedRunIsTheSameRun();
+    void parameterChangeIsLoggedAndApplied();
+    void samplesSurviveRestarts();
+};
+
+void TestSimulation::framePacedRunIsTheSameRun() {
+    // A GUI advances frame by frame (here 1/60 s of simulated time) without clipping steps at
+    // frame times: the trajectory must be the one of a single call, to the last bit.
+    const Parameters p = presetWith("case2");
+    // The single run goes on past 3 s, so that none of its samples up to 3 s comes from a step
+    // clipped at its end.
+    Run whole = simulate(p, 3.5);
+    whole.samples.resize(301);
+    Simulation sim(p, SimulationSettings{});
+    std::vector<Sample> paced;
+    for (int frame = 1; sim.time() < 3.0 - 1e-12; ++frame)
+        sim.advanceTo(std::min(3.0, frame / 60.0), [&](const Sample& s) { paced.push_back(s); }, false);
+    // The same steps, the same dense output: equal to the last bit.
+    QCOMPARE(paced.size(), whole.samples.size());
+    for (std::size_t i = 0; i < paced.size(); ++i) {
+        QCOMPARE(paced[i].t, whole.samples[i].t);
+        for (int k = 0; k < kStateSize; ++k)
+            QVERIFY2(paced[i].x[k] == whole.samples[i].x[k], qPrintable(QString("sample %1 component %2").arg(i).arg(k)));
+    }
+}
+
+void TestSimulation::parameterChangeIsLoggedAndApplied() {
+    const Parameters p = presetWith("case2");
+    Simulation sim(p, SimulationSettings{});
+    sim.advanceTo(1.0, nullptr);
+    Parameters q = sim.parameters();
+    q.K1 = 2.5;
+    q.m1 = 7.0;  // applies at reset only
+    QVERIFY(sim.setParameters(q));
+    QCOMPARE(sim.parameters().K1, 2.5);
+    QCOMPARE(sim.parameters().m1, 1.0);
+    QCOMPARE(sim.events().back().t, 1.0);
+    QVERIFY(sim.events().back().kind == EventKind::ParameterChange);
+    QCOMPARE(QString::fromStdString(sim.events().back().detail), QString("K1: 1 -> 2.5"));
+    Parameters bad = sim.parameters();
+    bad.mu_k = 2.0;  // above mu
+    std::string error;
+    QVERIFY(!sim.setParameters(bad, &error));
+    QVERIFY(QString::fromStdString(error).contains("mu_k"));
+    QCOMPARE(sim.parameters().mu_k, 0.3);
+}
+
+void TestSimulation::samplesSurviveRestarts() {
+    // Changing the stepper mid-step keeps every sample at its exact time and in order.
+    const Parameters p = presetWith("case1");
+    Simulation sim(p, SimulationSettings{});
+    std::vector<double> t;
+    const auto sink = [&](const Sample& s) { t.push_back(s.t); };
+    sim.advanceTo(0.503, sink, false);
+    IntegratorSettings rk4;
+    rk4.stepper = StepperKind::Rk4;
+    rk4.dt = 1e-3;
+    sim.setIntegratorSettings(rk4);
+    sim.advanceTo(1.0, sink);
+    QCOMPARE(t.size(), std::size_t(101));
+    for (std::size_t i = 0; i < t.size(); ++i) QCOMPARE(t[i], static_cast<double>(i) * 0.01);
+    QVERIFY(QString::fromStdString(sim.events().back().detail).startsWith("integrator: rk4"));
+}
+
+QTEST_APPLESS_MAIN(TestSimulation)
+#include "test_simulation.moc"
