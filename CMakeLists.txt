@@ -13,7 +13,8 @@ add_compile_options(-Wall -Wextra)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Test)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL PrintSupport 3DCore 3DRender 3DExtras 3DInput 3DLogic Test)
+find_package(QCustomPlotQt6 REQUIRED)
 
 # The physics: Eigen and Boost.Odeint only, no Qt.
 add_library(gyrosphere_core STATIC
@@ -25,9 +26,15 @@ target_link_libraries(gyrosphere_core PUBLIC Eigen3::Eigen Boost::headers)
 add_library(gyrosphere_app STATIC app/cli.cpp app/headless.cpp)
 target_link_libraries(gyrosphere_app PUBLIC gyrosphere_core Qt6::Core)
 
-add_executable(gyrosphere app/main.cpp)
+# The window: 3D view, plots, sliders and the paced simulation thread.
+add_library(gyrosphere_ui STATIC
+  ui/simulationworker.cpp ui/plotpanel.cpp ui/parameterpanel.cpp ui/qt3dscene.cpp ui/mainwindow.cpp)
+target_link_libraries(gyrosphere_ui PUBLIC gyrosphere_core Qt6::Widgets Qt6::OpenGL Qt6::3DCore Qt6::3DRender
+  Qt6::3DExtras Qt6::3DInput Qt6::3DLogic QCustomPlotQt6::QCustomPlotQt6)
+
+add_executable(gyrosphere app/main.cpp app/gui.cpp)
 target_compile_definitions(gyrosphere PRIVATE GYROSPHERE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(gyrosphere PRIVATE gyrosphere_app)
+target_link_libraries(gyrosphere PRIVATE gyrosphere_app gyrosphere_ui)
 
 enable_testing()
 add_subdirectory(tests)

@@ -80,6 +80,9 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
             cl.settings.sampleInterval =
                 parseNumberOption("--sample-dt", next(), {1e-6, 100, false, false, "a time in s, 1e-6 <= sample-dt <= 100"});
         else if (arg == "--csv") cl.csvPath = next();
+        else if (arg == "--run-for")
+            cl.runFor = parseNumberOption("--run-for", next(), {0, 1e6, false, false, "a time in s, 0 <= run-for <= 1e6"});
+        else if (arg == "--screenshot") cl.screenshotPath = next();
         else if (arg == "--summary") cl.summaryPath = next();
         else
             throw InputError("unknown option '" + args[i] + "' (see --help)");
@@ -98,7 +101,7 @@ std::string helpText() {
     std::ostringstream o;
     o << "gyrosphere: real-time simulator of a spherical rolling robot driven by a gyro inside its shell\n\n"
          "usage:\n"
-         "  gyrosphere [--preset NAME] [--set NAME=VALUE]...\n"
+         "  gyrosphere [--preset NAME] [--set NAME=VALUE]... [--run-for S] [--screenshot FILE]\n"
          "  gyrosphere --headless [--preset NAME] [--duration S] [--set NAME=VALUE]...\n"
          "             [--stepper NAME] [--rtol X] [--atol X] [--dt S] [--sample-dt S]\n"
          "             [--csv FILE] [--summary FILE]\n"
@@ -114,6 +117,8 @@ std::string helpText() {
          "  --sample-dt S      sample interval of the exports (default 0.01)\n"
          "  --csv FILE         one row per sample, SI units, vectors in inertial components\n"
          "  --summary FILE     JSON: parameters, stepper, counts, events, wall time, final state, drifts\n"
+         "  --run-for S        window: run S simulated seconds at full speed, then pause\n"
+         "  --screenshot FILE  window: after --run-for, save a PNG of the whole window and exit\n"
          "  --list-params      the parameter table (name, symbol, unit, default, range, when it applies)\n\n"
          "presets:\n";
     for (const auto& p : presets()) o << "  " << p.name << "  " << p.title << ": " << p.lookFor << "\n";

@@ -22,6 +22,8 @@ struct CommandLine {
     SimulationSettings settings;
     std::string csvPath;
     std::string summaryPath;
+    double runFor = 0;           // GUI: simulated seconds to run before --screenshot
+    std::string screenshotPath;  // GUI: save a PNG of the whole window, then exit
 
     // Filled by resolve(): the preset's parameters with every --set applied and validated.
     Parameters parameters;

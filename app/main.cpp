@@ -1,5 +1,6 @@
 // gyrosphere's entry point: the command line, the headless runner and (later) the window.
 #include "cli.h"
+#include "gui.h"
 #include "headless.h"
 
 #include <iostream>
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
         std::cout << app::parameterListText();
         return app::kExitOk;
     }
+    if (!cl.headless) return app::runGui(argc, argv, cl);
     try {
         return app::runHeadless(cl, std::cout, std::cerr);
     } catch (const InputError& e) {

@@ -1,0 +1,101 @@
+// The main window: 3D view, live plots, transport and speed, presets, controller, the
+// parameter sliders, the integrator panel and the status line.
+#pragma once
+
+#include "plotpanel.h"
+#include "sceneview.h"
+#include "simulationworker.h"
+
+#include <QElapsedTimer>
+#include <QMainWindow>
+
+#include <deque>
+#include <memory>
+#include <set>
+
+class QComboBox;
+class QLabel;
+class QPushButton;
+class QDoubleSpinBox;
+class QTimer;
+class QCheckBox;
+
+namespace gyro::ui {
+
+class ParameterPanel;
+
+struct WindowOptions {
+    std::string presetName = "case2";
+    Parameters parameters = Parameters::defaults();
+    SimulationSettings settings;
+    bool allow3D = true;  // false: always the fallback view (tests on the offscreen platform)
+};
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+
+public:
+    explicit MainWindow(const WindowOptions& options, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    SimulationWorker* worker() const { return m_thread->worker(); }
+    SimulationThread* simulation() const { return m_thread.get(); }
+    PlotPanel* plots() const { return m_plots; }
+    SceneView* scene() const { return m_scene.get(); }
+    ParameterPanel* parameterPanel() const { return m_parameters; }
+    const Snapshot& lastSnapshot() const { return m_last; }
+    // Per-frame cost of the GUI thread's own work (snapshot, plots, scene transforms), ms.
+    const std::deque<double>& frameWorkMs() const { return m_frameWork; }
+    long framesHandled() const { return m_framesHandled; }
+
+    void play();
+    void pause();
+    void selectPreset(const QString& name);
+    void setSpeedIndex(int index);
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+    void closeEvent(QCloseEvent* e) override;
+
+private:
+    void buildMenus();
+    QWidget* buildControls();
+    QWidget* buildIntegratorPanel();
+    void frame();
+    void updateStatus(const Snapshot& s);
+    void showHelp();
+    void updateManualDrive();
+    void applyIntegrator();
+
+    std::unique_ptr<SimulationThread> m_thread;
+    std::unique_ptr<SceneView> m_scene;
+    PlotPanel* m_plots = nullptr;
+    ParameterPanel* m_parameters = nullptr;
+    QTimer* m_frameTimer = nullptr;
+    Snapshot m_last;
+    int m_generation = -1;
+    long m_framesHandled = 0;
+    std::deque<double> m_frameWork;
+    SceneOptions m_sceneOptions;
+    std::set<int> m_driveKeys;
+
+    QComboBox* m_preset = nullptr;
+    QLabel* m_presetText = nullptr;
+    QComboBox* m_speed = nullptr;
+    QComboBox* m_controller = nullptr;
+    QPushButton* m_playButton = nullptr;
+    QPushButton* m_kickButton = nullptr;
+    QLabel* m_banner = nullptr;
+    QLabel* m_statusTime = nullptr;
+    QLabel* m_statusSpeed = nullptr;
+    QLabel* m_statusContact = nullptr;
+    QLabel* m_statusNutation = nullptr;
+    QLabel* m_statusDrift = nullptr;
+    QComboBox* m_stepper = nullptr;
+    QComboBox* m_rtol = nullptr;
+    QComboBox* m_atol = nullptr;
+    QComboBox* m_dt = nullptr;
+    QLabel* m_integratorRates = nullptr;
+};
+
+}  // namespace gyro::ui

@@ -1,0 +1,212 @@
+#include "parameterpanel.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace gyro::ui {
+
+namespace {
+
+constexpr int kSliderSteps = 1000;
+
+QString tooltipFor(const ParamSpec& spec) {
+    QString tip = QString("<b>%1</b>").arg(spec.name);
+    if (*spec.symbol) tip += QString(" (%1)").arg(spec.symbol);
+    tip += QString("<br>%1").arg(QString(spec.description).toHtmlEscaped());
+    if (*spec.unit) tip += QString("<br>unit: %1").arg(spec.unit);
+    tip += QString("<br>allowed: %1").arg(QString::fromStdString(allowedText(spec)).toHtmlEscaped());
+    tip += spec.applies == Applies::Live ? "<br>applies at once, while running" : "<br>applies on reset";
+    if (std::string(spec.name) == "v_eps")
+        tip += "<br>The rolling-friction law mu_r r0_dot/|r0_dot| is singular at rest; |r0_dot| is taken as "
+               "sqrt(|r0_dot|^2 + v_eps^2).";
+    return tip;
+}
+
+int decimalsFor(double span) { return std::clamp(static_cast<int>(std::ceil(-std::log10(span / 1000.0))), 2, 7); }
+
+}  // namespace
+
+ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
+    m_current = m_defaults = Parameters::defaults();
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(2, 2, 2, 2);
+    buildGroup("controller", tr("Controller"), this);
+    buildGroup("mass centres", tr("Mass-centre offsets"), this);
+    buildGroup("friction", tr("Friction"), this);
+    buildGroup("bodies", tr("Bodies and start (advanced: applies on reset)"), this);
+    layout->addStretch();
+    showParameters(m_current);
+}
+
+void ParameterPanel::buildGroup(const char* group, const QString& title, QWidget* into) {
+    auto* box = new QGroupBox(title, into);
+    box->setObjectName(QString("group-%1").arg(group).replace(' ', '-'));
+    auto* form = new QFormLayout(box);
+    form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    auto* error = new QLabel(box);
+    error->setWordWrap(true);
+    error->setStyleSheet("QLabel { color: #b00020; }");
+    error->hide();
+    m_groupErrors[group] = error;
+    for (const auto& spec : parameterTable()) {
+        if (std::string(spec.group) != group || spec.kind == ParamKind::Choice) continue;
+        const int components = (spec.kind == ParamKind::Vector || spec.kind == ParamKind::Diagonal) ? 3 : 1;
+        for (int c = 0; c < components; ++c) {
+            Editor e{&spec, c};
+            e.error = error;
+            QString label = spec.name;
+            if (components == 3) label += QString(" ") + "xyz"[c];
+            if (*spec.unit) label += QString(" [%1]").arg(spec.unit);
+            QWidget* field;
+            if (spec.kind == ParamKind::Switch) {
+                e.check = new QCheckBox(tr("on"));
+                e.check->setObjectName(QString("param-%1").arg(spec.name));
+                field = e.check;
+            } else {
+                field = new QWidget;
+                auto* row = new QHBoxLayout(field);
+                row->setContentsMargins(0, 0, 0, 0);
+                e.slider = new QSlider(Qt::Horizontal);
+                e.slider->setRange(0, kSliderSteps);
+                e.spin = new QDoubleSpinBox;
+                e.spin->setRange(spec.min, spec.max);
+                e.spin->setDecimals(decimalsFor(spec.sliderMax - spec.sliderMin));
+                e.spin->setSingleStep((spec.sliderMax - spec.sliderMin) / 100.0);
+                e.spin->setKeyboardTracking(false);
+                e.spin->setMinimumWidth(90);
+                const QString suffix = components == 3 ? QString("-%1").arg("xyz"[c]) : QString();
+                e.slider->setObjectName(QString("slider-%1%2").arg(spec.name, suffix));
+                e.spin->setObjectName(QString("param-%1%2").arg(spec.name, suffix));
+                row->addWidget(e.slider, 1);
+                row->addWidget(e.spin);
+            }
+            field->setToolTip(tooltipFor(spec));
+            auto* name = new QLabel(label);
+            name->setToolTip(tooltipFor(spec));
+            form->addRow(name, field);
+            m_editors.push_back(e);
+            const Editor& stored = m_editors.back();
+            const std::size_t index = m_editors.size() - 1;
+            if (stored.check) {
+                connect(stored.check, &QCheckBox::toggled, this,
+                        [this, index](bool on) { edited(m_editors[index], on ? 1.0 : 0.0); });
+            } else {
+                connect(stored.slider, &QSlider::valueChanged, this, [this, index](int v) {
+                    const Editor& ed = m_editors[index];
+                    edited(ed, ed.spec->sliderMin + (ed.spec->sliderMax - ed.spec->sliderMin) * v / kSliderSteps);
+                });
+                connect(stored.spin, &QDoubleSpinBox::valueChanged, this,
+                        [this, index](double v) { edited(m_editors[index], v); });
+            }
+        }
+    }
+    auto* defaults = new QPushButton(tr("Defaults"));
+    defaults->setObjectName(QString("defaults-%1").arg(group).replace(' ', '-'));
+    defaults->setToolTip(tr("Back to the current preset's values for this group"));
+    connect(defaults, &QPushButton::clicked, this, [this, group] { restoreGroup(group); });
+    form->addRow(error);
+    form->addRow(QString(), defaults);
+    into->layout()->addWidget(box);
+}
+
+double ParameterPanel::valueOf(const Parameters& p, const Editor& e) const {
+    return std::visit(
+        [&](auto member) -> double {
+            const auto& v = p.*member;
+            using F = std::decay_t<decltype(v)>;
+            if constexpr (std::is_same_v<F, double>) return v;
+            else if constexpr (std::is_same_v<F, Vec3>) return v[e.component];
+            else if constexpr (std::is_same_v<F, bool>) return v ? 1.0 : 0.0;
+            else return static_cast<double>(v);
+        },
+        e.spec->field);
+}
+
+void ParameterPanel::setValue(Parameters& p, const Editor& e, double value) const {
+    std::visit(
+        [&](auto member) {
+            auto& v = p.*member;
+            using F = std::decay_t<decltype(v)>;
+            if constexpr (std::is_same_v<F, double>) v = value;
+            else if constexpr (std::is_same_v<F, Vec3>) v[e.component] = value;
+            else if constexpr (std::is_same_v<F, bool>) v = value != 0.0;
+            else v = static_cast<F>(static_cast<int>(value));
+        },
+        e.spec->field);
+}
+
+void ParameterPanel::refreshEditor(const Editor& e) {
+    const double v = valueOf(m_current, e);
+    if (e.check) {
+        QSignalBlocker b(e.check);
+        e.check->setChecked(v != 0.0);
+        return;
+    }
+    QSignalBlocker b1(e.slider), b2(e.spin);
+    e.spin->setValue(v);
+    const double f = (v - e.spec->sliderMin) / (e.spec->sliderMax - e.spec->sliderMin);
+    e.slider->setValue(static_cast<int>(std::lround(std::clamp(f, 0.0, 1.0) * kSliderSteps)));
+}
+
+void ParameterPanel::edited(const Editor& e, double value) {
+    if (m_updating) return;
+    Parameters candidate = m_current;
+    setValue(candidate, e, value);
+    try {
+        // The same rules as everywhere: the row's range, then the physics of the whole set.
+        setParameter(candidate, e.spec->name, formatParameter(candidate, *e.spec));
+        validate(candidate);
+    } catch (const InputError& err) {
+        e.error->setText(QString::fromStdString(err.what()));
+        e.error->show();
+        refreshEditor(e);  // back to the value in force
+        return;
+    }
+    e.error->hide();
+    m_current = candidate;
+    refreshEditor(e);
+    emit parametersEdited(candidate);
+}
+
+void ParameterPanel::showParameters(const Parameters& p) {
+    bool differs = !m_shownOnce;
+    for (const auto& spec : parameterTable()) differs = differs || !sameParameter(p, m_current, spec);
+    if (!differs) return;
+    m_shownOnce = true;
+    m_current = p;
+    m_updating = true;
+    for (const auto& e : m_editors) refreshEditor(e);
+    m_updating = false;
+}
+
+void ParameterPanel::restoreGroup(const char* group) {
+    Parameters candidate = m_current;
+    for (const auto& spec : parameterTable())
+        if (std::string(spec.group) == group) copyParameter(candidate, m_defaults, spec);
+    try {
+        validate(candidate);
+    } catch (const InputError& err) {
+        m_groupErrors[group]->setText(QString::fromStdString(err.what()));
+        m_groupErrors[group]->show();
+        return;
+    }
+    m_groupErrors[group]->hide();
+    m_current = candidate;
+    m_updating = true;
+    for (const auto& e : m_editors) refreshEditor(e);
+    m_updating = false;
+    emit parametersEdited(candidate);
+}
+
+}  // namespace gyro::ui

@@ -1,0 +1,258 @@
+#include "plotpanel.h"
+
+#include <qcustomplot.h>
+
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace gyro::ui {
+
+namespace {
+
+const QColor kRed(200, 40, 40), kGreen(30, 140, 60), kBlue(30, 80, 200), kGrey(110, 110, 110), kOrange(220, 120, 0);
+
+void styleAxes(QCustomPlot* plot, const QString& title, const QString& xLabel, const QString& yLabel) {
+    plot->plotLayout()->insertRow(0);
+    auto* heading = new QCPTextElement(plot, title, QFont("Sans", 10, QFont::Bold));
+    plot->plotLayout()->addElement(0, 0, heading);
+    plot->xAxis->setLabel(xLabel);
+    plot->yAxis->setLabel(yLabel);
+    plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+    plot->setNoAntialiasingOnDrag(true);
+    plot->setMinimumSize(260, 170);
+}
+
+}  // namespace
+
+void History::clear() {
+    m_t.clear();
+    for (auto& c : m_columns) c.clear();
+}
+
+void History::append(double t, const std::vector<double>& values) {
+    if (m_columns.size() != values.size()) m_columns.assign(values.size(), {});
+    m_t.push_back(t);
+    for (std::size_t i = 0; i < values.size(); ++i) m_columns[i].push_back(values[i]);
+    if (m_t.size() > m_capacity) {
+        m_t.pop_front();
+        for (auto& c : m_columns) c.pop_front();
+    }
+}
+
+std::vector<std::pair<double, double>> decimate(const std::deque<double>& t, const std::deque<double>& y,
+                                                double from, double to, int pixels) {
+    std::vector<std::pair<double, double>> out;
+    const auto begin = std::lower_bound(t.begin(), t.end(), from);
+    const auto end = std::upper_bound(t.begin(), t.end(), to);
+    const std::size_t i0 = static_cast<std::size_t>(begin - t.begin()), i1 = static_cast<std::size_t>(end - t.begin());
+    if (i1 <= i0) return out;
+    pixels = std::max(pixels, 1);
+    if (i1 - i0 <= static_cast<std::size_t>(2 * pixels)) {
+        out.reserve(i1 - i0);
+        for (std::size_t i = i0; i < i1; ++i) out.emplace_back(t[i], y[i]);
+        return out;
+    }
+    // Min and max of every pixel column, in time order: the drawn envelope is exact.
+    out.reserve(2 * static_cast<std::size_t>(pixels) + 2);
+    const double width = (to - from) / pixels;
+    std::size_t i = i0;
+    for (int px = 0; px < pixels && i < i1; ++px) {
+        const double columnEnd = from + (px + 1) * width;
+        std::size_t lo = i, hi = i;
+        while (i < i1 && (t[i] < columnEnd || px == pixels - 1)) {
+            if (y[i] < y[lo]) lo = i;
+            if (y[i] > y[hi]) hi = i;
+            ++i;
+        }
+        if (lo == hi) {
+            out.emplace_back(t[lo], y[lo]);
+        } else {
+            const std::size_t a = std::min(lo, hi), b = std::max(lo, hi);
+            out.emplace_back(t[a], y[a]);
+            out.emplace_back(t[b], y[b]);
+        }
+    }
+    return out;
+}
+
+const std::vector<TimePlotSpec>& PlotPanel::timePlotSpecs() {
+    static const std::vector<TimePlotSpec> specs = {
+        {"Position of the centre", "m",
+         {{"x", kRed, [](const Sample& s, const Parameters&) { return s.x[idx::r0]; }},
+          {"y", kGreen, [](const Sample& s, const Parameters&) { return s.x[idx::r0 + 1]; }}}},
+        {"Gyro case angular velocity w20 (nutation)", "rad/s",
+         {{"w20x", kRed, [](const Sample& s, const Parameters&) { return s.x[idx::w2]; }},
+          {"w20y", kGreen, [](const Sample& s, const Parameters&) { return s.x[idx::w2 + 1]; }},
+          {"w20z", kBlue, [](const Sample& s, const Parameters&) { return s.x[idx::w2 + 2]; }}}},
+        {"Tilt of the gyro axis, eta", "deg",
+         {{"eta", kOrange, [](const Sample& s, const Parameters&) { return s.diagnostics.tilt * 180.0 / M_PI; }}}},
+        {"Angular momentum about the contact point, H", "kg m\u00b2/s",
+         {{"Hx", kRed, [](const Sample& s, const Parameters&) { return s.diagnostics.angularMomentum.x(); }},
+          {"Hy", kGreen, [](const Sample& s, const Parameters&) { return s.diagnostics.angularMomentum.y(); }},
+          {"Hz", kBlue, [](const Sample& s, const Parameters&) { return s.diagnostics.angularMomentum.z(); }}}},
+        {"Mechanical energy", "J",
+         {{"energy", kBlue, [](const Sample& s, const Parameters&) { return s.diagnostics.energy; }}}},
+        {"Contact forces", "N",
+         {{"normal", kBlue, [](const Sample& s, const Parameters&) { return s.contact.normalForce; }},
+          {"|friction|", kRed, [](const Sample& s, const Parameters&) { return s.contact.frictionForce.norm(); }},
+          {"mu normal (limit)", kGrey,
+           [](const Sample& s, const Parameters& p) { return p.mu * s.contact.normalForce; }}}},
+    };
+    return specs;
+}
+
+PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    auto* bar = new QHBoxLayout;
+    m_freeze = new QCheckBox(tr("Freeze plots (drag and zoom to inspect)"));
+    m_window = new QDoubleSpinBox;
+    m_window->setRange(1, 120);
+    m_window->setValue(10);
+    m_window->setSuffix(" s");
+    m_window->setToolTip(tr("Length of the rolling time window"));
+    bar->addWidget(new QLabel(tr("Window")));
+    bar->addWidget(m_window);
+    bar->addWidget(m_freeze);
+    bar->addStretch();
+    layout->addLayout(bar);
+    auto* grid = new QGridLayout;
+    layout->addLayout(grid, 1);
+
+    std::size_t column = 0;
+    int cell = 0;
+    for (const auto& spec : timePlotSpecs()) {
+        auto* plot = new QCustomPlot;
+        styleAxes(plot, spec.title, tr("t (s)"), QString::fromUtf8(spec.unit));
+        m_firstColumn.push_back(column);
+        for (const auto& series : spec.series) {
+            QCPGraph* g = plot->addGraph();
+            g->setName(series.name);
+            g->setPen(QPen(series.color, 1.5, series.color == kGrey ? Qt::DashLine : Qt::SolidLine));
+            ++column;
+        }
+        if (spec.series.size() > 1) {
+            plot->legend->setVisible(true);
+            plot->legend->setFont(QFont("Sans", 8));
+            plot->legend->setBrush(QColor(255, 255, 255, 200));
+            plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+        }
+        grid->addWidget(plot, cell / 2, cell % 2);
+        m_plots.push_back(plot);
+        ++cell;
+    }
+    m_pathColumn = 0;  // x and y of the first plot
+    m_axisColumn = column;
+
+    m_path = new QCustomPlot;
+    styleAxes(m_path, tr("Path of the contact point (top view)"), "x (m)", "y (m)");
+    m_pathCurve = new QCPCurve(m_path->xAxis, m_path->yAxis);
+    m_pathCurve->setPen(QPen(kBlue, 1.5));
+    m_axisTrace = new QCustomPlot;
+    styleAxes(m_axisTrace, tr("Gyro-axis tip on the floor plane"), "axis x", "axis y");
+    m_axisCurve = new QCPCurve(m_axisTrace->xAxis, m_axisTrace->yAxis);
+    m_axisCurve->setPen(QPen(kOrange, 1.2));
+    grid->addWidget(m_path, cell / 2, 0);
+    grid->addWidget(m_axisTrace, cell / 2, 1);
+    m_plots.push_back(m_path);
+    m_plots.push_back(m_axisTrace);
+}
+
+double PlotPanel::measuredNutationPeriod(double window) const {
+    const auto& t = m_history.times();
+    if (t.size() < 10) return NAN;
+    const auto& y = m_history.values(m_firstColumn[1]);  // w20x
+    const double from = t.back() - window;
+    const auto start = static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), from) - t.begin());
+    double mean = 0;
+    for (std::size_t i = start; i < t.size(); ++i) mean += y[i];
+    mean /= static_cast<double>(t.size() - start);
+    std::vector<double> crossings;
+    for (std::size_t i = start + 1; i < t.size(); ++i) {
+        const double a = y[i - 1] - mean, b = y[i] - mean;
+        if ((a < 0) != (b < 0)) crossings.push_back(t[i - 1] - a * (t[i] - t[i - 1]) / (b - a));
+    }
+    if (crossings.size() < 4) return NAN;
+    return 2.0 * (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+}
+
+double PlotPanel::windowSeconds() const { return m_window->value(); }
+void PlotPanel::setWindowSeconds(double s) { m_window->setValue(s); }
+
+void PlotPanel::clear() {
+    m_history.clear();
+    m_now = 0;
+}
+
+void PlotPanel::append(const std::vector<Sample>& samples, const Parameters& params) {
+    std::vector<double> values;
+    for (const Sample& s : samples) {
+        values.clear();
+        for (const auto& spec : timePlotSpecs())
+            for (const auto& series : spec.series) values.push_back(series.value(s, params));
+        values.push_back(s.diagnostics.spinAxis.x());
+        values.push_back(s.diagnostics.spinAxis.y());
+        m_history.append(s.t, values);
+    }
+}
+
+void PlotPanel::refresh(double now) {
+    m_now = now;
+    if (m_freeze->isChecked() || m_history.size() == 0) return;
+    const double from = now - windowSeconds();
+    const auto& t = m_history.times();
+    for (std::size_t k = 0; k < timePlotSpecs().size(); ++k) {
+        QCustomPlot* plot = m_plots[k];
+        const int pixels = std::max(50, plot->axisRect()->width());
+        double lo = INFINITY, hi = -INFINITY;
+        for (int g = 0; g < plot->graphCount(); ++g) {
+            const auto points = decimate(t, m_history.values(m_firstColumn[k] + g), from, now, pixels);
+            QVector<QCPGraphData> data;
+            data.reserve(static_cast<int>(points.size()));
+            for (const auto& [x, y] : points) {
+                data.append(QCPGraphData(x, y));
+                lo = std::min(lo, y);
+                hi = std::max(hi, y);
+            }
+            plot->graph(g)->data()->set(data, true);
+        }
+        plot->xAxis->setRange(std::max(0.0, from), std::max(now, windowSeconds() * 0.05 + std::max(0.0, from)));
+        if (std::isfinite(lo)) {
+            const double pad = std::max(1e-9, 0.08 * (hi - lo) + 1e-6 * std::max(std::abs(lo), std::abs(hi)));
+            plot->yAxis->setRange(lo - pad, hi + pad);
+        }
+        plot->replot(QCustomPlot::rpQueuedReplot);
+    }
+    // The two planar traces show the whole history, thinned to a few thousand points.
+    const auto fillCurve = [&](QCPCurve* curve, QCustomPlot* plot, std::size_t cx, std::size_t cy, bool equal) {
+        const auto& xs = m_history.values(cx);
+        const auto& ys = m_history.values(cy);
+        const std::size_t n = xs.size(), stride = std::max<std::size_t>(1, n / 4000);
+        QVector<QCPCurveData> data;
+        data.reserve(static_cast<int>(n / stride + 1));
+        double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+        for (std::size_t i = 0; i < n; i += stride) {
+            data.append(QCPCurveData(static_cast<double>(data.size()), xs[i], ys[i]));
+            x0 = std::min(x0, xs[i]), x1 = std::max(x1, xs[i]), y0 = std::min(y0, ys[i]), y1 = std::max(y1, ys[i]);
+        }
+        if (n > 0 && (n - 1) % stride != 0) data.append(QCPCurveData(static_cast<double>(data.size()), xs[n - 1], ys[n - 1]));
+        curve->data()->set(data, true);
+        if (!std::isfinite(x0)) return;
+        const double span = std::max({x1 - x0, y1 - y0, equal ? 0.2 : 0.02}) * 0.55;
+        const double cxm = 0.5 * (x0 + x1), cym = 0.5 * (y0 + y1);
+        plot->xAxis->setRange(cxm - span, cxm + span);
+        plot->yAxis->setRange(cym - span, cym + span);
+        plot->replot(QCustomPlot::rpQueuedReplot);
+    };
+    fillCurve(m_pathCurve, m_path, m_pathColumn, m_pathColumn + 1, true);
+    fillCurve(m_axisCurve, m_axisTrace, m_axisColumn, m_axisColumn + 1, false);
+}
+
+}  // namespace gyro::ui

@@ -1,0 +1,86 @@
+// Live plots (QCustomPlot): time plots over a rolling window, the top view of the path and the
+// trace of the gyro-axis tip on the floor plane. History lives in bounded ring buffers; what
+// is drawn is decimated to the plot's pixel width.
+#pragma once
+
+#include "core/simulation.h"
+
+#include <QWidget>
+
+#include <deque>
+#include <vector>
+
+class QCustomPlot;
+class QCPCurve;
+class QCheckBox;
+class QDoubleSpinBox;
+
+namespace gyro::ui {
+
+// One plotted quantity of a sample.
+struct Series {
+    const char* name;
+    QColor color;
+    double (*value)(const Sample&, const Parameters&);
+};
+
+struct TimePlotSpec {
+    const char* title;
+    const char* unit;
+    std::vector<Series> series;
+};
+
+// Fixed-capacity history of the samples' plotted values.
+class History {
+public:
+    explicit History(std::size_t capacity = 60000) : m_capacity(capacity) {}
+    void clear();
+    void append(double t, const std::vector<double>& values);
+    std::size_t size() const { return m_t.size(); }
+    const std::deque<double>& times() const { return m_t; }
+    const std::deque<double>& values(std::size_t column) const { return m_columns[column]; }
+    std::size_t capacity() const { return m_capacity; }
+
+private:
+    std::size_t m_capacity;
+    std::deque<double> m_t;
+    std::vector<std::deque<double>> m_columns;
+};
+
+// Points of y(t) over [from, to] reduced to at most two per pixel column (min and max).
+std::vector<std::pair<double, double>> decimate(const std::deque<double>& t, const std::deque<double>& y,
+                                                double from, double to, int pixels);
+
+class PlotPanel : public QWidget {
+    Q_OBJECT
+
+public:
+    explicit PlotPanel(QWidget* parent = nullptr);
+
+    void clear();
+    void append(const std::vector<Sample>& samples, const Parameters& params);
+    void refresh(double now);  // redraw for the simulated time now
+    std::size_t historySize() const { return m_history.size(); }
+    double windowSeconds() const;
+    void setWindowSeconds(double s);
+    const std::vector<QCustomPlot*>& plots() const { return m_plots; }
+    static const std::vector<TimePlotSpec>& timePlotSpecs();
+    // The nutation period measured from w20x over the last `window` seconds (NaN if too few
+    // crossings of its mean).
+    double measuredNutationPeriod(double window) const;
+
+private:
+    std::vector<QCustomPlot*> m_plots;
+    QCustomPlot* m_path = nullptr;
+    QCustomPlot* m_axisTrace = nullptr;
+    QCPCurve* m_pathCurve = nullptr;
+    QCPCurve* m_axisCurve = nullptr;
+    QCheckBox* m_freeze = nullptr;
+    QDoubleSpinBox* m_window = nullptr;
+    History m_history;
+    std::vector<std::size_t> m_firstColumn;  // first history column of each time plot
+    std::size_t m_pathColumn = 0, m_axisColumn = 0;
+    double m_now = 0;
+};
+
+}  // namespace gyro::ui

@@ -1,0 +1,428 @@
+#include "qt3dscene.h"
+
+#include <Qt3DCore/QAttribute>
+#include <Qt3DCore/QBuffer>
+#include <Qt3DCore/QEntity>
+#include <Qt3DCore/QGeometry>
+#include <Qt3DCore/QTransform>
+#include <Qt3DExtras/QConeMesh>
+#include <Qt3DExtras/QCuboidMesh>
+#include <Qt3DExtras/QCylinderMesh>
+#include <Qt3DExtras/QForwardRenderer>
+#include <Qt3DExtras/QOrbitCameraController>
+#include <Qt3DExtras/QPhongAlphaMaterial>
+#include <Qt3DExtras/QPhongMaterial>
+#include <Qt3DExtras/QPlaneMesh>
+#include <Qt3DExtras/QSphereMesh>
+#include <Qt3DExtras/QTorusMesh>
+#include <Qt3DExtras/Qt3DWindow>
+#include <Qt3DLogic/QFrameAction>
+#include <Qt3DRender/QCamera>
+#include <Qt3DRender/QDirectionalLight>
+#include <Qt3DRender/QGeometryRenderer>
+#include <Qt3DRender/QPointLight>
+#include <Qt3DRender/QRenderCapture>
+
+#include <QGenericMatrix>
+#include <QGuiApplication>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QQuaternion>
+
+#include <cstring>
+
+namespace gyro::ui {
+
+namespace {
+
+constexpr std::size_t kTrailPoints = 20000;
+
+QQuaternion toQuaternion(const Mat3& A) {
+    float values[9];
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) values[3 * r + c] = static_cast<float>(A(r, c));
+    return QQuaternion::fromRotationMatrix(QMatrix3x3(values));
+}
+
+QVector3D toQt(const Vec3& v) { return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())}; }
+
+Qt3DExtras::QPhongMaterial* solid(Qt3DCore::QEntity* owner, const QColor& c) {
+    auto* m = new Qt3DExtras::QPhongMaterial(owner);
+    m->setDiffuse(c);
+    m->setAmbient(c.darker(250));
+    m->setSpecular(QColor(60, 60, 60));
+    m->setShininess(30);
+    return m;
+}
+
+Qt3DCore::QEntity* part(Qt3DCore::QEntity* parent, Qt3DCore::QComponent* mesh, Qt3DCore::QComponent* material,
+                        Qt3DCore::QTransform** transformOut = nullptr) {
+    auto* e = new Qt3DCore::QEntity(parent);
+    auto* t = new Qt3DCore::QTransform(e);
+    e->addComponent(mesh);
+    e->addComponent(material);
+    e->addComponent(t);
+    if (transformOut) *transformOut = t;
+    return e;
+}
+
+}  // namespace
+
+// A shaft and a cone from an origin along a vector, in the z-up world.
+class Arrow {
+public:
+    Arrow(Qt3DCore::QEntity* parent, const QColor& color, float thickness) {
+        m_entity = new Qt3DCore::QEntity(parent);
+        m_transform = new Qt3DCore::QTransform(m_entity);
+        m_entity->addComponent(m_transform);
+        auto* material = solid(m_entity, color);
+        auto* shaft = new Qt3DExtras::QCylinderMesh(m_entity);
+        shaft->setRadius(thickness);
+        shaft->setLength(1.0f);
+        shaft->setSlices(16);
+        part(m_entity, shaft, material, &m_shaft);
+        auto* head = new Qt3DExtras::QConeMesh(m_entity);
+        head->setBottomRadius(thickness * 2.6f);
+        head->setTopRadius(0);
+        head->setLength(thickness * 7);
+        head->setSlices(16);
+        part(m_entity, head, material, &m_head);
+        m_headLength = thickness * 7;
+    }
+    void set(const QVector3D& origin, const QVector3D& vector) {
+        const float length = vector.length();
+        if (length < 1e-6f) {
+            m_entity->setEnabled(false);
+            return;
+        }
+        m_entity->setEnabled(m_visible);
+        // Meshes lie along +y: turn +y onto the vector, then scale the shaft to its length.
+        m_transform->setTranslation(origin);
+        m_transform->setRotation(QQuaternion::rotationTo(QVector3D(0, 1, 0), vector / length));
+        const float shaft = std::max(0.0f, length - m_headLength);
+        m_shaft->setScale3D(QVector3D(1, shaft, 1));
+        m_shaft->setTranslation(QVector3D(0, 0.5f * shaft, 0));
+        m_head->setTranslation(QVector3D(0, shaft + 0.5f * m_headLength, 0));
+    }
+    void setVisible(bool v) {
+        m_visible = v;
+        if (!v) m_entity->setEnabled(false);
+    }
+
+private:
+    Qt3DCore::QEntity* m_entity;
+    Qt3DCore::QTransform* m_transform;
+    Qt3DCore::QTransform* m_shaft = nullptr;
+    Qt3DCore::QTransform* m_head = nullptr;
+    float m_headLength;
+    bool m_visible = true;
+};
+
+FallbackSceneView::FallbackSceneView(const QString& reason) {
+    m_label = new QLabel;
+    m_label->setAlignment(Qt::AlignCenter);
+    m_label->setWordWrap(true);
+    m_label->setMinimumSize(320, 240);
+    m_label->setStyleSheet("QLabel { background: #20242a; color: #e8e8e8; font-size: 15px; padding: 24px; }");
+    m_label->setText(QObject::tr("<b>No 3D view</b><br><br>%1<br><br>The simulation, the plots and every "
+                                 "control work as usual.")
+                         .arg(reason.toHtmlEscaped()));
+}
+
+QString openGlUnavailableReason() {
+    const QString platform = QGuiApplication::platformName();
+    if (platform == "offscreen" || platform == "minimal")
+        return QObject::tr("The '%1' platform has no OpenGL context, which Qt3D needs.").arg(platform);
+    QOpenGLContext context;
+    if (!context.create()) return QObject::tr("No OpenGL context could be created on this display.");
+    QOffscreenSurface surface;
+    surface.create();
+    if (!context.makeCurrent(&surface)) return QObject::tr("The OpenGL context could not be made current.");
+    context.doneCurrent();
+    return {};
+}
+
+std::unique_ptr<SceneView> makeSceneView() {
+    const QString reason = openGlUnavailableReason();
+    if (!reason.isEmpty()) return std::make_unique<FallbackSceneView>(reason);
+    return std::make_unique<Qt3DSceneView>();
+}
+
+Qt3DSceneView::Qt3DSceneView() {
+    m_window = new Qt3DExtras::Qt3DWindow;
+    m_window->defaultFrameGraph()->setClearColor(QColor(236, 240, 244));
+    // The capture node becomes the frame graph's root, the forward renderer its child.
+    m_capture = new Qt3DRender::QRenderCapture;
+    m_window->activeFrameGraph()->setParent(m_capture);
+    m_window->setActiveFrameGraph(m_capture);
+    m_container = QWidget::createWindowContainer(m_window);
+    m_container->setMinimumSize(400, 300);
+    m_container->setFocusPolicy(Qt::NoFocus);
+    m_root = new Qt3DCore::QEntity;
+    auto* frames = new Qt3DLogic::QFrameAction(m_root);
+    QObject::connect(frames, &Qt3DLogic::QFrameAction::triggered, [this](float) { ++m_frames; });
+    m_root->addComponent(frames);
+    m_world = new Qt3DCore::QEntity(m_root);
+    auto* worldTransform = new Qt3DCore::QTransform(m_world);
+    worldTransform->setRotation(QQuaternion::fromAxisAndAngle(1, 0, 0, -90));  // z-up into y-up
+    m_world->addComponent(worldTransform);
+
+    Qt3DRender::QCamera* camera = m_window->camera();
+    camera->lens()->setPerspectiveProjection(40.0f, 16.0f / 10.0f, 0.02f, 100.0f);
+    camera->setPosition(QVector3D(0.9f, 0.75f, 1.25f));
+    camera->setViewCenter(QVector3D(0, 0.15f, 0));
+    camera->setUpVector(QVector3D(0, 1, 0));
+    auto* controller = new Qt3DExtras::QOrbitCameraController(m_root);
+    controller->setCamera(camera);
+    controller->setLinearSpeed(4.0f);
+    controller->setLookSpeed(180.0f);
+
+    auto* sun = new Qt3DCore::QEntity(m_root);
+    auto* light = new Qt3DRender::QDirectionalLight(sun);
+    light->setWorldDirection(QVector3D(-0.4f, -1.0f, -0.6f));
+    light->setIntensity(0.9f);
+    sun->addComponent(light);
+    auto* lamp = new Qt3DCore::QEntity(m_root);
+    auto* point = new Qt3DRender::QPointLight(lamp);
+    point->setIntensity(0.5f);
+    auto* lampAt = new Qt3DCore::QTransform(lamp);
+    lampAt->setTranslation(QVector3D(-1.5f, 2.5f, 1.5f));
+    lamp->addComponent(point);
+    lamp->addComponent(lampAt);
+
+    buildScene(0.15);
+    m_window->setRootEntity(m_root);
+}
+
+Qt3DSceneView::~Qt3DSceneView() = default;
+
+void Qt3DSceneView::buildScene(double radius) {
+    m_radius = radius;
+    const float r = static_cast<float>(radius);
+
+    // Floor: a plane (its mesh lies in x-z, normal +y: turned into x-y) and a 0.25 m grid.
+    auto* floorMesh = new Qt3DExtras::QPlaneMesh(m_world);
+    floorMesh->setWidth(12);
+    floorMesh->setHeight(12);
+    Qt3DCore::QTransform* floorAt = nullptr;
+    part(m_world, floorMesh, solid(m_world, QColor(214, 218, 222)), &floorAt);
+    floorAt->setRotation(QQuaternion::fromAxisAndAngle(1, 0, 0, 90));
+    {
+        std::vector<float> v;
+        const float half = 6.0f, step = 0.25f;
+        for (float a = -half; a <= half + 1e-4f; a += step) {
+            v.insert(v.end(), {a, -half, 0.0005f, a, half, 0.0005f});
+            v.insert(v.end(), {-half, a, 0.0005f, half, a, 0.0005f});
+        }
+        auto* entity = new Qt3DCore::QEntity(m_world);
+        auto* geometry = new Qt3DCore::QGeometry(entity);
+        auto* buffer = new Qt3DCore::QBuffer(geometry);
+        buffer->setData(QByteArray(reinterpret_cast<const char*>(v.data()), static_cast<int>(v.size() * sizeof(float))));
+        auto* position = new Qt3DCore::QAttribute(geometry);
+        position->setName(Qt3DCore::QAttribute::defaultPositionAttributeName());
+        position->setVertexBaseType(Qt3DCore::QAttribute::Float);
+        position->setVertexSize(3);
+        position->setAttributeType(Qt3DCore::QAttribute::VertexAttribute);
+        position->setBuffer(buffer);
+        position->setByteStride(3 * sizeof(float));
+        position->setCount(static_cast<uint>(v.size() / 3));
+        geometry->addAttribute(position);
+        auto* renderer = new Qt3DRender::QGeometryRenderer(entity);
+        renderer->setGeometry(geometry);
+        renderer->setPrimitiveType(Qt3DRender::QGeometryRenderer::Lines);
+        entity->addComponent(renderer);
+        auto* gridMaterial = solid(entity, QColor(150, 156, 164));
+        gridMaterial->setAmbient(QColor(150, 156, 164));
+        entity->addComponent(gridMaterial);
+    }
+
+    // The contact trail: a line strip updated from the samples.
+    {
+        auto* entity = new Qt3DCore::QEntity(m_world);
+        auto* geometry = new Qt3DCore::QGeometry(entity);
+        m_trailBuffer = new Qt3DCore::QBuffer(geometry);
+        auto* position = new Qt3DCore::QAttribute(geometry);
+        position->setName(Qt3DCore::QAttribute::defaultPositionAttributeName());
+        position->setVertexBaseType(Qt3DCore::QAttribute::Float);
+        position->setVertexSize(3);
+        position->setAttributeType(Qt3DCore::QAttribute::VertexAttribute);
+        position->setBuffer(m_trailBuffer);
+        position->setByteStride(3 * sizeof(float));
+        position->setCount(0);
+        geometry->addAttribute(position);
+        m_trailRenderer = new Qt3DRender::QGeometryRenderer(entity);
+        m_trailRenderer->setGeometry(geometry);
+        m_trailRenderer->setPrimitiveType(Qt3DRender::QGeometryRenderer::LineStrip);
+        entity->addComponent(m_trailRenderer);
+        auto* trailMaterial = solid(entity, QColor(20, 90, 200));
+        trailMaterial->setAmbient(QColor(20, 90, 200));
+        entity->addComponent(trailMaterial);
+    }
+
+    // The shell: translucent sphere with three great circles fixed in it, so rolling shows.
+    auto* shellEntity = new Qt3DCore::QEntity(m_world);
+    m_shell = new Qt3DCore::QTransform(shellEntity);
+    shellEntity->addComponent(m_shell);
+    auto* sphere = new Qt3DExtras::QSphereMesh(shellEntity);
+    sphere->setRadius(r);
+    sphere->setRings(40);
+    sphere->setSlices(64);
+    m_shellMaterial = new Qt3DExtras::QPhongAlphaMaterial(shellEntity);
+    m_shellMaterial->setDiffuse(QColor(120, 170, 230));
+    m_shellMaterial->setAmbient(QColor(60, 90, 130));
+    m_shellMaterial->setAlpha(0.22f);
+    const QColor ringColors[] = {QColor(200, 40, 40), QColor(30, 140, 60), QColor(40, 60, 200)};
+    const QQuaternion ringTurns[] = {QQuaternion::fromAxisAndAngle(0, 1, 0, 90),
+                                     QQuaternion::fromAxisAndAngle(1, 0, 0, 90), QQuaternion()};
+    for (int i = 0; i < 3; ++i) {
+        auto* ring = new Qt3DExtras::QTorusMesh(shellEntity);
+        ring->setRadius(r);
+        ring->setMinorRadius(r * 0.025f);
+        ring->setRings(96);
+        ring->setSlices(8);
+        Qt3DCore::QTransform* at = nullptr;
+        part(shellEntity, ring, solid(shellEntity, ringColors[i]), &at);
+        at->setRotation(ringTurns[i]);
+    }
+    // A marker dot on the shell, for the eye to follow.
+    auto* dot = new Qt3DExtras::QSphereMesh(shellEntity);
+    dot->setRadius(r * 0.09f);
+    Qt3DCore::QTransform* dotAt = nullptr;
+    part(shellEntity, dot, solid(shellEntity, QColor(250, 200, 0)), &dotAt);
+    dotAt->setTranslation(QVector3D(0.7071f * r, 0, 0.7071f * r));
+    // The translucent sphere last, so that what is inside shows through it.
+    auto* glass = new Qt3DCore::QEntity(shellEntity);
+    glass->addComponent(sphere);
+    glass->addComponent(m_shellMaterial);
+
+    // Gyro case: a squat box; rotor: a disk with a rim marker; both centred in the shell.
+    auto* caseEntity = new Qt3DCore::QEntity(m_world);
+    m_case = new Qt3DCore::QTransform(caseEntity);
+    caseEntity->addComponent(m_case);
+    auto* box = new Qt3DExtras::QCuboidMesh(caseEntity);
+    box->setXExtent(r * 0.95f);
+    box->setYExtent(r * 0.95f);
+    box->setZExtent(r * 0.45f);
+    auto* caseMaterial = new Qt3DExtras::QPhongAlphaMaterial(caseEntity);
+    caseMaterial->setDiffuse(QColor(90, 90, 100));
+    caseMaterial->setAlpha(0.45f);
+    part(caseEntity, box, caseMaterial);
+
+    auto* rotorEntity = new Qt3DCore::QEntity(m_world);
+    m_rotor = new Qt3DCore::QTransform(rotorEntity);
+    rotorEntity->addComponent(m_rotor);
+    auto* disk = new Qt3DExtras::QCylinderMesh(rotorEntity);
+    disk->setRadius(r * 0.36f);
+    disk->setLength(r * 0.12f);
+    disk->setSlices(40);
+    Qt3DCore::QTransform* diskAt = nullptr;
+    part(rotorEntity, disk, solid(rotorEntity, QColor(190, 150, 60)), &diskAt);
+    diskAt->setRotation(QQuaternion::fromAxisAndAngle(1, 0, 0, 90));  // cylinder's y onto the spin axis z
+    auto* marker = new Qt3DExtras::QCuboidMesh(rotorEntity);
+    marker->setXExtent(r * 0.1f);
+    marker->setYExtent(r * 0.1f);
+    marker->setZExtent(r * 0.14f);
+    Qt3DCore::QTransform* markerAt = nullptr;
+    part(rotorEntity, marker, solid(rotorEntity, QColor(40, 40, 40)), &markerAt);
+    markerAt->setTranslation(QVector3D(r * 0.3f, 0, 0));
+
+    m_axisArrow = std::make_unique<Arrow>(m_world, QColor(235, 120, 0), r * 0.03f);
+    m_rateArrow = std::make_unique<Arrow>(m_world, QColor(30, 140, 60), r * 0.025f);
+    m_momentumArrow = std::make_unique<Arrow>(m_world, QColor(150, 40, 160), r * 0.025f);
+    m_rateArrow->setVisible(m_options.showShellRate);
+    m_momentumArrow->setVisible(m_options.showMomentum);
+
+    // Slip cue: a red ring around the contact point while the contact slips.
+    m_slipCueEntity = new Qt3DCore::QEntity(m_world);
+    m_slipCue = new Qt3DCore::QTransform(m_slipCueEntity);
+    auto* cue = new Qt3DExtras::QTorusMesh(m_slipCueEntity);
+    cue->setRadius(r * 0.45f);
+    cue->setMinorRadius(r * 0.05f);
+    cue->setRings(48);
+    cue->setSlices(8);
+    m_slipCueEntity->addComponent(cue);
+    m_slipCueEntity->addComponent(solid(m_slipCueEntity, QColor(220, 20, 20)));
+    m_slipCueEntity->addComponent(m_slipCue);
+    m_slipCueEntity->setEnabled(false);
+}
+
+void Qt3DSceneView::setOptions(const SceneOptions& o) {
+    m_options = o;
+    m_rateArrow->setVisible(o.showShellRate);
+    m_momentumArrow->setVisible(o.showMomentum);
+}
+
+void Qt3DSceneView::clearTrail() {
+    m_trail.clear();
+    m_trailDirty = true;
+    updateTrail();
+}
+
+void Qt3DSceneView::updateTrail() {
+    if (!m_trailDirty) return;
+    m_trailDirty = false;
+    QByteArray bytes(reinterpret_cast<const char*>(m_trail.data()),
+                     static_cast<int>(m_trail.size() * sizeof(QVector3D)));
+    m_trailBuffer->setData(bytes);
+    auto* position = m_trailRenderer->geometry()->attributes().first();
+    position->setCount(static_cast<uint>(m_trail.size()));
+}
+
+void Qt3DSceneView::showSnapshot(const Snapshot& s) {
+    if (s.generation != m_generation) {
+        m_generation = s.generation;
+        m_trail.clear();
+        m_trailDirty = true;
+    }
+    for (const Sample& sample : s.newSamples) {
+        const QVector3D p(static_cast<float>(sample.x[idx::r0]), static_cast<float>(sample.x[idx::r0 + 1]), 0.002f);
+        if (!m_trail.empty() && (m_trail.back() - p).lengthSquared() < 1e-8f) continue;
+        m_trail.push_back(p);
+        m_trailDirty = true;
+    }
+    if (m_trail.size() > kTrailPoints) m_trail.erase(m_trail.begin(), m_trail.begin() + (m_trail.size() - kTrailPoints));
+    updateTrail();
+
+    const Parameters& p = s.parameters;
+    const State& x = s.sample.x;
+    const Mat3 C1 = rotationMatrix(quatAt(x, idx::p));
+    const Mat3 C2 = C1 * rotationMatrix(quatAt(x, idx::q));
+    const Mat3 C3 = C2 * rotationAboutZ(x[idx::theta]);
+    const QVector3D centre = toQt(vec3At(x, idx::r0));
+    m_shell->setTranslation(centre);
+    m_shell->setRotation(toQuaternion(C1));
+    m_case->setTranslation(centre);
+    m_case->setRotation(toQuaternion(C2));
+    m_rotor->setTranslation(centre);
+    m_rotor->setRotation(toQuaternion(C3));
+    const float r = static_cast<float>(p.r);
+    m_axisArrow->set(centre, toQt(s.sample.diagnostics.spinAxis) * (1.7f * r));
+    if (m_options.showShellRate) m_rateArrow->set(centre, toQt(vec3At(x, idx::w1)) * (0.1f));
+    if (m_options.showMomentum) m_momentumArrow->set(centre, toQt(s.sample.diagnostics.angularMomentum) * (0.5f));
+    m_slipCueEntity->setEnabled(s.sample.slipping);
+    m_slipCue->setTranslation(QVector3D(centre.x(), centre.y(), 0.003f));
+    m_shellMaterial->setDiffuse(s.sample.slipping ? QColor(235, 120, 110) : QColor(120, 170, 230));
+
+    if (m_options.follow) {
+        // Keep the camera's offset from the sphere: the view centre moves with the centre.
+        Qt3DRender::QCamera* camera = m_window->camera();
+        const QVector3D centreQt(centre.x(), centre.z(), -centre.y());  // z-up into y-up
+        const QVector3D shift = m_haveCentre ? centreQt - m_lastCentre : QVector3D();
+        m_haveCentre = true;
+        if (shift.lengthSquared() > 0) {
+            camera->setPosition(camera->position() + shift);
+            camera->setViewCenter(camera->viewCenter() + shift);
+        }
+        m_lastCentre = centreQt;
+    }
+}
+
+void Qt3DSceneView::captureFrame(std::function<void(const QImage&)> done) {
+    Qt3DRender::QRenderCaptureReply* reply = m_capture->requestCapture();
+    QObject::connect(reply, &Qt3DRender::QRenderCaptureReply::completed, [reply, done = std::move(done)]() {
+        done(reply->image());
+        reply->deleteLater();
+    });
+}
+
+}  // namespace gyro::ui

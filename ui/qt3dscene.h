@@ -1,0 +1,74 @@
+// The Qt3D implementation of the 3D view: floor with a grid, translucent marked shell, gyro
+// case and rotor, gyro-axis arrow, optional shell-rate and H arrows, the contact trail and a
+// slip cue. Physics is z-up; the scene's root turns it into Qt3D's y-up world.
+#pragma once
+
+#include "sceneview.h"
+
+#include <QVector3D>
+
+#include <memory>
+#include <vector>
+
+namespace Qt3DCore {
+class QEntity;
+class QTransform;
+class QBuffer;
+}  // namespace Qt3DCore
+namespace Qt3DRender {
+class QRenderCapture;
+class QGeometryRenderer;
+class QCamera;
+}  // namespace Qt3DRender
+namespace Qt3DExtras {
+class Qt3DWindow;
+class QPhongAlphaMaterial;
+class QPhongMaterial;
+}  // namespace Qt3DExtras
+
+namespace gyro::ui {
+
+class Arrow;
+
+class Qt3DSceneView final : public SceneView {
+public:
+    Qt3DSceneView();
+    ~Qt3DSceneView() override;
+    QWidget* widget() override { return m_container; }
+    void showSnapshot(const Snapshot& s) override;
+    void clearTrail() override;
+    void setOptions(const SceneOptions& o) override;
+    bool rendersPixels() const override { return true; }
+    void captureFrame(std::function<void(const QImage&)> done) override;
+    long framesDrawn() const override { return m_frames; }
+    Qt3DExtras::Qt3DWindow* window() const { return m_window; }
+
+private:
+    void buildScene(double radius);
+    void updateTrail();
+
+    Qt3DExtras::Qt3DWindow* m_window = nullptr;
+    QWidget* m_container = nullptr;
+    Qt3DCore::QEntity* m_root = nullptr;
+    Qt3DCore::QEntity* m_world = nullptr;  // z-up physics frame
+    Qt3DRender::QRenderCapture* m_capture = nullptr;
+    Qt3DCore::QTransform* m_shell = nullptr;
+    Qt3DCore::QTransform* m_case = nullptr;
+    Qt3DCore::QTransform* m_rotor = nullptr;
+    Qt3DCore::QTransform* m_slipCue = nullptr;
+    Qt3DCore::QEntity* m_slipCueEntity = nullptr;
+    Qt3DExtras::QPhongAlphaMaterial* m_shellMaterial = nullptr;
+    std::unique_ptr<Arrow> m_axisArrow, m_rateArrow, m_momentumArrow;
+    Qt3DCore::QBuffer* m_trailBuffer = nullptr;
+    Qt3DRender::QGeometryRenderer* m_trailRenderer = nullptr;
+    std::vector<QVector3D> m_trail;
+    bool m_trailDirty = false;
+    SceneOptions m_options;
+    int m_generation = -1;
+    double m_radius = 0;
+    QVector3D m_lastCentre;
+    bool m_haveCentre = false;
+    long m_frames = 0;
+};
+
+}  // namespace gyro::ui

@@ -1,0 +1,284 @@
+#include "simulationworker.h"
+
+#include <QMutexLocker>
+#include <QTimer>
+
+#include <cmath>
+
+namespace gyro::ui {
+
+SimulationWorker::SimulationWorker(const Parameters& params, const std::string& presetName,
+                                   const SimulationSettings& settings)
+    : m_resetParams(params), m_presetName(presetName), m_settings(settings) {
+    rebuild();
+}
+
+SimulationWorker::~SimulationWorker() = default;
+
+void SimulationWorker::rebuild() {
+    QMutexLocker lock(&m_stateMutex);
+    m_sim = std::make_unique<Simulation>(m_resetParams, m_settings);
+    m_displayTime = 0;
+    m_pendingSamples.clear();
+    m_eventsPublished = 0;
+    m_rateWindow.clear();
+    m_stepWindow.clear();
+    m_evalWindow.clear();
+    m_H0 = diagnose(Model::initialState(m_resetParams), m_resetParams).angularMomentum;
+    m_h0 = m_H0.norm();
+    m_hDrift = 0;
+    m_message = m_sim->status() == RunStatus::Running ? QString() : QString::fromStdString(m_sim->stopReason());
+    ++m_generation;
+}
+
+void SimulationWorker::anchorClocks() {
+    m_wallAnchor = m_wall.isValid() ? m_wall.nsecsElapsed() * 1e-9 : 0.0;
+    m_simAnchor = m_displayTime;
+}
+
+void SimulationWorker::start() {
+    m_wall.start();
+    anchorClocks();
+    m_timer = new QTimer(this);
+    m_timer->setTimerType(Qt::PreciseTimer);
+    m_timer->setInterval(static_cast<int>(std::lround(kFrameSeconds * 1000)));
+    connect(m_timer, &QTimer::timeout, this, &SimulationWorker::tick);
+    m_timer->start();
+    publish();
+}
+
+void SimulationWorker::stop() {
+    if (m_timer != nullptr) m_timer->stop();
+    m_running = false;
+}
+
+void SimulationWorker::play() {
+    if (m_sim->status() != RunStatus::Running) return;
+    m_running = true;
+    anchorClocks();
+    publish();
+}
+
+void SimulationWorker::pause() {
+    m_running = false;
+    publish();
+}
+
+void SimulationWorker::togglePlay() { m_running ? pause() : play(); }
+
+void SimulationWorker::stepOnce() {
+    m_running = false;
+    advanceDisplayTo(m_displayTime + m_settings.sampleInterval);
+    publish();
+}
+
+void SimulationWorker::reset() {
+    rebuild();
+    anchorClocks();
+    publish();
+}
+
+void SimulationWorker::setPreset(const QString& name) {
+    const Preset* preset = findPreset(name.toStdString());
+    if (preset == nullptr) {
+        emit parameterRejected("no preset named '" + name + "'");
+        return;
+    }
+    m_resetParams = presetParameters(*preset);
+    m_presetName = preset->name;
+    reset();
+}
+
+void SimulationWorker::setParameters(const Parameters& p) {
+    try {
+        validate(p);
+    } catch (const InputError& e) {
+        emit parameterRejected(QString::fromStdString(e.what()));
+        return;
+    }
+    m_resetParams = p;
+    {
+        QMutexLocker lock(&m_stateMutex);
+        m_sim->setParameters(p);
+    }
+    publish();
+}
+
+void SimulationWorker::setSpeed(double factor) {
+    m_speed = factor;
+    anchorClocks();
+    m_rateWindow.clear();
+}
+
+void SimulationWorker::setIntegrator(const IntegratorSettings& s) {
+    m_settings.integrator = s;
+    {
+        QMutexLocker lock(&m_stateMutex);
+        m_sim->setIntegratorSettings(s);
+    }
+    publish();
+}
+
+void SimulationWorker::kick() {
+    Parameters p = currentParameters();
+    p.controller = ControllerKind::Impulse;
+    p.impulse_start = currentTime();
+    setParameters(p);
+}
+
+void SimulationWorker::setManualDrive(double wx, double wy) {
+    Parameters p = currentParameters();
+    p.controller = ControllerKind::Feedback;
+    p.w_d = Vec3(wx, wy, 0);
+    p.t_d = 1e6;  // hold the set-point: the driver steers
+    setParameters(p);
+}
+
+void SimulationWorker::runUntil(double t) {
+    m_stopAt = t;
+    play();
+}
+
+void SimulationWorker::advanceDisplayTo(double t) {
+    QMutexLocker lock(&m_stateMutex);
+    if (m_sim->status() != RunStatus::Running) return;
+    const RunStatus status = m_sim->advanceTo(t, [&](const Sample& s) {
+        m_hDrift = std::max(m_hDrift, m_h0 > 0 ? (s.diagnostics.angularMomentum - m_H0).norm() / m_h0 : 0.0);
+        m_pendingSamples.push_back(s);
+    }, false);
+    if (status == RunStatus::LiftOff || status == RunStatus::IntegratorFailure) {
+        m_displayTime = m_sim->endTime();
+        m_running = false;
+        m_message = QString::fromStdString(m_sim->stopReason());
+    } else {
+        m_displayTime = t;
+    }
+}
+
+void SimulationWorker::tick() {
+    const double now = m_wall.nsecsElapsed() * 1e-9;
+    if (m_running) {
+        const double budget = kPhysicsShare * kFrameSeconds;
+        double target;
+        if (m_speed > 0) {
+            target = m_simAnchor + (now - m_wallAnchor) * m_speed;
+            // Behind by more than kResyncSeconds of wall time: re-anchor, never race to catch up.
+            if ((target - m_displayTime) / m_speed > kResyncSeconds) {
+                m_wallAnchor = now;
+                m_simAnchor = m_displayTime;
+                target = m_displayTime;
+            }
+        } else {
+            target = INFINITY;
+        }
+        target = std::min(target, m_stopAt);
+        // Small chunks so that the wall-time budget is checked often.
+        const double chunk = m_speed > 0 ? std::max(m_settings.sampleInterval, kFrameSeconds * m_speed / 4) : 0.02;
+        while (m_running && m_displayTime < target && (m_wall.nsecsElapsed() * 1e-9 - now) < budget)
+            advanceDisplayTo(std::min(target, m_displayTime + chunk));
+        if (m_displayTime >= m_stopAt) {
+            m_running = false;
+            m_stopAt = INFINITY;
+        }
+    }
+    m_rateWindow.emplace_back(now, m_displayTime);
+    {
+        QMutexLocker lock(&m_stateMutex);
+        m_stepWindow.emplace_back(now, m_sim->steps());
+        m_evalWindow.emplace_back(now, m_sim->evaluations());
+    }
+    while (m_rateWindow.size() > 2 && now - m_rateWindow.front().first > 1.0) m_rateWindow.pop_front();
+    while (m_stepWindow.size() > 2 && now - m_stepWindow.front().first > 1.0) m_stepWindow.pop_front();
+    while (m_evalWindow.size() > 2 && now - m_evalWindow.front().first > 1.0) m_evalWindow.pop_front();
+    publish();
+}
+
+void SimulationWorker::publish() {
+    Snapshot s;
+    {
+        QMutexLocker lock(&m_stateMutex);
+        s.sample = m_sim->sampleAt(m_displayTime);
+        s.parameters = m_sim->parameters();
+        s.status = m_sim->status();
+        const auto& events = m_sim->events();
+        if (m_eventsPublished > events.size()) m_eventsPublished = 0;
+        s.newEvents.assign(events.begin() + static_cast<std::ptrdiff_t>(m_eventsPublished), events.end());
+        m_eventsPublished = events.size();
+    }
+    s.generation = m_generation;
+    s.t = m_displayTime;
+    s.sample.t = m_displayTime;
+    s.newSamples = std::move(m_pendingSamples);
+    m_pendingSamples.clear();
+    s.resetParameters = m_resetParams;
+    s.integrator = m_settings.integrator;
+    s.presetName = m_presetName;
+    s.running = m_running;
+    s.targetSpeed = m_speed;
+    s.sampleInterval = m_settings.sampleInterval;
+    const auto rate = [](const auto& window) {
+        if (window.size() < 2 || window.back().first <= window.front().first) return 0.0;
+        return static_cast<double>(window.back().second - window.front().second) /
+               (window.back().first - window.front().first);
+    };
+    s.actualSpeed = m_running ? rate(m_rateWindow) : 0.0;
+    s.stepsPerSecond = m_running ? rate(m_stepWindow) : 0.0;
+    s.evaluationsPerSecond = m_running ? rate(m_evalWindow) : 0.0;
+    s.message = m_message;
+    s.hDriftRelative = m_hDrift;
+
+    QMutexLocker lock(&m_mailboxMutex);
+    if (m_mailboxFresh && m_mailbox.generation == s.generation) {
+        // Not taken yet: keep its samples and events in front of the new ones.
+        m_mailbox.newSamples.insert(m_mailbox.newSamples.end(), s.newSamples.begin(), s.newSamples.end());
+        m_mailbox.newEvents.insert(m_mailbox.newEvents.end(), s.newEvents.begin(), s.newEvents.end());
+        s.newSamples = std::move(m_mailbox.newSamples);
+        s.newEvents = std::move(m_mailbox.newEvents);
+    }
+    m_mailbox = std::move(s);
+    m_mailboxFresh = true;
+}
+
+bool SimulationWorker::takeSnapshot(Snapshot& out) {
+    QMutexLocker lock(&m_mailboxMutex);
+    if (!m_mailboxFresh) return false;
+    out = std::move(m_mailbox);
+    m_mailbox = Snapshot();
+    m_mailboxFresh = false;
+    return true;
+}
+
+Parameters SimulationWorker::currentParameters() const {
+    QMutexLocker lock(&m_stateMutex);
+    return m_sim->parameters();
+}
+
+double SimulationWorker::currentTime() const {
+    QMutexLocker lock(&m_stateMutex);
+    return m_sim->time();
+}
+
+bool SimulationWorker::isRunning() const { return m_running; }
+
+std::vector<Event> SimulationWorker::eventLog() const {
+    QMutexLocker lock(&m_stateMutex);
+    return m_sim->events();
+}
+
+SimulationThread::SimulationThread(const Parameters& params, const std::string& presetName,
+                                   const SimulationSettings& settings)
+    : m_worker(new SimulationWorker(params, presetName, settings)) {
+    m_thread.setObjectName("gyrosphere-simulation");
+    m_worker->moveToThread(&m_thread);
+    QObject::connect(&m_thread, &QThread::started, m_worker, &SimulationWorker::start);
+    QObject::connect(&m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
+    m_thread.start();
+}
+
+SimulationThread::~SimulationThread() {
+    QMetaObject::invokeMethod(m_worker, &SimulationWorker::stop, Qt::BlockingQueuedConnection);
+    m_thread.quit();
+    m_thread.wait();
+}
+
+}  // namespace gyro::ui
