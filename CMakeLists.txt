@@ -11,6 +11,13 @@ set(CMAKE_AUTOMOC ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 add_compile_options(-Wall -Wextra)
 
+# ThreadSanitizer build for the threaded GUI tests: cmake -B build-tsan -DGYRO_TSAN=ON
+option(GYRO_TSAN "Build with ThreadSanitizer" OFF)
+if(GYRO_TSAN)
+  add_compile_options(-fsanitize=thread -g -O1)
+  add_link_options(-fsanitize=thread)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL PrintSupport 3DCore 3DRender 3DExtras 3DInput 3DLogic Test)

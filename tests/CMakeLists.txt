@@ -25,3 +25,15 @@ if(EXISTS ${GYRO_CONTRACT})
   add_test(NAME contract COMMAND ${Python3_EXECUTABLE} ${GYRO_CONTRACT} $<TARGET_FILE:gyrosphere>)
   set_tests_properties(contract PROPERTIES TIMEOUT 600)
 endif()
+
+# The window, offscreen (never a 3D window there).
+gyro_add_test(test_gui gyrosphere_ui)
+
+# The 3D view needs GL: under a virtual X display with Mesa's software renderer.
+find_program(XVFB_RUN xvfb-run REQUIRED)
+add_executable(test_gui3d test_gui3d.cpp)
+target_link_libraries(test_gui3d PRIVATE gyrosphere_ui Qt6::Test)
+target_compile_definitions(test_gui3d PRIVATE GYROSPHERE_EXE="$<TARGET_FILE:gyrosphere>")
+add_dependencies(test_gui3d gyrosphere)
+add_test(NAME test_gui3d COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" $<TARGET_FILE:test_gui3d>)
+set_tests_properties(test_gui3d PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb")

@@ -91,7 +91,7 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
     auto* scroll = new QScrollArea;
     scroll->setWidgetResizable(true);
     scroll->setWidget(buildControls());
-    scroll->setMinimumWidth(360);
+    scroll->setMinimumWidth(390);
     dock->setWidget(scroll);
     addDockWidget(Qt::LeftDockWidgetArea, dock);
 
@@ -342,7 +342,8 @@ void MainWindow::updateStatus(const Snapshot& s) {
     if (m_controller->currentIndex() != controllerIndex) m_controller->setCurrentIndex(controllerIndex);
     m_statusTime->setText(tr("t = %1 s").arg(s.t, 0, 'f', 2));
     const QString target = s.targetSpeed > 0 ? number(s.targetSpeed, 3) + "x" : tr("max");
-    m_statusSpeed->setText(tr("speed: target %1, actual %2x").arg(target, number(s.actualSpeed, 3)));
+    m_statusSpeed->setText(s.running ? tr("speed: target %1, actual %2x").arg(target, number(s.actualSpeed, 3))
+                                     : tr("paused (speed %1)").arg(target));
     m_statusContact->setText(tr("%1, normal force %2 N")
                                  .arg(s.sample.slipping ? tr("<b style='color:#c00'>SLIP</b>") : tr("stick"))
                                  .arg(s.sample.contact.normalForce, 0, 'f', 2));
@@ -351,7 +352,7 @@ void MainWindow::updateStatus(const Snapshot& s) {
     m_statusNutation->setText(tr("nutation period: theory %1 s, measured %2")
                                   .arg(std::isfinite(theory) ? QString::number(theory, 'f', 4) : QString("-"),
                                        std::isfinite(measured) ? QString::number(measured, 'f', 4) + " s" : QString("-")));
-    m_statusDrift->setText(tr("H drift %1").arg(s.hDriftRelative, 0, 'e', 1));
+    m_statusDrift->setText(tr("H change since start %1 (relative)").arg(s.hDriftRelative, 0, 'e', 1));
     m_integratorRates->setText(tr("%1 steps/s, %2 evaluations/s")
                                    .arg(s.stepsPerSecond, 0, 'f', 0)
                                    .arg(s.evaluationsPerSecond, 0, 'f', 0));

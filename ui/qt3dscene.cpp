@@ -150,7 +150,7 @@ std::unique_ptr<SceneView> makeSceneView() {
 
 Qt3DSceneView::Qt3DSceneView() {
     m_window = new Qt3DExtras::Qt3DWindow;
-    m_window->defaultFrameGraph()->setClearColor(QColor(236, 240, 244));
+    m_window->defaultFrameGraph()->setClearColor(QColor(178, 196, 216));
     // The capture node becomes the frame graph's root, the forward renderer its child.
     m_capture = new Qt3DRender::QRenderCapture;
     m_window->activeFrameGraph()->setParent(m_capture);
@@ -169,8 +169,8 @@ Qt3DSceneView::Qt3DSceneView() {
 
     Qt3DRender::QCamera* camera = m_window->camera();
     camera->lens()->setPerspectiveProjection(40.0f, 16.0f / 10.0f, 0.02f, 100.0f);
-    camera->setPosition(QVector3D(0.9f, 0.75f, 1.25f));
-    camera->setViewCenter(QVector3D(0, 0.15f, 0));
+    camera->setPosition(QVector3D(0.62f, 0.55f, 0.85f));
+    camera->setViewCenter(QVector3D(0, 0.13f, 0));
     camera->setUpVector(QVector3D(0, 1, 0));
     auto* controller = new Qt3DExtras::QOrbitCameraController(m_root);
     controller->setCamera(camera);
@@ -205,7 +205,7 @@ void Qt3DSceneView::buildScene(double radius) {
     floorMesh->setWidth(12);
     floorMesh->setHeight(12);
     Qt3DCore::QTransform* floorAt = nullptr;
-    part(m_world, floorMesh, solid(m_world, QColor(214, 218, 222)), &floorAt);
+    part(m_world, floorMesh, solid(m_world, QColor(238, 236, 228)), &floorAt);
     floorAt->setRotation(QQuaternion::fromAxisAndAngle(1, 0, 0, 90));
     {
         std::vector<float> v;

@@ -1,0 +1,99 @@
+// The 3D view under a real display (run through xvfb-run): it renders, the picture changes as
+// the sphere moves, and --screenshot writes the whole window with the 3D view's pixels.
+#include "ui/mainwindow.h"
+
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <set>
+
+using namespace gyro;
+using namespace gyro::ui;
+
+namespace {
+
+int distinctColours(const QImage& image, const QRect& area) {
+    std::set<QRgb> colours;
+    for (int y = area.top(); y <= area.bottom(); y += 3)
+        for (int x = area.left(); x <= area.right(); x += 3) colours.insert(image.pixel(x, y) & 0xF0F0F0);
+    return static_cast<int>(colours.size());
+}
+
+double changedFraction(const QImage& a, const QImage& b) {
+    const int w = std::min(a.width(), b.width()), h = std::min(a.height(), b.height());
+    long changed = 0, total = 0;
+    for (int y = 0; y < h; y += 2)
+        for (int x = 0; x < w; x += 2) {
+            ++total;
+            const QRgb p = a.pixel(x, y), q = b.pixel(x, y);
+            if (std::abs(qRed(p) - qRed(q)) + std::abs(qGreen(p) - qGreen(q)) + std::abs(qBlue(p) - qBlue(q)) > 30)
+                ++changed;
+        }
+    return static_cast<double>(changed) / static_cast<double>(total);
+}
+
+QImage capture(SceneView* scene) {
+    QImage result;
+    bool done = false;
+    scene->captureFrame([&](const QImage& image) {
+        result = image;
+        done = true;
+    });
+    if (!QTest::qWaitFor([&] { return done; }, 15000)) return QImage();  // no frame came
+    return result;
+}
+
+}  // namespace
+
+class TestGui3D : public QObject {
+    Q_OBJECT
+
+private slots:
+    void viewRendersAndFollowsTheMotion();
+    void screenshotHoldsTheWholeWindow();
+};
+
+void TestGui3D::viewRendersAndFollowsTheMotion() {
+    WindowOptions o;
+    o.presetName = "case1";
+    o.parameters = presetParameters(*findPreset("case1"));
+    MainWindow w(o);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY2(w.scene()->rendersPixels(), "no GL here: run this test under xvfb-run");
+    QTRY_VERIFY_WITH_TIMEOUT(w.scene()->framesDrawn() > 3, 15000);
+    const QImage before = capture(w.scene());
+    QVERIFY(!before.isNull());
+    QVERIFY(before.width() > 200 && before.height() > 200);
+    QVERIFY2(distinctColours(before, before.rect()) > 20, "the frame is nearly uniform");
+    // Roll for 2 s: the shell turns about 1.3 rad and the nutating gyro axis swings.
+    w.setSpeedIndex(9);
+    w.simulation()->post([worker = w.worker()] { worker->runUntil(2.0); });
+    QTRY_VERIFY_WITH_TIMEOUT(w.lastSnapshot().t >= 2.0 - 1e-9, 15000);
+    QTest::qWait(500);
+    const QImage after = capture(w.scene());
+    const double changed = changedFraction(before, after);
+    qInfo("frame %dx%d, %d distinct colours; %.1f%% of the pixels changed over 2 s", before.width(), before.height(),
+          distinctColours(before, before.rect()), 100 * changed);
+    QVERIFY2(changed > 0.005, qPrintable(QString("only %1 of the pixels changed").arg(changed)));
+}
+
+void TestGui3D::screenshotHoldsTheWholeWindow() {
+    QTemporaryDir dir;
+    const QString png = dir.filePath("window.png");
+    QProcess p;
+    p.start(GYROSPHERE_EXE, {"--preset", "case3", "--run-for", "5", "--screenshot", png});
+    QVERIFY(p.waitForFinished(60000));
+    QCOMPARE(p.exitCode(), 0);
+    QImage image(png);
+    QVERIFY(!image.isNull());
+    QVERIFY(image.width() >= 1200 && image.height() >= 800);
+    // The 3D view sits left of the plots, right of the controls: its pixels must be real
+    // (a plain widget grab leaves a GL container one flat colour).
+    const QRect view(image.width() * 27 / 100, image.height() / 4, image.width() / 5, image.height() / 2);
+    QVERIFY2(distinctColours(image, view) > 20, "the 3D view area of the screenshot is flat");
+}
+
+QTEST_MAIN(TestGui3D)
+#include "test_gui3d.moc"
