@@ -2,3 +2,10 @@
 add_executable(gyrosphere_bench bench.cpp)
 target_link_libraries(gyrosphere_bench PRIVATE gyrosphere_core)
 add_custom_target(bench COMMAND gyrosphere_bench DEPENDS gyrosphere_bench USES_TERMINAL)
+
+# `cmake --build build --target bench_gui` runs the window benchmark under a virtual display.
+add_executable(gyrosphere_bench_gui bench_gui.cpp)
+target_link_libraries(gyrosphere_bench_gui PRIVATE gyrosphere_ui)
+find_program(XVFB_RUN_BENCH xvfb-run)
+add_custom_target(bench_gui COMMAND ${XVFB_RUN_BENCH} -a -s "-screen 0 1920x1080x24" $<TARGET_FILE:gyrosphere_bench_gui>
+  DEPENDS gyrosphere_bench_gui USES_TERMINAL)

@@ -28,6 +28,12 @@ endif()
 
 # The window, offscreen (never a 3D window there).
 gyro_add_test(test_gui gyrosphere_ui)
+if(GYRO_TSAN)
+  # Debian's Qt is not instrumented: its own locks are invisible to ThreadSanitizer, so accesses
+  # made inside Qt's libraries are not judged; every access in gyrosphere's code still is.
+  set_tests_properties(test_gui PROPERTIES ENVIRONMENT
+    "QT_QPA_PLATFORM=offscreen;TSAN_OPTIONS=ignore_noninstrumented_modules=1 halt_on_error=1")
+endif()
 
 # The 3D view needs GL: under a virtual X display with Mesa's software renderer.
 find_program(XVFB_RUN xvfb-run REQUIRED)

@@ -177,7 +177,10 @@ void TestGui::thousandsOfChangesWhileRunning() {
             QVERIFY(w.worker()->currentParameters().K1 >= 0.5);
         }
     }
-    QTRY_COMPARE(w.worker()->currentParameters().K1, p.K1);
+    // K1 alone repeats every 100 changes; with mu_i the pair is the last one's.
+    QTRY_VERIFY(w.worker()->currentParameters().K1 == p.K1 && w.worker()->currentParameters().mu_i == p.mu_i);
+    QTest::qWait(200);
+    QCOMPARE(w.worker()->currentParameters().K1, p.K1);
     QCOMPARE(w.worker()->currentParameters().mu_i, p.mu_i);
     QVERIFY(w.lastSnapshot().status == RunStatus::Running);
 }

@@ -219,7 +219,7 @@ QWidget* MainWindow::buildControls() {
             q.w_d = Vec3::Zero();
             q.t_d = 1e6;
         }
-        m_thread->post([w = worker(), q] { w->setParameters(q); });
+        postEdit(q);
     });
     c->addRow(tr("Controller"), m_controller);
     m_kickButton = new QPushButton(tr("Kick: apply the impulse now (K)"));
@@ -233,8 +233,7 @@ QWidget* MainWindow::buildControls() {
     layout->addWidget(control);
 
     m_parameters = new ParameterPanel;
-    connect(m_parameters, &ParameterPanel::parametersEdited, this,
-            [this](const Parameters& q) { m_thread->post([w = worker(), q] { w->setParameters(q); }); });
+    connect(m_parameters, &ParameterPanel::parametersEdited, this, &MainWindow::postEdit);
     layout->addWidget(m_parameters);
     layout->addWidget(buildIntegratorPanel());
     layout->addStretch();
@@ -275,6 +274,11 @@ QWidget* MainWindow::buildIntegratorPanel() {
     inner->setVisible(false);
     connect(box, &QGroupBox::toggled, inner, &QWidget::setVisible);
     return box;
+}
+
+void MainWindow::postEdit(const Parameters& p) {
+    ++m_editsPosted;
+    m_thread->post([w = worker(), p] { w->applyEdit(p); });
 }
 
 void MainWindow::applyIntegrator() {
@@ -319,8 +323,8 @@ void MainWindow::frame() {
     }
     m_plots->append(s.newSamples, s.parameters);
     m_scene->showSnapshot(s);
-    if (m_framesHandled % 2 == 0) m_plots->refresh(s.t);
-    m_parameters->showParameters(s.resetParameters);
+    m_plots->refresh(s.t, 2);  // each of the 8 plots at 15 Hz
+    if (s.editsApplied >= m_editsPosted) m_parameters->showParameters(s.resetParameters);
     updateStatus(s);
     m_last = std::move(s);
     ++m_framesHandled;

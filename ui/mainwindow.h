@@ -66,6 +66,7 @@ private:
     void showHelp();
     void updateManualDrive();
     void applyIntegrator();
+    void postEdit(const Parameters& p);
 
     std::unique_ptr<SimulationThread> m_thread;
     std::unique_ptr<SceneView> m_scene;
@@ -78,6 +79,7 @@ private:
     std::deque<double> m_frameWork;
     SceneOptions m_sceneOptions;
     std::set<int> m_driveKeys;
+    long m_editsPosted = 0;  // parameter edits sent to the simulation
 
     QComboBox* m_preset = nullptr;
     QLabel* m_presetText = nullptr;

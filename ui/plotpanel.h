@@ -59,7 +59,9 @@ public:
 
     void clear();
     void append(const std::vector<Sample>& samples, const Parameters& params);
-    void refresh(double now);  // redraw for the simulated time now
+    // Redraws up to `plots` of the plots (round robin) for the simulated time now; a frame that
+    // redraws two keeps the GUI thread's work per frame small.
+    void refresh(double now, int plots = 1000);
     std::size_t historySize() const { return m_history.size(); }
     double windowSeconds() const;
     void setWindowSeconds(double s);
@@ -81,6 +83,7 @@ private:
     std::vector<std::size_t> m_firstColumn;  // first history column of each time plot
     std::size_t m_pathColumn = 0, m_axisColumn = 0;
     double m_now = 0;
+    std::size_t m_nextPlot = 0;
 };
 
 }  // namespace gyro::ui

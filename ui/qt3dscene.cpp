@@ -253,6 +253,7 @@ void Qt3DSceneView::buildScene(double radius) {
         m_trailRenderer = new Qt3DRender::QGeometryRenderer(entity);
         m_trailRenderer->setGeometry(geometry);
         m_trailRenderer->setPrimitiveType(Qt3DRender::QGeometryRenderer::LineStrip);
+        m_trailBuffer->setData(QByteArray(3 * sizeof(float), '\0'));
         entity->addComponent(m_trailRenderer);
         auto* trailMaterial = solid(entity, QColor(20, 90, 200));
         trailMaterial->setAmbient(QColor(20, 90, 200));
@@ -361,8 +362,10 @@ void Qt3DSceneView::clearTrail() {
 void Qt3DSceneView::updateTrail() {
     if (!m_trailDirty) return;
     m_trailDirty = false;
-    QByteArray bytes(reinterpret_cast<const char*>(m_trail.data()),
-                     static_cast<int>(m_trail.size() * sizeof(QVector3D)));
+    // An empty buffer makes the renderer complain every frame: keep one vertex, draw none.
+    QByteArray bytes = m_trail.empty() ? QByteArray(3 * sizeof(float), '\0')
+                                       : QByteArray(reinterpret_cast<const char*>(m_trail.data()),
+                                                    static_cast<int>(m_trail.size() * sizeof(QVector3D)));
     m_trailBuffer->setData(bytes);
     auto* position = m_trailRenderer->geometry()->attributes().first();
     position->setCount(static_cast<uint>(m_trail.size()));

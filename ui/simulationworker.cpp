@@ -104,6 +104,12 @@ void SimulationWorker::setParameters(const Parameters& p) {
     publish();
 }
 
+void SimulationWorker::applyEdit(const Parameters& p) {
+    ++m_editsApplied;
+    setParameters(p);
+    publish();
+}
+
 void SimulationWorker::setSpeed(double factor) {
     m_speed = factor;
     anchorClocks();
@@ -226,6 +232,7 @@ void SimulationWorker::publish() {
     s.evaluationsPerSecond = m_running ? rate(m_evalWindow) : 0.0;
     s.message = m_message;
     s.hDriftRelative = m_hDrift;
+    s.editsApplied = m_editsApplied;
 
     QMutexLocker lock(&m_mailboxMutex);
     if (m_mailboxFresh && m_mailbox.generation == s.generation) {

@@ -41,6 +41,7 @@ struct Snapshot {
     QString message;                   // why the run stopped or a command was refused
     double hDriftRelative = 0;         // |H - H(0)| / |H(0)|, max so far
     double sampleInterval = 0.01;
+    long editsApplied = 0;             // GUI edits taken so far (see SimulationWorker::applyEdit)
 };
 
 class SimulationWorker : public QObject {
@@ -73,6 +74,9 @@ public slots:
     void reset();
     void setPreset(const QString& name);
     void setParameters(const gyro::Parameters& p);
+    // A GUI edit: like setParameters, and counted, so that the window shows the simulation's
+    // parameters again only once every edit it sent has been taken (no slider jumps back).
+    void applyEdit(const gyro::Parameters& p);
     void setSpeed(double factor);  // 0: as fast as possible
     void setIntegrator(const gyro::IntegratorSettings& s);
     void kick();                          // controller 1's impulse, starting now
@@ -102,6 +106,7 @@ private:
     std::atomic<bool> m_running{false};
     double m_speed = 1;
     int m_generation = 0;
+    long m_editsApplied = 0;
     std::vector<Sample> m_pendingSamples;
     std::size_t m_eventsPublished = 0;
     std::deque<std::pair<double, double>> m_rateWindow;  // (wall, sim) over the last second
