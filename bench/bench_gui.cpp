@@ -164,16 +164,19 @@ int main(int argc, char** argv) {
                 "%.1f ms (target < 100 ms)\n",
                 rate, longestGapMs);
 
-    // Memory over a long run at 16x (bounded histories must make it level off).
+    // Memory over a long run at 16x. The plot history (60,000 samples, 600 s simulated) and the
+    // trail fill first, so the start is read after 90 s; then once a minute.
     window.setSpeedIndex(8);
-    wait(20000);
+    wait(90000);
     const double rss0 = residentMiB();
-    std::printf("\nmemory over %.0f min at 16x: start %.1f MiB", memoryMinutes, rss0);
+    std::printf("\nmemory over %.0f min at 16x (after 90 s of warm-up): start %.1f MiB;", memoryMinutes, rss0);
     std::fflush(stdout);
     double peak = rss0;
     for (int minute = 1; minute <= static_cast<int>(memoryMinutes); ++minute) {
         wait(60000);
         peak = std::max(peak, residentMiB());
+        std::printf(" %.1f", residentMiB());
+        std::fflush(stdout);
     }
     const double rss1 = residentMiB();
     std::printf(", end %.1f MiB, peak %.1f MiB, growth %.1f MiB (target < 20 MiB); simulated to t = %.0f s\n", rss1,

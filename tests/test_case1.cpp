@@ -36,6 +36,7 @@ void TestCase1::angularMomentumIsConserved() {
     QVERIFY(std::abs(H0.z() - 0.52) < 1e-12);  // J3z theta_dot0 = 0.0052 * 100
     double drift = 0;
     for (const auto& s : m_run.samples) drift = std::max(drift, (s.diagnostics.angularMomentum - H0).norm());
+    qInfo("H drift %.2e relative over 10 s", drift / H0.norm());
     QVERIFY2(drift / H0.norm() < 1e-9, qPrintable(QString("relative drift %1").arg(drift / H0.norm())));
 }
 
@@ -81,6 +82,7 @@ void TestCase1::nutationPeriodMatchesTheory() {
     QVERIFY2(std::abs(measured - estimate) < 0.02 * estimate, qPrintable(QString("measured %1").arg(measured)));
     const double h = m_run.samples.back().diagnostics.innerMomentum.norm();
     const double exact = nutationPeriodExact(m_params, h);
+    qInfo("nutation: measured %.6f s, estimate %.6f s, exact |h| form %.6f s", measured, estimate, exact);
     QVERIFY2(std::abs(measured - exact) < 1e-3 * exact,
              qPrintable(QString("measured %1 exact %2").arg(measured, 0, 'g', 8).arg(exact, 0, 'g', 8)));
 }
@@ -93,6 +95,7 @@ void TestCase1::internalFrictionDampsNutation() {
     const auto w20x = column(damped, [](const Sample& s) { return s.x[idx::w2]; });
     const double first = amplitude(t, w20x, 0.08, 0.08 + 0.25);
     const double late = amplitude(t, w20x, 2.0 - 0.25, 2.0);
+    qInfo("w20x amplitude %.4f rad/s after the impulse, %.5f rad/s at 2 s", first, late);
     QVERIFY(first > 0.01);
     QVERIFY2(late < 0.1 * first, qPrintable(QString("amplitude %1 -> %2").arg(first).arg(late)));
 }

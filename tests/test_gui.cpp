@@ -38,6 +38,8 @@ private slots:
     void presetSwitchResets();
     void plotsReceiveData();
     void closingWhileRunningStopsTheThread();
+    void manualDriveFollowsTheKeys();
+    void liftOffPausesAndSaysSo();
     void thousandsOfChangesWhileRunning();
 };
 
@@ -183,6 +185,40 @@ void TestGui::thousandsOfChangesWhileRunning() {
     QCOMPARE(w.worker()->currentParameters().K1, p.K1);
     QCOMPARE(w.worker()->currentParameters().mu_i, p.mu_i);
     QVERIFY(w.lastSnapshot().status == RunStatus::Running);
+}
+
+void TestGui::manualDriveFollowsTheKeys() {
+    MainWindow w(options("free"));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    auto* controller = w.findChild<QComboBox*>("controller");
+    controller->setCurrentIndex(3);
+    emit controller->activated(3);  // as a user's choice of "manual drive"
+    QTRY_COMPARE(w.worker()->currentParameters().t_d, 1e6);
+    // Up rolls the sphere along +x: the desired shell rate is +y (MODEL.md section 5).
+    QTest::keyPress(&w, Qt::Key_Up);
+    QTRY_COMPARE(w.worker()->currentParameters().w_d, Vec3(0, 1.5, 0));
+    QTest::keyPress(&w, Qt::Key_A);  // and left, along +y: a negative x rate
+    QTRY_COMPARE(w.worker()->currentParameters().w_d, Vec3(-1.5, 1.5, 0));
+    QTest::keyRelease(&w, Qt::Key_Up);
+    QTest::keyRelease(&w, Qt::Key_A);
+    QTRY_COMPARE(w.worker()->currentParameters().w_d, Vec3(0, 0, 0));
+    QVERIFY(w.worker()->currentParameters().controller == ControllerKind::Feedback);
+}
+
+void TestGui::liftOffPausesAndSaysSo() {
+    WindowOptions o = options("case1");
+    for (const char* a : {"theta_dot0=0", "R2=0,0,0.1", "impulse=20,0,0", "impulse_t=1"}) applyAssignment(o.parameters, a);
+    MainWindow w(o);
+    w.show();
+    w.play();
+    QTRY_VERIFY(w.lastSnapshot().status == RunStatus::LiftOff);
+    QTRY_VERIFY(!w.lastSnapshot().running);
+    auto* banner = w.findChild<QLabel*>("banner");
+    QTRY_VERIFY(banner->isVisible());
+    QVERIFY2(banner->text().contains("lift-off at t = 0.0166"), qPrintable(banner->text()));
+    QVERIFY(!w.findChild<QPushButton*>("play")->isEnabled());
+    QVERIFY(w.plots()->historySize() >= 2);  // the data so far is kept
 }
 
 QTEST_MAIN(TestGui)

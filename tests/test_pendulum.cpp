@@ -41,6 +41,8 @@ void TestPendulum::rocksWithSmallAnglePeriod() {
     QVERIFY(run.status == RunStatus::Finished);
     const auto w10y = column(run, [](const Sample& s) { return s.x[idx::w1 + 1]; });
     const double measured = periodFromCrossings(times(run), w10y, 0.0);
+    qInfo("d = %.2f m: measured %.6f s, small-angle theory %.6f s (relative %.1e)", d, measured, expected,
+          measured / expected - 1);
     QVERIFY2(std::abs(measured - expected) < 2e-4 * expected,
              qPrintable(QString("measured %1 s, expected %2 s").arg(measured, 0, 'g', 8).arg(expected, 0, 'g', 8)));
     // Rocking without slip or dissipation: energy constant (integrator tolerance).

@@ -69,6 +69,7 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
     m_plots = new PlotPanel;
 
     m_banner = new QLabel;
+    m_banner->setObjectName("banner");
     m_banner->setWordWrap(true);
     m_banner->setStyleSheet("QLabel { background: #b00020; color: white; padding: 6px; font-weight: bold; }");
     m_banner->hide();
@@ -218,6 +219,9 @@ QWidget* MainWindow::buildControls() {
         if (i == 3) {  // manual drive: feedback on a held set-point that the keys move
             q.w_d = Vec3::Zero();
             q.t_d = 1e6;
+            // Away from the spin boxes, where the arrow keys edit values, so that they steer.
+            m_plots->setFocus(Qt::OtherFocusReason);
+            statusBar()->showMessage(tr("Manual drive: hold the arrow keys or W A S D to roll the sphere"), 8000);
         }
         postEdit(q);
     });

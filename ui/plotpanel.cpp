@@ -110,6 +110,7 @@ const std::vector<TimePlotSpec>& PlotPanel::timePlotSpecs() {
 }
 
 PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
+    setFocusPolicy(Qt::StrongFocus);  // a place for the keyboard while driving
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     auto* bar = new QHBoxLayout;

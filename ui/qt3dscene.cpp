@@ -22,6 +22,7 @@
 #include <Qt3DRender/QGeometryRenderer>
 #include <Qt3DRender/QPointLight>
 #include <Qt3DRender/QRenderCapture>
+#include <Qt3DRender/QRenderSettings>
 
 #include <QGenericMatrix>
 #include <QGuiApplication>
@@ -155,6 +156,9 @@ Qt3DSceneView::Qt3DSceneView() {
     m_capture = new Qt3DRender::QRenderCapture;
     m_window->activeFrameGraph()->setParent(m_capture);
     m_window->setActiveFrameGraph(m_capture);
+    // Software GL is fill-rate bound on two cores: draw when the scene changes (a new snapshot,
+    // a camera move), not continuously, so that the simulation and the window keep their share.
+    m_window->renderSettings()->setRenderPolicy(Qt3DRender::QRenderSettings::OnDemand);
     m_container = QWidget::createWindowContainer(m_window);
     m_container->setMinimumSize(400, 300);
     m_container->setFocusPolicy(Qt::NoFocus);
