@@ -176,13 +176,14 @@ double PlotPanel::measuredNutationPeriod(double window) const {
     double mean = 0;
     for (std::size_t i = start; i < t.size(); ++i) mean += y[i];
     mean /= static_cast<double>(t.size() - start);
-    std::vector<double> crossings;
+    // Upward crossings only: an offset of the mean shifts every one of them alike.
+    std::vector<double> rising;
     for (std::size_t i = start + 1; i < t.size(); ++i) {
         const double a = y[i - 1] - mean, b = y[i] - mean;
-        if ((a < 0) != (b < 0)) crossings.push_back(t[i - 1] - a * (t[i] - t[i - 1]) / (b - a));
+        if (a < 0 && b >= 0) rising.push_back(t[i - 1] - a * (t[i] - t[i - 1]) / (b - a));
     }
-    if (crossings.size() < 4) return NAN;
-    return 2.0 * (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+    if (rising.size() < 3) return NAN;
+    return (rising.back() - rising.front()) / static_cast<double>(rising.size() - 1);
 }
 
 double PlotPanel::windowSeconds() const { return m_window->value(); }

@@ -12,7 +12,7 @@
 #include <Qt3DExtras/QOrbitCameraController>
 #include <Qt3DExtras/QPhongAlphaMaterial>
 #include <Qt3DExtras/QPhongMaterial>
-#include <Qt3DExtras/QPlaneMesh>
+#include <Qt3DExtras/QPerVertexColorMaterial>
 #include <Qt3DExtras/QSphereMesh>
 #include <Qt3DExtras/QTorusMesh>
 #include <Qt3DExtras/Qt3DWindow>
@@ -204,13 +204,36 @@ void Qt3DSceneView::buildScene(double radius) {
     m_radius = radius;
     const float r = static_cast<float>(radius);
 
-    // Floor: a plane (its mesh lies in x-z, normal +y: turned into x-y) and a 0.25 m grid.
-    auto* floorMesh = new Qt3DExtras::QPlaneMesh(m_world);
-    floorMesh->setWidth(12);
-    floorMesh->setHeight(12);
-    Qt3DCore::QTransform* floorAt = nullptr;
-    part(m_world, floorMesh, solid(m_world, QColor(238, 236, 228)), &floorAt);
-    floorAt->setRotation(QQuaternion::fromAxisAndAngle(1, 0, 0, 90));
+    // Floor: an unlit quad (per-vertex colour: the cheapest fragments on software GL, where the
+    // floor covers most of the view) and a 0.25 m grid.
+    {
+        const float h = 6.0f;
+        const float floorVertices[] = {-h, -h, 0, h, -h, 0, h, h, 0, -h, -h, 0, h, h, 0, -h, h, 0};
+        std::vector<float> colours;
+        for (int i = 0; i < 6; ++i) colours.insert(colours.end(), {0.93f, 0.925f, 0.89f});
+        auto* entity = new Qt3DCore::QEntity(m_world);
+        auto* geometry = new Qt3DCore::QGeometry(entity);
+        const auto attribute = [&](const char* name, const float* data, int floats) {
+            auto* buffer = new Qt3DCore::QBuffer(geometry);
+            buffer->setData(QByteArray(reinterpret_cast<const char*>(data), floats * static_cast<int>(sizeof(float))));
+            auto* a = new Qt3DCore::QAttribute(geometry);
+            a->setName(name);
+            a->setVertexBaseType(Qt3DCore::QAttribute::Float);
+            a->setVertexSize(3);
+            a->setAttributeType(Qt3DCore::QAttribute::VertexAttribute);
+            a->setBuffer(buffer);
+            a->setByteStride(3 * sizeof(float));
+            a->setCount(static_cast<uint>(floats / 3));
+            geometry->addAttribute(a);
+        };
+        attribute(Qt3DCore::QAttribute::defaultPositionAttributeName().toLatin1().constData(), floorVertices, 18);
+        attribute(Qt3DCore::QAttribute::defaultColorAttributeName().toLatin1().constData(), colours.data(), 18);
+        auto* renderer = new Qt3DRender::QGeometryRenderer(entity);
+        renderer->setGeometry(geometry);
+        renderer->setPrimitiveType(Qt3DRender::QGeometryRenderer::Triangles);
+        entity->addComponent(renderer);
+        entity->addComponent(new Qt3DExtras::QPerVertexColorMaterial(entity));
+    }
     {
         std::vector<float> v;
         const float half = 6.0f, step = 0.25f;
