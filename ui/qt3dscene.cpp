@@ -67,6 +67,35 @@ Qt3DCore::QEntity* part(Qt3DCore::QEntity* parent, Qt3DCore::QComponent* mesh, Q
     return e;
 }
 
+// A vertex attribute of three floats per vertex, read from buffer.
+void addVec3Attribute(Qt3DCore::QGeometry* geometry, const QString& name, Qt3DCore::QBuffer* buffer, uint count) {
+    auto* a = new Qt3DCore::QAttribute(geometry);
+    a->setName(name);
+    a->setVertexBaseType(Qt3DCore::QAttribute::Float);
+    a->setVertexSize(3);
+    a->setAttributeType(Qt3DCore::QAttribute::VertexAttribute);
+    a->setBuffer(buffer);
+    a->setByteStride(3 * sizeof(float));
+    a->setCount(count);
+    geometry->addAttribute(a);
+}
+
+Qt3DCore::QBuffer* bufferOf(Qt3DCore::QGeometry* geometry, const std::vector<float>& floats) {
+    auto* buffer = new Qt3DCore::QBuffer(geometry);
+    buffer->setData(QByteArray(reinterpret_cast<const char*>(floats.data()), static_cast<int>(floats.size() * sizeof(float))));
+    return buffer;
+}
+
+// An entity drawing geometry as the given primitives; returns its renderer.
+Qt3DRender::QGeometryRenderer* addGeometryEntity(Qt3DCore::QEntity* entity, Qt3DCore::QGeometry* geometry,
+                                                 Qt3DRender::QGeometryRenderer::PrimitiveType type) {
+    auto* renderer = new Qt3DRender::QGeometryRenderer(entity);
+    renderer->setGeometry(geometry);
+    renderer->setPrimitiveType(type);
+    entity->addComponent(renderer);
+    return renderer;
+}
+
 }  // namespace
 
 // A shaft and a cone from an origin along a vector, in the z-up world.
@@ -208,30 +237,14 @@ void Qt3DSceneView::buildScene(double radius) {
     // floor covers most of the view) and a 0.25 m grid.
     {
         const float h = 6.0f;
-        const float floorVertices[] = {-h, -h, 0, h, -h, 0, h, h, 0, -h, -h, 0, h, h, 0, -h, h, 0};
+        const std::vector<float> corners = {-h, -h, 0, h, -h, 0, h, h, 0, -h, -h, 0, h, h, 0, -h, h, 0};
         std::vector<float> colours;
         for (int i = 0; i < 6; ++i) colours.insert(colours.end(), {0.93f, 0.925f, 0.89f});
         auto* entity = new Qt3DCore::QEntity(m_world);
         auto* geometry = new Qt3DCore::QGeometry(entity);
-        const auto attribute = [&](const char* name, const float* data, int floats) {
-            auto* buffer = new Qt3DCore::QBuffer(geometry);
-            buffer->setData(QByteArray(reinterpret_cast<const char*>(data), floats * static_cast<int>(sizeof(float))));
-            auto* a = new Qt3DCore::QAttribute(geometry);
-            a->setName(name);
-            a->setVertexBaseType(Qt3DCore::QAttribute::Float);
-            a->setVertexSize(3);
-            a->setAttributeType(Qt3DCore::QAttribute::VertexAttribute);
-            a->setBuffer(buffer);
-            a->setByteStride(3 * sizeof(float));
-            a->setCount(static_cast<uint>(floats / 3));
-            geometry->addAttribute(a);
-        };
-        attribute(Qt3DCore::QAttribute::defaultPositionAttributeName().toLatin1().constData(), floorVertices, 18);
-        attribute(Qt3DCore::QAttribute::defaultColorAttributeName().toLatin1().constData(), colours.data(), 18);
-        auto* renderer = new Qt3DRender::QGeometryRenderer(entity);
-        renderer->setGeometry(geometry);
-        renderer->setPrimitiveType(Qt3DRender::QGeometryRenderer::Triangles);
-        entity->addComponent(renderer);
+        addVec3Attribute(geometry, Qt3DCore::QAttribute::defaultPositionAttributeName(), bufferOf(geometry, corners), 6);
+        addVec3Attribute(geometry, Qt3DCore::QAttribute::defaultColorAttributeName(), bufferOf(geometry, colours), 6);
+        addGeometryEntity(entity, geometry, Qt3DRender::QGeometryRenderer::Triangles);
         entity->addComponent(new Qt3DExtras::QPerVertexColorMaterial(entity));
     }
     {
@@ -243,45 +256,22 @@ void Qt3DSceneView::buildScene(double radius) {
         }
         auto* entity = new Qt3DCore::QEntity(m_world);
         auto* geometry = new Qt3DCore::QGeometry(entity);
-        auto* buffer = new Qt3DCore::QBuffer(geometry);
-        buffer->setData(QByteArray(reinterpret_cast<const char*>(v.data()), static_cast<int>(v.size() * sizeof(float))));
-        auto* position = new Qt3DCore::QAttribute(geometry);
-        position->setName(Qt3DCore::QAttribute::defaultPositionAttributeName());
-        position->setVertexBaseType(Qt3DCore::QAttribute::Float);
-        position->setVertexSize(3);
-        position->setAttributeType(Qt3DCore::QAttribute::VertexAttribute);
-        position->setBuffer(buffer);
-        position->setByteStride(3 * sizeof(float));
-        position->setCount(static_cast<uint>(v.size() / 3));
-        geometry->addAttribute(position);
-        auto* renderer = new Qt3DRender::QGeometryRenderer(entity);
-        renderer->setGeometry(geometry);
-        renderer->setPrimitiveType(Qt3DRender::QGeometryRenderer::Lines);
-        entity->addComponent(renderer);
+        addVec3Attribute(geometry, Qt3DCore::QAttribute::defaultPositionAttributeName(), bufferOf(geometry, v),
+                         static_cast<uint>(v.size() / 3));
+        addGeometryEntity(entity, geometry, Qt3DRender::QGeometryRenderer::Lines);
         auto* gridMaterial = solid(entity, QColor(150, 156, 164));
         gridMaterial->setAmbient(QColor(150, 156, 164));
         entity->addComponent(gridMaterial);
     }
 
-    // The contact trail: a line strip updated from the samples.
+    // The contact trail: a line strip updated from the samples. An empty buffer makes the
+    // renderer complain every frame: it holds one vertex and draws none until samples come.
     {
         auto* entity = new Qt3DCore::QEntity(m_world);
         auto* geometry = new Qt3DCore::QGeometry(entity);
-        m_trailBuffer = new Qt3DCore::QBuffer(geometry);
-        auto* position = new Qt3DCore::QAttribute(geometry);
-        position->setName(Qt3DCore::QAttribute::defaultPositionAttributeName());
-        position->setVertexBaseType(Qt3DCore::QAttribute::Float);
-        position->setVertexSize(3);
-        position->setAttributeType(Qt3DCore::QAttribute::VertexAttribute);
-        position->setBuffer(m_trailBuffer);
-        position->setByteStride(3 * sizeof(float));
-        position->setCount(0);
-        geometry->addAttribute(position);
-        m_trailRenderer = new Qt3DRender::QGeometryRenderer(entity);
-        m_trailRenderer->setGeometry(geometry);
-        m_trailRenderer->setPrimitiveType(Qt3DRender::QGeometryRenderer::LineStrip);
-        m_trailBuffer->setData(QByteArray(3 * sizeof(float), '\0'));
-        entity->addComponent(m_trailRenderer);
+        m_trailBuffer = bufferOf(geometry, {0, 0, 0});
+        addVec3Attribute(geometry, Qt3DCore::QAttribute::defaultPositionAttributeName(), m_trailBuffer, 0);
+        m_trailRenderer = addGeometryEntity(entity, geometry, Qt3DRender::QGeometryRenderer::LineStrip);
         auto* trailMaterial = solid(entity, QColor(20, 90, 200));
         trailMaterial->setAmbient(QColor(20, 90, 200));
         entity->addComponent(trailMaterial);
@@ -389,7 +379,6 @@ void Qt3DSceneView::clearTrail() {
 void Qt3DSceneView::updateTrail() {
     if (!m_trailDirty) return;
     m_trailDirty = false;
-    // An empty buffer makes the renderer complain every frame: keep one vertex, draw none.
     QByteArray bytes = m_trail.empty() ? QByteArray(3 * sizeof(float), '\0')
                                        : QByteArray(reinterpret_cast<const char*>(m_trail.data()),
                                                     static_cast<int>(m_trail.size() * sizeof(QVector3D)));
