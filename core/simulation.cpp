@@ -11,7 +11,12 @@ namespace {
 constexpr double kEventTimeTolerance = 1e-12;  // s: bracket width at which an event is located
 constexpr int kMaxEventsAtOneInstant = 50;     // more switches than this within 1e-9 s: chattering
 constexpr double kNormDriftLimit = 1e-9;       // |p|, |q| drift that triggers a correction
-constexpr int kEventCount = 3;                 // contact switch, lift-off, slip speed floor
+constexpr int kEventCount = 3;
+// A run whose steps average below kMinMeanStep over kStiffWindow steps is stopped: the
+// equations have become too stiff for explicit steppers (a tiny v_eps with a large mu_r, say),
+// and going on would hang the program for hours.
+constexpr long kStiffWindow = 20000;
+constexpr double kMinMeanStep = 1e-7;  // s                 // contact switch, lift-off, slip speed floor
 // s: the longest extrapolation from the slip-speed floor to |Psi| = 0 (see eventValue).
 constexpr double kMaxStickExtrapolation = 1e-6;
 
@@ -142,6 +147,8 @@ void Simulation::project(State& x) const {
 }
 
 void Simulation::restart(State x, double t) {
+    m_windowSteps = m_stepper->steps();
+    m_windowStart = t;
     updateControllerContext(t);
     // A step in the controller input can make the stick force inadmissible at once.
     if (m_context.mode == ContactMode::Stick) chooseContactMode(x, t, true);
@@ -322,6 +329,20 @@ RunStatus Simulation::advanceTo(double tEnd, const SampleSink& sink, bool stopEx
             stop(RunStatus::IntegratorFailure,
                  fmt("integrator failure at t = %.9f s: ", time()) + e.what(), time());
             return m_status;
+        }
+        if (m_stepper->steps() - m_windowSteps >= kStiffWindow) {
+            const double mean = (time() - m_windowStart) / static_cast<double>(m_stepper->steps() - m_windowSteps);
+            if (mean < kMinMeanStep) {
+                stop(RunStatus::IntegratorFailure,
+                     fmt("integrator failure at t = %.9f s: the mean step over the last 20000 steps is %.2g s; the "
+                         "equations are too stiff here for explicit steppers (for example a large mu_r with a tiny "
+                         "v_eps)",
+                         time(), mean),
+                     time());
+                return m_status;
+            }
+            m_windowSteps = m_stepper->steps();
+            m_windowStart = time();
         }
         if (!finite(m_stepper->state())) {
             stop(RunStatus::IntegratorFailure,

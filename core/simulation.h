@@ -111,6 +111,8 @@ private:
     double m_stopTime = 0;
     std::vector<Event> m_events;
     int m_eventsAtOneInstant = 0;
+    long m_windowSteps = 0;     // stiffness guard: steps and time at the window's start
+    double m_windowStart = 0;
 };
 
 // Sample from a bare state (used for the first sample and by sampleAt).

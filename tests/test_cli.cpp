@@ -5,6 +5,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QElapsedTimer>
 #include <QProcess>
 #include <QTemporaryDir>
 
@@ -19,6 +20,7 @@ private slots:
     void unwritableCsvIsRefused();
     void liftOffStopsWithExit3AndKeepsData();
     void csvAndSummary();
+    void tooStiffStopsInsteadOfHanging();
     void listsEveryParameter();
 
 private:
@@ -94,6 +96,17 @@ void TestCli::liftOffStopsWithExit3AndKeepsData() {
     const QJsonObject o = QJsonDocument::fromJson(s.readAll()).object();
     QCOMPARE(o["status"].toString(), QString("lift_off"));
     QVERIFY(o["final_state"].toObject()["t"].toDouble() > 0.0166);
+}
+
+void TestCli::tooStiffStopsInsteadOfHanging() {
+    // Allowed values, absurd together: rolling friction 1 m regularised over 1e-6 m/s has a
+    // time scale of ~1e-8 s. The run must stop with the reason, not take hours.
+    QElapsedTimer clock;
+    clock.start();
+    const Result r = run({"--headless", "--preset", "case2", "--duration", "2", "--set", "mu_r=1", "--set", "v_eps=1e-6"});
+    QCOMPARE(r.code, 3);
+    QVERIFY2(r.err.contains("too stiff"), qPrintable(r.err));
+    QVERIFY(clock.elapsed() < 20000);
 }
 
 void TestCli::csvAndSummary() {
