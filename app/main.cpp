@@ -3,6 +3,7 @@
 #include "gui.h"
 #include "headless.h"
 
+#include <cstdlib>
 #include <iostream>
 
 int main(int argc, char** argv) {
@@ -27,7 +28,16 @@ int main(int argc, char** argv) {
         std::cout << app::parameterListText();
         return app::kExitOk;
     }
-    if (!cl.headless) return app::runGui(argc, argv, cl);
+    if (!cl.headless) {
+        // Without a display Qt would abort with a platform-plugin message; say what to do instead.
+        const bool display = std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY") || std::getenv("QT_QPA_PLATFORM");
+        if (!display) {
+            std::cerr << "gyrosphere: error: no display to open the window on (DISPLAY is not set); run with "
+                         "--headless, under xvfb-run, or with QT_QPA_PLATFORM=offscreen\n";
+            return app::kExitBadInput;
+        }
+        return app::runGui(argc, argv, cl);
+    }
     try {
         return app::runHeadless(cl, std::cout, std::cerr);
     } catch (const InputError& e) {
