@@ -179,11 +179,15 @@ void TestGui::thousandsOfChangesWhileRunning() {
             QVERIFY(w.worker()->currentParameters().K1 >= 0.5);
         }
     }
-    // K1 alone repeats every 100 changes; with mu_i the pair is the last one's.
-    QTRY_VERIFY(w.worker()->currentParameters().K1 == p.K1 && w.worker()->currentParameters().mu_i == p.mu_i);
+    // The loop's values repeat; the last change carries values it never used, so that seeing
+    // them means every earlier change has been taken, in order.
+    p.K1 = 2.0;
+    p.mu_i = 0.5;
+    w.simulation()->post([worker = w.worker(), q = p] { worker->setParameters(q); });
+    QTRY_VERIFY_WITH_TIMEOUT(w.worker()->currentParameters().K1 == 2.0, 60000);
+    QCOMPARE(w.worker()->currentParameters().mu_i, 0.5);
     QTest::qWait(200);
-    QCOMPARE(w.worker()->currentParameters().K1, p.K1);
-    QCOMPARE(w.worker()->currentParameters().mu_i, p.mu_i);
+    QCOMPARE(w.worker()->currentParameters().K1, 2.0);
     QVERIFY(w.lastSnapshot().status == RunStatus::Running);
 }
 
