@@ -326,7 +326,16 @@ void MainWindow::frame() {
         }
     }
     m_plots->append(s.newSamples, s.parameters);
-    m_scene->showSnapshot(s);
+    // The 3D view at 30 Hz: on software GL every scene change costs a full redraw, which would
+    // otherwise take the CPU the window and the simulation need. Its trail gets every sample.
+    m_sceneSamples.insert(m_sceneSamples.end(), s.newSamples.begin(), s.newSamples.end());
+    if (m_framesHandled % 2 == 0 || s.generation != m_sceneGeneration) {
+        Snapshot forScene = s;
+        forScene.newSamples = std::move(m_sceneSamples);
+        m_sceneSamples.clear();
+        m_scene->showSnapshot(forScene);
+        m_sceneGeneration = s.generation;
+    }
     m_plots->refresh(s.t, 2);  // each of the 8 plots at 15 Hz
     if (s.editsApplied >= m_editsPosted) m_parameters->showParameters(s.resetParameters);
     updateStatus(s);

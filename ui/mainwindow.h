@@ -79,7 +79,9 @@ private:
     std::deque<double> m_frameWork;
     SceneOptions m_sceneOptions;
     std::set<int> m_driveKeys;
-    long m_editsPosted = 0;  // parameter edits sent to the simulation
+    long m_editsPosted = 0;
+    std::vector<Sample> m_sceneSamples;  // samples the 3D view has not seen yet
+    int m_sceneGeneration = -1;  // parameter edits sent to the simulation
 
     QComboBox* m_preset = nullptr;
     QLabel* m_presetText = nullptr;
