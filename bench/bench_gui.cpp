@@ -72,9 +72,11 @@ double minimalSceneFps(QSize size, int ms) {
     return (frames - start) * 1000.0 / ms;
 }
 
-// Frames per second of gyrosphere's 3D view, fed by the paced simulation at 1x.
+// Frames per second of gyrosphere's 3D view, fed by the paced simulation at 1x. Both scenes draw
+// continuously here (the window itself draws on demand), so the two counts are the same kind.
 double sceneViewFps(QSize size, int ms) {
     Qt3DSceneView view;
+    view.setContinuousRendering(true);
     view.widget()->resize(size);
     view.widget()->show();
     SimulationThread sim(presetParameters(*findPreset("case2")), "case2", SimulationSettings{});
@@ -102,7 +104,7 @@ int main(int argc, char** argv) {
     const bool gl = openGlUnavailableReason().isEmpty();
     if (!gl) std::printf("no OpenGL here (%s): the 3D figures need xvfb-run\n", qPrintable(openGlUnavailableReason()));
 
-    if (gl) std::printf("3D view against a minimal Qt3D scene, same viewport, 5 s each, alternated twice:\n");
+    if (gl) std::printf("3D view against a minimal Qt3D scene, same viewport, both drawing continuously, 5 s each, alternated twice:\n");
     for (QSize size : {QSize(640, 400), QSize(1280, 800)}) {
         if (!gl) break;
         std::vector<double> bare, ours;

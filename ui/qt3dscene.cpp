@@ -364,6 +364,11 @@ void Qt3DSceneView::buildScene(double radius) {
     m_slipCueEntity->setEnabled(false);
 }
 
+void Qt3DSceneView::setContinuousRendering(bool on) {
+    m_window->renderSettings()->setRenderPolicy(on ? Qt3DRender::QRenderSettings::Always
+                                                   : Qt3DRender::QRenderSettings::OnDemand);
+}
+
 void Qt3DSceneView::setOptions(const SceneOptions& o) {
     m_options = o;
     m_rateArrow->setVisible(o.showShellRate);

@@ -42,6 +42,9 @@ public:
     void captureFrame(std::function<void(const QImage&)> done) override;
     long framesDrawn() const override { return m_frames; }
     Qt3DExtras::Qt3DWindow* window() const { return m_window; }
+    // Draw every frame (Qt3D's "Always") instead of on demand: for measuring the draw rate
+    // against another scene under the same policy.
+    void setContinuousRendering(bool on);
 
 private:
     void buildScene(double radius);
