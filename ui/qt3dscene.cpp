@@ -227,7 +227,11 @@ Qt3DSceneView::Qt3DSceneView() {
     m_window->setRootEntity(m_root);
 }
 
-Qt3DSceneView::~Qt3DSceneView() = default;
+Qt3DSceneView::~Qt3DSceneView() {
+    // A container placed in a layout belongs to its parent; a free-standing one is ours, and
+    // left alive its Qt3D window would go on drawing.
+    if (m_container != nullptr && m_container->parent() == nullptr) delete m_container;
+}
 
 void Qt3DSceneView::buildScene(double radius) {
     m_radius = radius;
