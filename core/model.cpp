@@ -51,20 +51,28 @@ Vec3 Model::contactSlipVelocity(const State& x, const Parameters& p) {
     return vec3At(x, idx::v) + vec3At(x, idx::w1).cross(rs);
 }
 
-Vec3 Model::motorTorque(const State& x, const SegmentContext& ctx) {
+namespace {
+
+// tau2^(2) from the case frame C2 = A^(0,2) and the inertial rates w1, w2.
+Vec3 motorTorqueIn(const Mat3& C2, const Vec3& w1, const Vec3& w2, const SegmentContext& ctx) {
     const Parameters& p = *ctx.params;
     switch (p.controller) {
     case ControllerKind::None: return Vec3::Zero();
     case ControllerKind::Impulse: return ctx.impulseActive ? p.impulse : Vec3::Zero();
     case ControllerKind::Feedback: {
-        const Mat3 C2 = rotationMatrix(quatAt(x, idx::p)) * rotationMatrix(quatAt(x, idx::q));
-        const Vec3 w1 = vec3At(x, idx::w1), w2 = vec3At(x, idx::w2);
         Vec3 caseRate = C2.transpose() * w2;  // omega_20^(2)
         caseRate.z() = 0;
         return p.K1 * (C2.transpose() * (w1 - ctx.desiredShellRate)) - p.K2 * caseRate;
     }
     }
     return Vec3::Zero();
+}
+
+}  // namespace
+
+Vec3 Model::motorTorque(const State& x, const SegmentContext& ctx) {
+    const Mat3 C2 = rotationMatrix(quatAt(x, idx::p)) * rotationMatrix(quatAt(x, idx::q));
+    return motorTorqueIn(C2, vec3At(x, idx::w1), vec3At(x, idx::w2), ctx);
 }
 
 void Model::derivative(const State& x, State& dxdt, const SegmentContext& ctx, ContactSolution* out) {
@@ -97,7 +105,7 @@ void Model::derivative(const State& x, State& dxdt, const SegmentContext& ctx, C
     const Vec3 g3 = f.thd * (f.I3 * f.w2.cross(f.e)) + f.w3.cross(f.I3 * f.w3);
 
     // Applied generalized forces Q, then rhs = Q - h.
-    const Vec3 tau2 = motorTorque(x, ctx);
+    const Vec3 tau2 = motorTorqueIn(f.C2, f.w1, f.w2, ctx);
     Vec3 internal = f.C2 * tau2;  // torque on the case from the shell, inertial
     if (p.friction_internal) internal -= p.mu_i * (f.w2 - f.w1);
     Vec10 rhs;

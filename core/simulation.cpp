@@ -11,13 +11,12 @@ namespace {
 constexpr double kEventTimeTolerance = 1e-12;  // s: bracket width at which an event is located
 constexpr int kMaxEventsAtOneInstant = 50;     // more switches than this within 1e-9 s: chattering
 constexpr double kNormDriftLimit = 1e-9;       // |p|, |q| drift that triggers a correction
-constexpr int kEventCount = 3;
 // A run whose steps average below kMinMeanStep over kStiffWindow steps is stopped: the
 // equations have become too stiff for explicit steppers (a tiny v_eps with a large mu_r, say),
 // and going on would hang the program for hours.
 constexpr long kStiffWindow = 20000;
 constexpr double kMinMeanStep = 1e-7;  // s                 // contact switch, lift-off, slip speed floor
-// s: the longest extrapolation from the slip-speed floor to |Psi| = 0 (see eventValue).
+// s: the longest extrapolation from the slip-speed floor to |Psi| = 0 (see eventValues).
 constexpr double kMaxStickExtrapolation = 1e-6;
 
 double timeSlack(double t) { return 1e-12 * std::max(1.0, std::abs(t)); }
@@ -155,7 +154,7 @@ void Simulation::restart(State x, double t) {
     project(x);
     m_stepper->start(x, t);
     m_firstStepOfSegment = true;
-    for (int i = 0; i < kEventCount; ++i) m_eventStart[i] = eventValue(x, i);
+    eventValues(x, m_eventStart);
 }
 
 double Simulation::slipSpeedFloor(const State& x) const {
@@ -166,19 +165,20 @@ double Simulation::slipSpeedFloor(const State& x) const {
     return 1e-8 + 1e3 * (s.atol + s.rtol * vec3At(x, idx::v).norm());
 }
 
-double Simulation::eventValue(const State& x, int which) const {
-    // Convention: the event happens where the value goes from negative to >= 0.
-    if (which == 0 && m_context.mode == ContactMode::Frictionless) return -1.0;
-    if (which == 2) {
-        if (m_context.mode != ContactMode::Slip) return -1.0;
-        return slipSpeedFloor(x) - Model::contactSlipVelocity(x, m_params).norm();  // |Psi| falls to the floor
-    }
+void Simulation::eventValues(const State& x, double (&g)[kEventCount]) const {
+    // Convention: an event happens where its value goes from negative to >= 0. One contact
+    // solution serves all three.
     ContactSolution c;
     State dxdt;
     Model::derivative(x, dxdt, m_context, &c);
-    if (which == 1) return -c.normalForce;  // lift-off: lambda_Phi reaches zero
-    if (m_context.mode == ContactMode::Stick) return c.frictionForce.norm() - m_params.mu * c.normalForce;
-    return -Model::contactSlipVelocity(x, m_params).dot(m_context.slipReference);  // Psi reaches zero
+    const Vec3 psi = Model::contactSlipVelocity(x, m_params);
+    switch (m_context.mode) {
+    case ContactMode::Stick: g[0] = c.frictionForce.norm() - m_params.mu * c.normalForce; break;  // leaves the cone
+    case ContactMode::Slip: g[0] = -psi.dot(m_context.slipReference); break;                     // Psi reaches zero
+    case ContactMode::Frictionless: g[0] = -1.0; break;
+    }
+    g[1] = -c.normalForce;  // lift-off: lambda_Phi reaches zero
+    g[2] = m_context.mode == ContactMode::Slip ? slipSpeedFloor(x) - psi.norm() : -1.0;  // |Psi| falls to the floor
 }
 
 double Simulation::nextBoundary(double t, double tEnd) const {
@@ -228,8 +228,8 @@ void Simulation::stop(RunStatus status, const std::string& reason, double t) {
 bool Simulation::handleEvents(const SampleSink& sink) {
     const double t0 = m_stepper->previousTime(), t1 = m_stepper->time();
     const Rhs rhs{&m_context, &m_evaluations};
-    double g1[kEventCount];
-    for (int i = 0; i < kEventCount; ++i) g1[i] = eventValue(m_stepper->state(), i);
+    double g1[kEventCount], g[kEventCount];
+    eventValues(m_stepper->state(), g1);
     double tEvent = INFINITY;
     int which = -1;
     State x;
@@ -242,7 +242,8 @@ bool Simulation::handleEvents(const SampleSink& sink) {
             const double mid = 0.5 * (lo + hi);
             if (mid <= lo || mid >= hi) break;
             m_stepper->stateAt(rhs, mid, x);
-            (eventValue(x, i) >= 0 ? hi : lo) = mid;
+            eventValues(x, g);
+            (g[i] >= 0 ? hi : lo) = mid;
         }
         if (hi < tEvent) {
             tEvent = hi;
@@ -257,7 +258,7 @@ bool Simulation::handleEvents(const SampleSink& sink) {
             const double speed = std::hypot(psi.x(), psi.y());
             if (speed > kSlipSpeedFloor) {
                 m_context.slipReference = Vec3(psi.x(), psi.y(), 0) / speed;
-                g1[0] = eventValue(m_stepper->state(), 0);
+                g1[0] = -psi.dot(m_context.slipReference);  // the slip event's value with the new reference
             }
         }
         std::copy(g1, g1 + kEventCount, m_eventStart);

@@ -91,7 +91,8 @@ private:
     void updateControllerContext(double t);
     double nextBoundary(double t, double tEnd) const;
     void emitSamples(double upTo, const SampleSink& sink);
-    double eventValue(const State& x, int which) const;
+    static constexpr int kEventCount = 3;  // contact switch, lift-off, slip speed floor
+    void eventValues(const State& x, double (&g)[kEventCount]) const;
     bool handleEvents(const SampleSink& sink);
     void stop(RunStatus status, const std::string& reason, double t);
     void project(State& x) const;
@@ -105,7 +106,7 @@ private:
     long m_nextSample = 0;
     std::deque<Sample> m_pendingSamples;  // taken before an external restart, not yet emitted
     bool m_firstStepOfSegment = true;
-    double m_eventStart[3] = {0, 0, 0};  // event functions at the current step's start
+    double m_eventStart[kEventCount] = {0, 0, 0};  // event functions at the current step's start
     RunStatus m_status = RunStatus::Running;
     std::string m_stopReason;
     double m_stopTime = 0;
