@@ -151,7 +151,7 @@ int runHeadless(const CommandLine& cl, std::ostream& out, std::ostream& err) {
     const double hDriftRelative = h0 > 0 ? maxHDrift / h0 : maxHDrift;
     const double e0 = std::abs(first.diagnostics.energy);
     const double energyDriftRelative = e0 > 0 ? maxEnergyChange / e0 : maxEnergyChange;
-    const Diagnostics endDiag = diagnose(final.x, cl.parameters);
+    const Diagnostics& endDiag = final.diagnostics;
 
     const auto& integ = cl.settings.integrator;
     if (summary.active()) {

@@ -310,11 +310,7 @@ void validate(const Parameters& p) {
     // Ranges and finiteness of every row: re-parse each formatted value through the table.
     for (const auto& spec : kTable) {
         Parameters scratch = p;
-        const std::string text = formatParameter(p, spec);
-        if (text.find("nan") != std::string::npos || text.find("inf") != std::string::npos)
-            throw InputError("parameter " + std::string(spec.name) + " = " + text + " is not finite (allowed: " +
-                             allowedText(spec) + ")");
-        setParameter(scratch, spec.name, text);
+        setParameter(scratch, spec.name, formatParameter(p, spec));  // rejects nan and inf too
     }
     checkTriangle(p, "J1", p.J1);
     checkTriangle(p, "J2", p.J2);

@@ -50,7 +50,6 @@ public:
 
     void start(const State& x, double t) override {
         m_dense.initialize(x, t, m_trialStep);
-        m_started = true;
     }
     void step(const Rhs& rhs, double tMax) override {
         const double t = m_dense.current_time();
@@ -74,7 +73,6 @@ public:
 private:
     Dense m_dense;
     double m_trialStep;
-    bool m_started = false;
 };
 
 // Steppers without dense output. The state inside the last step comes from one fresh step of

@@ -330,10 +330,10 @@ void MainWindow::frame() {
     // otherwise take the CPU the window and the simulation need. Its trail gets every sample.
     m_sceneSamples.insert(m_sceneSamples.end(), s.newSamples.begin(), s.newSamples.end());
     if (m_framesHandled % 2 == 0 || s.generation != m_sceneGeneration) {
-        Snapshot forScene = s;
-        forScene.newSamples = std::move(m_sceneSamples);
+        std::swap(s.newSamples, m_sceneSamples);  // the view sees every sample since its last update
+        m_scene->showSnapshot(s);
+        std::swap(s.newSamples, m_sceneSamples);
         m_sceneSamples.clear();
-        m_scene->showSnapshot(forScene);
         m_sceneGeneration = s.generation;
     }
     m_plots->refresh(s.t, 2);  // each of the 8 plots at 15 Hz

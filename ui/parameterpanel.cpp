@@ -164,9 +164,7 @@ void ParameterPanel::edited(const Editor& e, double value) {
     Parameters candidate = m_current;
     setValue(candidate, e, value);
     try {
-        // The same rules as everywhere: the row's range, then the physics of the whole set.
-        setParameter(candidate, e.spec->name, formatParameter(candidate, *e.spec));
-        validate(candidate);
+        validate(candidate);  // the same rules as everywhere: every row's range, then the physics
     } catch (const InputError& err) {
         e.error->setText(QString::fromStdString(err.what()));
         e.error->show();
