@@ -35,7 +35,7 @@ target_link_libraries(gyrosphere_app PUBLIC gyrosphere_core Qt6::Core)
 
 # The window: 3D view, plots, sliders and the paced simulation thread.
 add_library(gyrosphere_ui STATIC
-  ui/simulationworker.cpp ui/plotpanel.cpp ui/parameterpanel.cpp ui/qt3dscene.cpp ui/mainwindow.cpp)
+  ui/simulationworker.cpp ui/plotpanel.cpp ui/parameterpanel.cpp ui/qt3dscene.cpp ui/scenematerials.cpp ui/mainwindow.cpp)
 target_link_libraries(gyrosphere_ui PUBLIC gyrosphere_core Qt6::Widgets Qt6::OpenGL Qt6::3DCore Qt6::3DRender
   Qt6::3DExtras Qt6::3DInput Qt6::3DLogic QCustomPlotQt6::QCustomPlotQt6)
 

@@ -1,7 +1,7 @@
 // gyrosphere's window benchmark (needs a display: `cmake --build build --target bench_gui` runs
 // it under xvfb-run). Software GL is fill-rate bound, so the 3D view is measured side by side
 // with a minimal Qt3D scene of the same viewport size, in one run.
-//   bench_gui [--memory-minutes M]   (default 10)
+//   bench_gui [--memory-minutes M] [--scene-only]   (default 10 minutes; --scene-only stops after the 3D figures)
 #include "ui/mainwindow.h"
 #include "ui/qt3dscene.h"
 
@@ -98,17 +98,20 @@ double sceneViewFps(QSize size, int ms) {
 int main(int argc, char** argv) {
     QApplication app(argc, argv);
     double memoryMinutes = 10;
-    for (int i = 1; i + 1 < argc; ++i)
-        if (QString(argv[i]) == "--memory-minutes") memoryMinutes = QString(argv[i + 1]).toDouble();
+    bool sceneOnly = false;
+    for (int i = 1; i < argc; ++i) {
+        if (QString(argv[i]) == "--memory-minutes" && i + 1 < argc) memoryMinutes = QString(argv[++i]).toDouble();
+        if (QString(argv[i]) == "--scene-only") sceneOnly = true;
+    }
     std::printf("gyrosphere window benchmark (platform %s)\n\n", qPrintable(QGuiApplication::platformName()));
     const bool gl = openGlUnavailableReason().isEmpty();
     if (!gl) std::printf("no OpenGL here (%s): the 3D figures need xvfb-run\n", qPrintable(openGlUnavailableReason()));
 
-    if (gl) std::printf("3D view against a minimal Qt3D scene, same viewport, both drawing continuously, 5 s each, alternated twice:\n");
+    if (gl) std::printf("3D view against a minimal Qt3D scene, same viewport, both drawing continuously, 5 s each, alternated three times, medians:\n");
     for (QSize size : {QSize(640, 400), QSize(1280, 800)}) {
         if (!gl) break;
         std::vector<double> bare, ours;
-        for (int rep = 0; rep < 2; ++rep) {
+        for (int rep = 0; rep < 3; ++rep) {
             bare.push_back(minimalSceneFps(size, 5000));
             ours.push_back(sceneViewFps(size, 5000));
         }
@@ -116,6 +119,8 @@ int main(int argc, char** argv) {
         std::printf("  %4dx%-4d minimal %6.1f fps, gyrosphere %6.1f fps, ratio %.2f (target >= 0.90)\n", size.width(),
                     size.height(), b, o, o / b);
     }
+
+    if (sceneOnly) return 0;
 
     WindowOptions options;
     options.presetName = "case2";

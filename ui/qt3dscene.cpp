@@ -1,6 +1,9 @@
 #include "qt3dscene.h"
 
+#include "scenematerials.h"
+
 #include <Qt3DCore/QAttribute>
+#include <Qt3DCore/QBoundingVolume>
 #include <Qt3DCore/QBuffer>
 #include <Qt3DCore/QEntity>
 #include <Qt3DCore/QGeometry>
@@ -10,17 +13,14 @@
 #include <Qt3DExtras/QCylinderMesh>
 #include <Qt3DExtras/QForwardRenderer>
 #include <Qt3DExtras/QOrbitCameraController>
-#include <Qt3DExtras/QPhongAlphaMaterial>
-#include <Qt3DExtras/QPhongMaterial>
-#include <Qt3DExtras/QPerVertexColorMaterial>
 #include <Qt3DExtras/QSphereMesh>
 #include <Qt3DExtras/QTorusMesh>
 #include <Qt3DExtras/Qt3DWindow>
 #include <Qt3DLogic/QFrameAction>
 #include <Qt3DRender/QCamera>
-#include <Qt3DRender/QDirectionalLight>
 #include <Qt3DRender/QGeometryRenderer>
-#include <Qt3DRender/QPointLight>
+#include <Qt3DRender/QMaterial>
+#include <Qt3DRender/QParameter>
 #include <Qt3DRender/QRenderCapture>
 #include <Qt3DRender/QRenderSettings>
 
@@ -29,7 +29,10 @@
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QQuaternion>
+#include <QVector4D>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 namespace gyro::ui {
@@ -37,6 +40,11 @@ namespace gyro::ui {
 namespace {
 
 constexpr std::size_t kTrailPoints = 20000;
+const QColor kShellColour(120, 170, 230);
+const QColor kFloorColour(228, 231, 236);
+const QColor kGridColour(172, 178, 188);
+const QColor kMajorGridColour(128, 134, 146);
+const QColor kShellSlipColour(235, 120, 110);
 
 QQuaternion toQuaternion(const Mat3& A) {
     float values[9];
@@ -46,15 +54,6 @@ QQuaternion toQuaternion(const Mat3& A) {
 }
 
 QVector3D toQt(const Vec3& v) { return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())}; }
-
-Qt3DExtras::QPhongMaterial* solid(Qt3DCore::QEntity* owner, const QColor& c) {
-    auto* m = new Qt3DExtras::QPhongMaterial(owner);
-    m->setDiffuse(c);
-    m->setAmbient(c.darker(250));
-    m->setSpecular(QColor(60, 60, 60));
-    m->setShininess(30);
-    return m;
-}
 
 Qt3DCore::QEntity* part(Qt3DCore::QEntity* parent, Qt3DCore::QComponent* mesh, Qt3DCore::QComponent* material,
                         Qt3DCore::QTransform** transformOut = nullptr) {
@@ -98,6 +97,68 @@ Qt3DRender::QGeometryRenderer* addGeometryEntity(Qt3DCore::QEntity* entity, Qt3D
 
 }  // namespace
 
+// A line strip on the floor that grows point by point (the contact trail, a reference path).
+// The vertex buffer is allocated once at full capacity and only the new points are uploaded;
+// the bounding volume is fixed, so that Qt3D does not read the whole strip again each frame.
+// When full, the older half is dropped.
+class Polyline {
+public:
+    Polyline(Qt3DCore::QEntity* parent, const QColor& colour, std::size_t capacity) : m_capacity(capacity) {
+        m_entity = new Qt3DCore::QEntity(parent);
+        auto* geometry = new Qt3DCore::QGeometry(m_entity);
+        m_buffer = new Qt3DCore::QBuffer(geometry);
+        m_buffer->setData(QByteArray(static_cast<int>(capacity * sizeof(QVector3D)), '\0'));
+        addVec3Attribute(geometry, Qt3DCore::QAttribute::defaultPositionAttributeName(), m_buffer, 0);
+        m_position = geometry->attributes().first();
+        addGeometryEntity(m_entity, geometry, Qt3DRender::QGeometryRenderer::LineStrip);
+        m_entity->addComponent(flatMaterial(m_entity, colour));
+        auto* bounds = new Qt3DCore::QBoundingVolume(m_entity);
+        bounds->setMinPoint(QVector3D(-1e4f, -1e4f, -1));
+        bounds->setMaxPoint(QVector3D(1e4f, 1e4f, 1));
+        m_entity->addComponent(bounds);
+        m_entity->setEnabled(false);
+    }
+    void clear() {
+        m_points.clear();
+        m_uploaded = 0;
+        m_changed = true;
+    }
+    void append(const QVector3D& p) {
+        if (!m_points.empty() && (m_points.back() - p).lengthSquared() < 1e-8f) return;
+        if (m_points.size() == m_capacity) {
+            m_points.erase(m_points.begin(), m_points.begin() + static_cast<std::ptrdiff_t>(m_capacity / 2));
+            m_uploaded = 0;
+        }
+        m_points.push_back(p);
+        m_changed = true;
+    }
+    void setVisible(bool v) {
+        m_visible = v;
+        m_entity->setEnabled(v && m_points.size() >= 2);
+    }
+    // Uploads the points added since the last flush.
+    void flush() {
+        if (!m_changed) return;
+        m_changed = false;
+        if (m_points.size() > m_uploaded)
+            m_buffer->updateData(static_cast<int>(m_uploaded * sizeof(QVector3D)),
+                                 QByteArray(reinterpret_cast<const char*>(m_points.data() + m_uploaded),
+                                            static_cast<int>((m_points.size() - m_uploaded) * sizeof(QVector3D))));
+        m_uploaded = m_points.size();
+        m_position->setCount(static_cast<uint>(m_points.size()));
+        m_entity->setEnabled(m_visible && m_points.size() >= 2);
+    }
+    std::size_t size() const { return m_points.size(); }
+
+private:
+    Qt3DCore::QEntity* m_entity;
+    Qt3DCore::QBuffer* m_buffer;
+    Qt3DCore::QAttribute* m_position;
+    std::vector<QVector3D> m_points;
+    std::size_t m_capacity, m_uploaded = 0;
+    bool m_changed = false, m_visible = true;
+};
+
 // A shaft and a cone from an origin along a vector, in the z-up world.
 class Arrow {
 public:
@@ -105,7 +166,7 @@ public:
         m_entity = new Qt3DCore::QEntity(parent);
         m_transform = new Qt3DCore::QTransform(m_entity);
         m_entity->addComponent(m_transform);
-        auto* material = solid(m_entity, color);
+        auto* material = shadedMaterial(m_entity, color);
         auto* shaft = new Qt3DExtras::QCylinderMesh(m_entity);
         shaft->setRadius(thickness);
         shaft->setLength(1.0f);
@@ -180,7 +241,7 @@ std::unique_ptr<SceneView> makeSceneView() {
 
 Qt3DSceneView::Qt3DSceneView() {
     m_window = new Qt3DExtras::Qt3DWindow;
-    m_window->defaultFrameGraph()->setClearColor(QColor(178, 196, 216));
+    m_window->defaultFrameGraph()->setClearColor(kFloorColour);
     // The capture node becomes the frame graph's root, the forward renderer its child.
     m_capture = new Qt3DRender::QRenderCapture;
     m_window->activeFrameGraph()->setParent(m_capture);
@@ -210,19 +271,6 @@ Qt3DSceneView::Qt3DSceneView() {
     controller->setLinearSpeed(4.0f);
     controller->setLookSpeed(180.0f);
 
-    auto* sun = new Qt3DCore::QEntity(m_root);
-    auto* light = new Qt3DRender::QDirectionalLight(sun);
-    light->setWorldDirection(QVector3D(-0.4f, -1.0f, -0.6f));
-    light->setIntensity(0.9f);
-    sun->addComponent(light);
-    auto* lamp = new Qt3DCore::QEntity(m_root);
-    auto* point = new Qt3DRender::QPointLight(lamp);
-    point->setIntensity(0.5f);
-    auto* lampAt = new Qt3DCore::QTransform(lamp);
-    lampAt->setTranslation(QVector3D(-1.5f, 2.5f, 1.5f));
-    lamp->addComponent(point);
-    lamp->addComponent(lampAt);
-
     buildScene(0.15);
     m_window->setRootEntity(m_root);
 }
@@ -237,49 +285,45 @@ void Qt3DSceneView::buildScene(double radius) {
     m_radius = radius;
     const float r = static_cast<float>(radius);
 
-    // Floor: an unlit quad (per-vertex colour: the cheapest fragments on software GL, where the
-    // floor covers most of the view) and a 0.25 m grid.
+    // Floor: the background colour itself (a floor quad would cost a full-screen pass of
+    // fragments on software GL) under a grid of 0.25 m with a darker line every metre, fading
+    // into the background towards its edge at 4 m so that it reads as a floor, not a box.
     {
-        const float h = 6.0f;
-        const std::vector<float> corners = {-h, -h, 0, h, -h, 0, h, h, 0, -h, -h, 0, h, h, 0, -h, h, 0};
-        std::vector<float> colours;
-        for (int i = 0; i < 6; ++i) colours.insert(colours.end(), {0.93f, 0.925f, 0.89f});
-        auto* entity = new Qt3DCore::QEntity(m_world);
-        auto* geometry = new Qt3DCore::QGeometry(entity);
-        addVec3Attribute(geometry, Qt3DCore::QAttribute::defaultPositionAttributeName(), bufferOf(geometry, corners), 6);
-        addVec3Attribute(geometry, Qt3DCore::QAttribute::defaultColorAttributeName(), bufferOf(geometry, colours), 6);
-        addGeometryEntity(entity, geometry, Qt3DRender::QGeometryRenderer::Triangles);
-        entity->addComponent(new Qt3DExtras::QPerVertexColorMaterial(entity));
-    }
-    {
-        std::vector<float> v;
-        const float half = 6.0f, step = 0.25f;
-        for (float a = -half; a <= half + 1e-4f; a += step) {
-            v.insert(v.end(), {a, -half, 0.0005f, a, half, 0.0005f});
-            v.insert(v.end(), {-half, a, 0.0005f, half, a, 0.0005f});
+        const float half = 4.0f, step = 0.25f;
+        const int lines = static_cast<int>(std::lround(2 * half / step));
+        std::vector<float> positions, colours;
+        auto colourAt = [&](float x, float y, bool major) {
+            const float d = std::sqrt(x * x + y * y);
+            const float fade = std::clamp((d - 1.5f) / (half - 1.5f), 0.0f, 1.0f);
+            const QColor& line = major ? kMajorGridColour : kGridColour;
+            for (auto [l, b] : {std::pair{line.redF(), kFloorColour.redF()}, std::pair{line.greenF(), kFloorColour.greenF()},
+                                std::pair{line.blueF(), kFloorColour.blueF()}})
+                colours.push_back(static_cast<float>(l + (b - l) * fade));
+        };
+        auto segment = [&](float x0, float y0, float x1, float y1, bool major) {
+            positions.insert(positions.end(), {x0, y0, 0.0005f, x1, y1, 0.0005f});
+            colourAt(x0, y0, major);
+            colourAt(x1, y1, major);
+        };
+        for (int i = 0; i <= lines; ++i) {
+            const float a = -half + step * static_cast<float>(i);
+            const bool major = i % 4 == 0;
+            for (int j = 0; j < lines; ++j) {
+                const float b0 = -half + step * static_cast<float>(j), b1 = b0 + step;
+                segment(a, b0, a, b1, major);
+                segment(b0, a, b1, a, major);
+            }
         }
         auto* entity = new Qt3DCore::QEntity(m_world);
         auto* geometry = new Qt3DCore::QGeometry(entity);
-        addVec3Attribute(geometry, Qt3DCore::QAttribute::defaultPositionAttributeName(), bufferOf(geometry, v),
-                         static_cast<uint>(v.size() / 3));
+        const auto count = static_cast<uint>(positions.size() / 3);
+        addVec3Attribute(geometry, Qt3DCore::QAttribute::defaultPositionAttributeName(), bufferOf(geometry, positions), count);
+        addVec3Attribute(geometry, Qt3DCore::QAttribute::defaultColorAttributeName(), bufferOf(geometry, colours), count);
         addGeometryEntity(entity, geometry, Qt3DRender::QGeometryRenderer::Lines);
-        auto* gridMaterial = solid(entity, QColor(150, 156, 164));
-        gridMaterial->setAmbient(QColor(150, 156, 164));
-        entity->addComponent(gridMaterial);
+        entity->addComponent(vertexColourMaterial(entity));
     }
 
-    // The contact trail: a line strip updated from the samples. An empty buffer makes the
-    // renderer complain every frame: it holds one vertex and draws none until samples come.
-    {
-        auto* entity = new Qt3DCore::QEntity(m_world);
-        auto* geometry = new Qt3DCore::QGeometry(entity);
-        m_trailBuffer = bufferOf(geometry, {0, 0, 0});
-        addVec3Attribute(geometry, Qt3DCore::QAttribute::defaultPositionAttributeName(), m_trailBuffer, 0);
-        m_trailRenderer = addGeometryEntity(entity, geometry, Qt3DRender::QGeometryRenderer::LineStrip);
-        auto* trailMaterial = solid(entity, QColor(20, 90, 200));
-        trailMaterial->setAmbient(QColor(20, 90, 200));
-        entity->addComponent(trailMaterial);
-    }
+    m_trail = std::make_unique<Polyline>(m_world, QColor(20, 90, 200), kTrailPoints);
 
     // The shell: translucent sphere with three great circles fixed in it, so rolling shows.
     auto* shellEntity = new Qt3DCore::QEntity(m_world);
@@ -287,12 +331,8 @@ void Qt3DSceneView::buildScene(double radius) {
     shellEntity->addComponent(m_shell);
     auto* sphere = new Qt3DExtras::QSphereMesh(shellEntity);
     sphere->setRadius(r);
-    sphere->setRings(40);
-    sphere->setSlices(64);
-    m_shellMaterial = new Qt3DExtras::QPhongAlphaMaterial(shellEntity);
-    m_shellMaterial->setDiffuse(QColor(120, 170, 230));
-    m_shellMaterial->setAmbient(QColor(60, 90, 130));
-    m_shellMaterial->setAlpha(0.22f);
+    sphere->setRings(32);
+    sphere->setSlices(48);
     const QColor ringColors[] = {QColor(200, 40, 40), QColor(30, 140, 60), QColor(40, 60, 200)};
     const QQuaternion ringTurns[] = {QQuaternion::fromAxisAndAngle(0, 1, 0, 90),
                                      QQuaternion::fromAxisAndAngle(1, 0, 0, 90), QQuaternion()};
@@ -300,36 +340,20 @@ void Qt3DSceneView::buildScene(double radius) {
         auto* ring = new Qt3DExtras::QTorusMesh(shellEntity);
         ring->setRadius(r);
         ring->setMinorRadius(r * 0.025f);
-        ring->setRings(96);
-        ring->setSlices(8);
+        ring->setRings(72);
+        ring->setSlices(6);
         Qt3DCore::QTransform* at = nullptr;
-        part(shellEntity, ring, solid(shellEntity, ringColors[i]), &at);
+        part(shellEntity, ring, shadedMaterial(shellEntity, ringColors[i]), &at);
         at->setRotation(ringTurns[i]);
     }
     // A marker dot on the shell, for the eye to follow.
     auto* dot = new Qt3DExtras::QSphereMesh(shellEntity);
     dot->setRadius(r * 0.09f);
     Qt3DCore::QTransform* dotAt = nullptr;
-    part(shellEntity, dot, solid(shellEntity, QColor(250, 200, 0)), &dotAt);
+    part(shellEntity, dot, shadedMaterial(shellEntity, QColor(250, 200, 0)), &dotAt);
     dotAt->setTranslation(QVector3D(0.7071f * r, 0, 0.7071f * r));
-    // The translucent sphere last, so that what is inside shows through it.
-    auto* glass = new Qt3DCore::QEntity(shellEntity);
-    glass->addComponent(sphere);
-    glass->addComponent(m_shellMaterial);
 
     // Gyro case: a squat box; rotor: a disk with a rim marker; both centred in the shell.
-    auto* caseEntity = new Qt3DCore::QEntity(m_world);
-    m_case = new Qt3DCore::QTransform(caseEntity);
-    caseEntity->addComponent(m_case);
-    auto* box = new Qt3DExtras::QCuboidMesh(caseEntity);
-    box->setXExtent(r * 0.95f);
-    box->setYExtent(r * 0.95f);
-    box->setZExtent(r * 0.45f);
-    auto* caseMaterial = new Qt3DExtras::QPhongAlphaMaterial(caseEntity);
-    caseMaterial->setDiffuse(QColor(90, 90, 100));
-    caseMaterial->setAlpha(0.45f);
-    part(caseEntity, box, caseMaterial);
-
     auto* rotorEntity = new Qt3DCore::QEntity(m_world);
     m_rotor = new Qt3DCore::QTransform(rotorEntity);
     rotorEntity->addComponent(m_rotor);
@@ -338,14 +362,14 @@ void Qt3DSceneView::buildScene(double radius) {
     disk->setLength(r * 0.12f);
     disk->setSlices(40);
     Qt3DCore::QTransform* diskAt = nullptr;
-    part(rotorEntity, disk, solid(rotorEntity, QColor(190, 150, 60)), &diskAt);
+    part(rotorEntity, disk, shadedMaterial(rotorEntity, QColor(190, 150, 60)), &diskAt);
     diskAt->setRotation(QQuaternion::fromAxisAndAngle(1, 0, 0, 90));  // cylinder's y onto the spin axis z
     auto* marker = new Qt3DExtras::QCuboidMesh(rotorEntity);
     marker->setXExtent(r * 0.1f);
     marker->setYExtent(r * 0.1f);
     marker->setZExtent(r * 0.14f);
     Qt3DCore::QTransform* markerAt = nullptr;
-    part(rotorEntity, marker, solid(rotorEntity, QColor(40, 40, 40)), &markerAt);
+    part(rotorEntity, marker, shadedMaterial(rotorEntity, QColor(40, 40, 40)), &markerAt);
     markerAt->setTranslation(QVector3D(r * 0.3f, 0, 0));
 
     m_axisArrow = std::make_unique<Arrow>(m_world, QColor(235, 120, 0), r * 0.03f);
@@ -363,9 +387,25 @@ void Qt3DSceneView::buildScene(double radius) {
     cue->setRings(48);
     cue->setSlices(8);
     m_slipCueEntity->addComponent(cue);
-    m_slipCueEntity->addComponent(solid(m_slipCueEntity, QColor(220, 20, 20)));
+    m_slipCueEntity->addComponent(shadedMaterial(m_slipCueEntity, QColor(220, 20, 20)));
     m_slipCueEntity->addComponent(m_slipCue);
     m_slipCueEntity->setEnabled(false);
+
+    // The translucent parts last, the outermost last of all (the forward renderer draws in the
+    // order of the tree): they blend over what is already drawn and leave the depth alone.
+    auto* caseEntity = new Qt3DCore::QEntity(m_world);
+    m_case = new Qt3DCore::QTransform(caseEntity);
+    caseEntity->addComponent(m_case);
+    auto* box = new Qt3DExtras::QCuboidMesh(caseEntity);
+    box->setXExtent(r * 0.95f);
+    box->setYExtent(r * 0.95f);
+    box->setZExtent(r * 0.45f);
+    part(caseEntity, box, shadedMaterial(caseEntity, QColor(90, 90, 100), 0.45f));
+    auto* glass = new Qt3DCore::QEntity(m_world);
+    m_glass = new Qt3DCore::QTransform(glass);
+    glass->addComponent(m_glass);
+    glass->addComponent(sphere);
+    glass->addComponent(shadedMaterial(glass, kShellColour, 0.22f, &m_shellColour));
 }
 
 void Qt3DSceneView::setContinuousRendering(bool on) {
@@ -380,36 +420,18 @@ void Qt3DSceneView::setOptions(const SceneOptions& o) {
 }
 
 void Qt3DSceneView::clearTrail() {
-    m_trail.clear();
-    m_trailDirty = true;
-    updateTrail();
-}
-
-void Qt3DSceneView::updateTrail() {
-    if (!m_trailDirty) return;
-    m_trailDirty = false;
-    QByteArray bytes = m_trail.empty() ? QByteArray(3 * sizeof(float), '\0')
-                                       : QByteArray(reinterpret_cast<const char*>(m_trail.data()),
-                                                    static_cast<int>(m_trail.size() * sizeof(QVector3D)));
-    m_trailBuffer->setData(bytes);
-    auto* position = m_trailRenderer->geometry()->attributes().first();
-    position->setCount(static_cast<uint>(m_trail.size()));
+    m_trail->clear();
+    m_trail->flush();
 }
 
 void Qt3DSceneView::showSnapshot(const Snapshot& s) {
     if (s.generation != m_generation) {
         m_generation = s.generation;
-        m_trail.clear();
-        m_trailDirty = true;
+        m_trail->clear();
     }
-    for (const Sample& sample : s.newSamples) {
-        const QVector3D p(static_cast<float>(sample.x[idx::r0]), static_cast<float>(sample.x[idx::r0 + 1]), 0.002f);
-        if (!m_trail.empty() && (m_trail.back() - p).lengthSquared() < 1e-8f) continue;
-        m_trail.push_back(p);
-        m_trailDirty = true;
-    }
-    if (m_trail.size() > kTrailPoints) m_trail.erase(m_trail.begin(), m_trail.begin() + (m_trail.size() - kTrailPoints));
-    updateTrail();
+    for (const Sample& sample : s.newSamples)
+        m_trail->append(QVector3D(static_cast<float>(sample.x[idx::r0]), static_cast<float>(sample.x[idx::r0 + 1]), 0.002f));
+    m_trail->flush();
 
     const Parameters& p = s.parameters;
     const State& x = s.sample.x;
@@ -419,6 +441,8 @@ void Qt3DSceneView::showSnapshot(const Snapshot& s) {
     const QVector3D centre = toQt(vec3At(x, idx::r0));
     m_shell->setTranslation(centre);
     m_shell->setRotation(toQuaternion(C1));
+    m_glass->setTranslation(centre);
+    m_glass->setRotation(m_shell->rotation());
     m_case->setTranslation(centre);
     m_case->setRotation(toQuaternion(C2));
     m_rotor->setTranslation(centre);
@@ -429,7 +453,11 @@ void Qt3DSceneView::showSnapshot(const Snapshot& s) {
     if (m_options.showMomentum) m_momentumArrow->set(centre, toQt(s.sample.diagnostics.angularMomentum) * (0.5f));
     m_slipCueEntity->setEnabled(s.sample.slipping);
     m_slipCue->setTranslation(QVector3D(centre.x(), centre.y(), 0.003f));
-    m_shellMaterial->setDiffuse(s.sample.slipping ? QColor(235, 120, 110) : QColor(120, 170, 230));
+    if (s.sample.slipping != m_shellShowsSlip) {
+        m_shellShowsSlip = s.sample.slipping;
+        const QColor c = m_shellShowsSlip ? kShellSlipColour : kShellColour;
+        m_shellColour->setValue(QVector4D(c.redF(), c.greenF(), c.blueF(), 0.22f));
+    }
 
     if (m_options.follow) {
         // Keep the camera's offset from the sphere: the view centre moves with the centre.

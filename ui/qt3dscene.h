@@ -19,16 +19,16 @@ namespace Qt3DRender {
 class QRenderCapture;
 class QGeometryRenderer;
 class QCamera;
+class QParameter;
 }  // namespace Qt3DRender
 namespace Qt3DExtras {
 class Qt3DWindow;
-class QPhongAlphaMaterial;
-class QPhongMaterial;
 }  // namespace Qt3DExtras
 
 namespace gyro::ui {
 
 class Arrow;
+class Polyline;
 
 class Qt3DSceneView final : public SceneView {
 public:
@@ -48,7 +48,6 @@ public:
 
 private:
     void buildScene(double radius);
-    void updateTrail();
 
     Qt3DExtras::Qt3DWindow* m_window = nullptr;
     QWidget* m_container = nullptr;
@@ -56,16 +55,15 @@ private:
     Qt3DCore::QEntity* m_world = nullptr;  // z-up physics frame
     Qt3DRender::QRenderCapture* m_capture = nullptr;
     Qt3DCore::QTransform* m_shell = nullptr;
+    Qt3DCore::QTransform* m_glass = nullptr;  // the translucent sphere, drawn last, moves with the shell
     Qt3DCore::QTransform* m_case = nullptr;
     Qt3DCore::QTransform* m_rotor = nullptr;
     Qt3DCore::QTransform* m_slipCue = nullptr;
     Qt3DCore::QEntity* m_slipCueEntity = nullptr;
-    Qt3DExtras::QPhongAlphaMaterial* m_shellMaterial = nullptr;
+    Qt3DRender::QParameter* m_shellColour = nullptr;
+    bool m_shellShowsSlip = false;
     std::unique_ptr<Arrow> m_axisArrow, m_rateArrow, m_momentumArrow;
-    Qt3DCore::QBuffer* m_trailBuffer = nullptr;
-    Qt3DRender::QGeometryRenderer* m_trailRenderer = nullptr;
-    std::vector<QVector3D> m_trail;
-    bool m_trailDirty = false;
+    std::unique_ptr<Polyline> m_trail;
     SceneOptions m_options;
     int m_generation = -1;
     double m_radius = 0;
