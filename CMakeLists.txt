@@ -20,27 +20,34 @@ endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL PrintSupport 3DCore 3DRender 3DExtras 3DInput 3DLogic Test)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL PrintSupport Svg 3DCore 3DRender 3DExtras 3DInput 3DLogic Test)
 find_package(QCustomPlotQt6 REQUIRED)
 
-# The physics: Eigen and Boost.Odeint only, no Qt.
+# The physics and the simulation: Eigen and Boost.Odeint only, no Qt.
 add_library(gyrosphere_core STATIC
-  core/parameters.cpp core/model.cpp core/steppers.cpp core/simulation.cpp core/presets.cpp)
+  core/parameters.cpp core/model.cpp core/steppers.cpp core/simulation.cpp core/export.cpp core/session.cpp)
 target_include_directories(gyrosphere_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(gyrosphere_core PUBLIC Eigen3::Eigen Boost::headers)
 
-# The command line and the headless runner.
-add_library(gyrosphere_app STATIC app/cli.cpp app/headless.cpp)
-target_link_libraries(gyrosphere_app PUBLIC gyrosphere_core Qt6::Core)
+# Session and parameter-set files (Qt Core's JSON) and the presets, shipped as such files.
+add_library(gyrosphere_files STATIC core/sessionfile.cpp core/presets.cpp)
+target_link_libraries(gyrosphere_files PUBLIC gyrosphere_core Qt6::Core)
+file(GLOB GYRO_PRESET_FILES RELATIVE ${CMAKE_SOURCE_DIR} CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/resources/presets/*.json)
+qt_add_resources(gyrosphere_files "presets" PREFIX "/presets" BASE resources/presets FILES ${GYRO_PRESET_FILES})
+
 
 # The window: 3D view, plots, sliders and the paced simulation thread.
 add_library(gyrosphere_ui STATIC
-  ui/simulationworker.cpp ui/plotpanel.cpp ui/parameterpanel.cpp ui/qt3dscene.cpp ui/scenematerials.cpp ui/mainwindow.cpp)
-target_link_libraries(gyrosphere_ui PUBLIC gyrosphere_core Qt6::Widgets Qt6::OpenGL Qt6::3DCore Qt6::3DRender
+  ui/simulationworker.cpp ui/plotpanel.cpp ui/parameterpanel.cpp ui/qt3dscene.cpp ui/scenematerials.cpp ui/mainwindow.cpp ui/figures.cpp)
+target_link_libraries(gyrosphere_ui PUBLIC gyrosphere_files Qt6::Widgets Qt6::Svg Qt6::OpenGL Qt6::3DCore Qt6::3DRender
   Qt6::3DExtras Qt6::3DInput Qt6::3DLogic QCustomPlotQt6::QCustomPlotQt6)
 
+# The command line, the headless runner (figures drawn by the window's plots) and sweeps.
+add_library(gyrosphere_app STATIC app/cli.cpp app/headless.cpp app/sweep.cpp)
+target_link_libraries(gyrosphere_app PUBLIC gyrosphere_ui)
+target_compile_definitions(gyrosphere_app PUBLIC GYROSPHERE_VERSION="${PROJECT_VERSION}")
+
 add_executable(gyrosphere app/main.cpp app/gui.cpp)
-target_compile_definitions(gyrosphere PRIVATE GYROSPHERE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(gyrosphere PRIVATE gyrosphere_app gyrosphere_ui)
 
 enable_testing()

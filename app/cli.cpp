@@ -1,5 +1,7 @@
 #include "cli.h"
 
+#include "core/sessionfile.h"
+
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -37,10 +39,57 @@ std::string presetList() {
     return s;
 }
 
+// "K1=0.5:2.0:7" (7 values from 0.5 to 2.0) or "mu_i=0.05,0.2".
+CommandLine::SweepAxis parseSweep(const std::string& text) {
+    const auto eq = text.find('=');
+    const std::string name = text.substr(0, eq);
+    const std::string where = "option --sweep '" + text + "'";
+    if (eq == std::string::npos || name.empty())
+        throw InputError(where + ": expected NAME=FROM:TO:COUNT or NAME=V1,V2,...");
+    const ParamSpec* spec = findParameter(name);
+    if (spec == nullptr) {
+        std::string msg = where + ": unknown parameter '" + name + "'";
+        if (const auto s = suggestParameter(name)) msg += " (did you mean " + *s + "?)";
+        throw InputError(msg);
+    }
+    if (spec->kind != ParamKind::Scalar)
+        throw InputError(where + ": " + name + " is not a single number; a sweep varies one scalar parameter");
+    const std::string rest = text.substr(eq + 1);
+    CommandLine::SweepAxis axis{name, {}};
+    const auto number = [&](const std::string& t) {
+        Parameters scratch = Parameters::defaults();
+        try {
+            setParameter(scratch, name, t);
+        } catch (const InputError& e) {
+            throw InputError(where + ": " + e.what());
+        }
+        return std::strtod(t.c_str(), nullptr);
+    };
+    if (rest.find(':') != std::string::npos) {
+        std::vector<std::string> parts;
+        std::stringstream ss(rest);
+        for (std::string part; std::getline(ss, part, ':');) parts.push_back(part);
+        if (parts.size() != 3) throw InputError(where + ": a range is FROM:TO:COUNT");
+        const double from = number(parts[0]), to = number(parts[1]);
+        char* end = nullptr;
+        const long count = std::strtol(parts[2].c_str(), &end, 10);
+        if (end == parts[2].c_str() || *end != '\0' || count < 1 || count > 1000)
+            throw InputError(where + ": the count '" + parts[2] + "' is not allowed (a whole number from 1 to 1000)");
+        for (long k = 0; k < count; ++k)
+            axis.values.push_back(count == 1 ? from : from + (to - from) * static_cast<double>(k) / static_cast<double>(count - 1));
+    } else {
+        std::stringstream ss(rest);
+        for (std::string part; std::getline(ss, part, ',');) axis.values.push_back(number(part));
+        if (axis.values.empty()) throw InputError(where + ": no values");
+    }
+    return axis;
+}
+
 }  // namespace
 
 CommandLine parseCommandLine(const std::vector<std::string>& args) {
     CommandLine cl;
+    std::vector<std::string> setsRun;  // options a session fixes itself, as given
     for (std::size_t i = 0; i < args.size(); ++i) {
         std::string arg = args[i];
         std::string value;
@@ -58,6 +107,10 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
             if (i + 1 >= args.size()) throw InputError("option " + arg + " needs a value (see --help)");
             return args[++i];
         };
+        static const char* const fixedBySession[] = {"--preset", "--params", "--set",   "--duration", "--stepper",
+                                                     "--rtol",   "--atol",   "--dt",    "--sample-dt", "--sweep"};
+        for (const char* o : fixedBySession)
+            if (arg == o) setsRun.push_back(arg);
         if (arg == "--headless") cl.headless = true;
         else if (arg == "--help" || arg == "-h") cl.help = true;
         else if (arg == "--version") cl.version = true;
@@ -84,16 +137,66 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
             cl.runFor = parseNumberOption("--run-for", next(), {0, 1e6, false, false, "a time in s, 0 <= run-for <= 1e6"});
         else if (arg == "--screenshot") cl.screenshotPath = next();
         else if (arg == "--summary") cl.summaryPath = next();
+        else if (arg == "--params") cl.paramsPath = next();
+        else if (arg == "--session") cl.sessionPath = next();
+        else if (arg == "--figures") cl.figuresDir = next();
+        else if (arg == "--sweep") cl.sweepTexts.push_back(next());
+        else if (arg == "--jobs")
+            cl.jobs = static_cast<int>(parseNumberOption("--jobs", next(), {1, 256, false, false, "a whole number of parallel runs, 1 to 256"}));
+        else if (arg == "--out-dir") cl.outDir = next();
         else
             throw InputError("unknown option '" + args[i] + "' (see --help)");
     }
-    cl.preset = findPreset(cl.presetName);
-    if (cl.preset == nullptr)
-        throw InputError("option --preset: '" + cl.presetName + "' is not a preset (allowed: " + presetList() + ")");
+    if (!cl.sessionPath.empty()) {
+        if (!setsRun.empty())
+            throw InputError("option --session: the session fixes the preset, parameters, integrator and duration, so " +
+                             setsRun.front() + " cannot be given with it");
+        const QString path = QString::fromStdString(cl.sessionPath);
+        try {
+            cl.session = sessionFromJson(readFile(path));
+        } catch (const InputError& e) {
+            throw InputError("option --session: " + cl.sessionPath + ": " + e.what());
+        }
+        cl.presetName = cl.session->presetName;
+        cl.parameters = cl.session->start;
+        cl.settings = cl.session->settings;
+        cl.runDuration = cl.session->duration;
+        // The preset only names the run; a session from a user's own set still replays.
+        cl.preset = findPreset(cl.presetName);
+        if (cl.preset == nullptr) {
+            cl.loadedSet = std::make_shared<Preset>(Preset{cl.presetName, cl.presetName, "", cl.runDuration, {}});
+            cl.preset = cl.loadedSet.get();
+        }
+        return cl;
+    }
+    if (!cl.paramsPath.empty()) {
+        try {
+            cl.loadedSet = std::make_shared<Preset>(parameterSetFromJson(readFile(QString::fromStdString(cl.paramsPath))));
+        } catch (const InputError& e) {
+            throw InputError("option --params: " + cl.paramsPath + ": " + e.what());
+        }
+        cl.preset = cl.loadedSet.get();
+        cl.presetName = cl.preset->name;
+    } else {
+        cl.preset = findPreset(cl.presetName);
+        if (cl.preset == nullptr)
+            throw InputError("option --preset: '" + cl.presetName + "' is not a preset (allowed: " + presetList() + ")");
+    }
     cl.parameters = presetParameters(*cl.preset);
     for (const auto& a : cl.assignments) applyAssignment(cl.parameters, a);
     validate(cl.parameters);
     cl.runDuration = cl.duration.value_or(cl.preset->duration);
+    for (const auto& text : cl.sweepTexts) {
+        cl.sweep.push_back(parseSweep(text));
+        for (const auto& other : cl.sweep)
+            if (&other != &cl.sweep.back() && other.name == cl.sweep.back().name)
+                throw InputError("option --sweep '" + text + "': " + other.name + " is swept twice");
+    }
+    if (!cl.sweep.empty() && cl.outDir.empty()) throw InputError("option --sweep needs --out-dir DIR for the runs' files");
+    if (cl.sweep.empty() && (!cl.outDir.empty() || cl.jobs != 0))
+        throw InputError(std::string("option ") + (cl.outDir.empty() ? "--jobs" : "--out-dir") + " belongs to a sweep: add --sweep");
+    if ((!cl.sweep.empty() || !cl.figuresDir.empty()) && !cl.headless)
+        throw InputError(std::string("option ") + (cl.sweep.empty() ? "--figures" : "--sweep") + " needs --headless");
     return cl;
 }
 
@@ -104,7 +207,10 @@ std::string helpText() {
          "  gyrosphere [--preset NAME] [--set NAME=VALUE]... [--run-for S] [--screenshot FILE]\n"
          "  gyrosphere --headless [--preset NAME] [--duration S] [--set NAME=VALUE]...\n"
          "             [--stepper NAME] [--rtol X] [--atol X] [--dt S] [--sample-dt S]\n"
-         "             [--csv FILE] [--summary FILE]\n"
+         "             [--csv FILE] [--summary FILE] [--figures DIR] [--params FILE]\n"
+         "  gyrosphere --headless --session FILE [--csv FILE] [--summary FILE] [--figures DIR]\n"
+         "  gyrosphere --headless [--preset NAME] --sweep NAME=FROM:TO:COUNT|NAME=V1,V2,...\n"
+         "             [--sweep ...]... [--jobs N] --out-dir DIR\n"
          "  gyrosphere --list-params | --help | --version\n\n"
          "options:\n"
          "  --headless         run without a window and write the results\n"
@@ -119,6 +225,13 @@ std::string helpText() {
          "  --summary FILE     JSON: parameters, stepper, counts, events, wall time, final state, drifts\n"
          "  --run-for S        window: run S simulated seconds at full speed, then pause\n"
          "  --screenshot FILE  window: after --run-for, save a PNG of the whole window and exit\n"
+         "  --params FILE      start from a parameter-set file (JSON) instead of a preset\n"
+         "  --session FILE     replay a saved session exactly (headless), or open it (window)\n"
+         "  --figures DIR      PNG and SVG of the standard plots of the run\n"
+         "  --sweep SPEC       run every combination of the swept values (one scalar parameter\n"
+         "                     a --sweep); each run's CSV and session, and sweep.csv, go to --out-dir\n"
+         "  --jobs N           parallel runs of a sweep (default: one per core)\n"
+         "  --out-dir DIR      the folder of a sweep's files (made if missing)\n"
          "  --list-params      the parameter table (name, symbol, unit, default, range, when it applies)\n\n"
          "presets:\n";
     for (const auto& p : presets()) o << "  " << p.name << "  " << p.title << ": " << p.lookFor << "\n";

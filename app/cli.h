@@ -3,8 +3,10 @@
 
 #include "core/parameters.h"
 #include "core/presets.h"
+#include "core/session.h"
 #include "core/simulation.h"
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +26,21 @@ struct CommandLine {
     std::string summaryPath;
     double runFor = 0;           // GUI: simulated seconds to run before --screenshot
     std::string screenshotPath;  // GUI: save a PNG of the whole window, then exit
+    std::string paramsPath;      // a parameter-set file instead of a preset
+    std::string sessionPath;     // replay this session (headless) or open it (window)
+    std::string figuresDir;      // headless: PNG and SVG of the standard plots
+    std::vector<std::string> sweepTexts;  // headless: NAME=A:B:N or NAME=V1,V2,...
+    int jobs = 0;                // sweep: parallel runs (0: one per core)
+    std::string outDir;          // sweep: where run-NNN.csv, run-NNN.session.json and sweep.csv go
+
+    // Filled by resolve() for a sweep: each axis's parameter and values, in the given order.
+    struct SweepAxis {
+        std::string name;
+        std::vector<double> values;
+    };
+    std::vector<SweepAxis> sweep;
+    std::optional<Session> session;  // read from sessionPath
+    std::shared_ptr<Preset> loadedSet;  // read from paramsPath
 
     // Filled by resolve(): the preset's parameters with every --set applied and validated.
     Parameters parameters;
@@ -31,8 +48,8 @@ struct CommandLine {
     double runDuration = 0;
 };
 
-// Parses and checks everything; throws InputError naming the option or parameter, the value
-// and what is allowed.
+// Parses and checks everything (and reads --session and --params files); throws InputError
+// naming the option or parameter (or the place in the file), the value and what is allowed.
 CommandLine parseCommandLine(const std::vector<std::string>& args);
 
 std::string helpText();

@@ -1,5 +1,9 @@
 #include "headless.h"
 
+#include "sweep.h"
+#include "core/session.h"
+#include "ui/figures.h"
+
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -91,44 +95,17 @@ const char* statusName(RunStatus s) {
 
 }  // namespace
 
-const char* csvHeader() {
-    return "t,x,y,z,vx,vy,vz,w10x,w10y,w10z,w20x,w20y,w20z,theta_dot,p0,p1,p2,p3,q0,q1,q2,q3,"
-           "axis_x,axis_y,axis_z,eta,Hx,Hy,Hz,energy,normal_force,friction_x,friction_y,slipping,"
-           "tau2_x,tau2_y,tau2_z,theta,slip_speed";
-}
-
-void writeCsvRow(std::ostream& out, const Sample& s) {
-    char buf[1600];
-    int n = std::snprintf(buf, sizeof buf, "%.15g", s.t);
-    // Adding +0.0 turns -0 into 0.
-    const auto put = [&](double v) { n += std::snprintf(buf + n, sizeof buf - n, ",%.15g", v + 0.0); };
-    for (int i = 0; i < 3; ++i) put(s.x[idx::r0 + i]);
-    for (int i = 0; i < 3; ++i) put(s.x[idx::v + i]);
-    for (int i = 0; i < 3; ++i) put(s.x[idx::w1 + i]);
-    for (int i = 0; i < 3; ++i) put(s.x[idx::w2 + i]);
-    put(s.x[idx::thd]);
-    for (int i = 0; i < 4; ++i) put(s.x[idx::p + i]);
-    for (int i = 0; i < 4; ++i) put(s.x[idx::q + i]);
-    for (int i = 0; i < 3; ++i) put(s.diagnostics.spinAxis[i]);
-    put(s.diagnostics.tilt);
-    for (int i = 0; i < 3; ++i) put(s.diagnostics.angularMomentum[i]);
-    put(s.diagnostics.energy);
-    put(s.contact.normalForce);
-    put(s.contact.frictionForce.x());
-    put(s.contact.frictionForce.y());
-    put(s.slipping ? 1.0 : 0.0);
-    for (int i = 0; i < 3; ++i) put(s.contact.motorTorque[i]);
-    put(s.x[idx::theta]);
-    put(s.slipVelocity.norm());
-    out << buf << '\n';
-}
-
 int runHeadless(const CommandLine& cl, std::ostream& out, std::ostream& err) {
     AtomicFile csv("--csv", cl.csvPath);
     AtomicFile summary("--summary", cl.summaryPath);
     if (csv.active()) csv.stream() << csvHeader() << '\n';
 
-    Simulation sim(cl.parameters, cl.settings);
+    if (!cl.sweep.empty()) return runSweep(cl, out, err);
+    if (!cl.figuresDir.empty()) {
+        std::string error;
+        if (!ui::prepareFigureFolder(cl.figuresDir, error)) throw InputError("option --figures: " + error);
+    }
+    std::vector<Sample> kept;  // for the figures
     bool haveFirst = false;
     Sample first, last;
     double maxHDrift = 0, maxEnergyChange = 0;
@@ -141,9 +118,18 @@ int runHeadless(const CommandLine& cl, std::ostream& out, std::ostream& err) {
         maxHDrift = std::max(maxHDrift, (s.diagnostics.angularMomentum - first.diagnostics.angularMomentum).norm());
         maxEnergyChange = std::max(maxEnergyChange, std::abs(s.diagnostics.energy - first.diagnostics.energy));
         if (csv.active()) writeCsvRow(csv.stream(), s);
+        if (!cl.figuresDir.empty()) kept.push_back(s);
     };
     const auto start = std::chrono::steady_clock::now();
-    const RunStatus status = sim.advanceTo(cl.runDuration, sink);
+    std::unique_ptr<Simulation> run;
+    if (cl.session) {
+        run = replaySession(*cl.session, sink);
+    } else {
+        run = std::make_unique<Simulation>(cl.parameters, cl.settings);
+        run->advanceTo(cl.runDuration, sink);
+    }
+    Simulation& sim = *run;
+    const RunStatus status = sim.status() == RunStatus::Running ? RunStatus::Finished : sim.status();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const bool early = status == RunStatus::LiftOff || status == RunStatus::IntegratorFailure;
     const Sample final = sim.sampleAt(sim.endTime());
@@ -158,6 +144,10 @@ int runHeadless(const CommandLine& cl, std::ostream& out, std::ostream& err) {
         QJsonObject o;
         o["program"] = "gyrosphere";
         o["preset"] = QString::fromStdString(cl.preset->name);
+        if (cl.session) {
+            o["session"] = QString::fromStdString(cl.sessionPath);
+            o["session_changes"] = static_cast<int>(cl.session->timeline.size());
+        }
         o["parameters"] = parametersJson(cl.parameters);
         o["stepper"] = stepperName(integ.stepper);
         o["rtol"] = integ.rtol;
@@ -224,6 +214,13 @@ int runHeadless(const CommandLine& cl, std::ostream& out, std::ostream& err) {
     }
     std::string error;
     bool ok = csv.commit(error);
+    if (!cl.figuresDir.empty()) {
+        std::string figureError;
+        if (!ui::writeFigures(kept, sim.parameters(), cl.figuresDir, figureError)) {
+            err << "gyrosphere: error: option --figures: " << figureError << "\n";
+            ok = false;
+        }
+    }
     if (!ok) err << "gyrosphere: error: option --csv: " << error << "\n";
     if (!summary.commit(error)) {
         err << "gyrosphere: error: option --summary: " << error << "\n";

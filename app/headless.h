@@ -2,6 +2,7 @@
 #pragma once
 
 #include "cli.h"
+#include "core/export.h"
 
 #include <iosfwd>
 
@@ -13,9 +14,5 @@ constexpr int kExitBadInput = 2;
 constexpr int kExitStoppedEarly = 3;
 
 int runHeadless(const CommandLine& cl, std::ostream& out, std::ostream& err);
-
-// The CSV header of the exports (the contract's columns first).
-const char* csvHeader();
-void writeCsvRow(std::ostream& out, const Sample& s);
 
 }  // namespace gyro::app

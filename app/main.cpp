@@ -1,9 +1,12 @@
-// gyrosphere's entry point: the command line, the headless runner and (later) the window.
+// gyrosphere's entry point: the command line, the headless runner, sweeps and the window.
 #include "cli.h"
 #include "gui.h"
 #include "headless.h"
 
+#include <QApplication>
+
 #include <cstdlib>
+#include <memory>
 #include <iostream>
 
 int main(int argc, char** argv) {
@@ -37,6 +40,13 @@ int main(int argc, char** argv) {
             return app::kExitBadInput;
         }
         return app::runGui(argc, argv, cl);
+    }
+    // Figures are drawn by the window's plotting code, which needs an application object; the
+    // offscreen platform needs no display.
+    std::unique_ptr<QApplication> figures;
+    if (!cl.figuresDir.empty()) {
+        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+        figures = std::make_unique<QApplication>(argc, argv);
     }
     try {
         return app::runHeadless(cl, std::cout, std::cerr);

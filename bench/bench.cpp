@@ -1,11 +1,15 @@
 // gyrosphere's benchmark: nanoseconds per right-hand-side evaluation and the cost of each
 // reference case at rtol 1e-8. Medians over repeated runs (the machines are shared and noisy).
+#include "app/sweep.h"
 #include "core/presets.h"
 #include "core/simulation.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <thread>
 #include <vector>
 
 using namespace gyro;
@@ -85,5 +89,23 @@ int main() {
                     wall * 1e6 / static_cast<double>(evaluations));
     }
     std::printf("\ntargets: one evaluation under 2000 ns; case3 under 200 ms of wall time\n");
+
+    // A sweep of four Case 3 runs, one at a time and two at a time, alternated (medians of 3).
+    const std::string dir = (std::filesystem::temp_directory_path() / "gyrosphere-bench-sweep").string();
+    std::vector<double> serial, parallel;
+    for (int rep = 0; rep < 3; ++rep) {
+        for (const char* jobs : {"1", "2"}) {
+            const auto cl = app::parseCommandLine(
+                {"--headless", "--preset", "case3", "--sweep", "K1=0.5:2.0:4", "--jobs", jobs, "--out-dir", dir});
+            std::ostringstream out, err;
+            const auto start = Clock::now();
+            app::runSweep(cl, out, err);
+            (jobs[0] == '1' ? serial : parallel).push_back(std::chrono::duration<double>(Clock::now() - start).count());
+        }
+    }
+    std::filesystem::remove_all(dir);
+    std::printf("\nsweep of 4 case3 runs (70 s each): --jobs 1 %.3f s, --jobs 2 %.3f s, ratio %.2f "
+                "(target <= 0.60 on 2 cores; %u cores here)\n",
+                median(serial), median(parallel), median(parallel) / median(serial), std::thread::hardware_concurrency());
     return 0;
 }

@@ -1,4 +1,5 @@
 // The reference cases of MODEL.md section 6 and a free-play set, as assignments to the table.
+// They ship as parameter-set files in resources/presets (see sessionfile.h).
 #pragma once
 
 #include "parameters.h"

@@ -318,14 +318,21 @@ bool Simulation::handleEvents(const SampleSink& sink) {
 }
 
 RunStatus Simulation::advanceTo(double tEnd, const SampleSink& sink, bool stopExactly) {
+    return advance(tEnd, sink, stopExactly ? Stop::Exactly : Stop::AtStepEnd);
+}
+
+RunStatus Simulation::advanceLanding(double tEnd, const SampleSink& sink) { return advance(tEnd, sink, Stop::Landing); }
+
+RunStatus Simulation::advance(double tEnd, const SampleSink& sink, Stop mode) {
     if (m_status != RunStatus::Running) return m_status;
     emitSamples(std::min(time(), tEnd), sink);
     const Rhs rhs{&m_context, &m_evaluations};
-    const double limit = stopExactly ? tEnd : INFINITY;
+    const double limit = mode == Stop::Exactly ? tEnd : INFINITY;
+    const double land = mode == Stop::Landing ? tEnd : INFINITY;
     while (time() < tEnd - timeSlack(tEnd)) {
         const double boundary = nextBoundary(time(), limit);
         try {
-            m_stepper->step(rhs, boundary);
+            m_stepper->step(rhs, boundary, land);
         } catch (const std::exception& e) {
             stop(RunStatus::IntegratorFailure,
                  fmt("integrator failure at t = %.9f s: ", time()) + e.what(), time());

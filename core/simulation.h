@@ -60,6 +60,12 @@ public:
     // same steps as one made in a single call.
     RunStatus advanceTo(double tEnd, const SampleSink& sink, bool stopExactly = true);
 
+    // Integrates to exactly tEnd with the steps of an uninterrupted run: only a step that would
+    // end past tEnd is taken again, clipped to end there; no restart. A change recorded at a step
+    // end of a run (every change the window makes) is thus met by the very same steps on replay,
+    // and a change at any other time exactly.
+    RunStatus advanceLanding(double tEnd, const SampleSink& sink);
+
     // Changes the stepper or its tolerances now, at the current step boundary.
     void setIntegratorSettings(const IntegratorSettings& settings);
 
@@ -84,6 +90,8 @@ public:
     long evaluations() const { return m_evaluations; }
 
 private:
+    enum class Stop { AtStepEnd, Exactly, Landing };
+    RunStatus advance(double tEnd, const SampleSink& sink, Stop mode);
     void restart(State x, double t);
     // Stick where the stick force is admissible, else slip; previousWasStick logs a switch.
     void chooseContactMode(const State& x, double t, bool previousWasStick);

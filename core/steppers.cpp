@@ -51,11 +51,20 @@ public:
     void start(const State& x, double t) override {
         m_dense.initialize(x, t, m_trialStep);
     }
-    void step(const Rhs& rhs, double tMax) override {
+    void step(const Rhs& rhs, double tMax, double tLand) override {
         const double t = m_dense.current_time();
         // Clip the trial step so that the step ends on tMax at the latest.
         if (t + m_dense.current_time_step() > tMax) m_dense.initialize(m_dense.current_state(), t, tMax - t);
-        m_dense.do_step(rhs);
+        if (std::isfinite(tLand)) {
+            m_start = m_dense.current_state();
+            m_dense.do_step(rhs);
+            if (m_dense.current_time() > tLand) {
+                m_dense.initialize(m_start, t, tLand - t);
+                m_dense.do_step(rhs);
+            }
+        } else {
+            m_dense.do_step(rhs);
+        }
         // A clipped step says little about the step size the dynamics allow: keep the larger.
         m_trialStep = std::max(m_dense.current_time_step(), m_trialStep * 0.5);
         ++m_steps;
@@ -73,6 +82,7 @@ public:
 private:
     Dense m_dense;
     double m_trialStep;
+    State m_start{};
 };
 
 // Steppers without dense output. The state inside the last step comes from one fresh step of
@@ -86,7 +96,7 @@ public:
         m_x = m_previous = x;
         m_t = m_tPrevious = t;
     }
-    void step(const Rhs& rhs, double tMax) override {
+    void step(const Rhs& rhs, double tMax, double tLand) override {
         m_previous = m_x;
         m_tPrevious = m_t;
         if constexpr (Controlled) {
@@ -94,12 +104,21 @@ public:
             const double requested = dt;
             odeint::failed_step_checker failures;
             while (m_stepper.try_step(rhs, m_x, m_t, dt) == odeint::fail) failures();
+            if (m_t > tLand) {
+                m_x = m_previous;
+                m_t = m_tPrevious;
+                dt = tLand - m_t;
+                while (m_stepper.try_step(rhs, m_x, m_t, dt) == odeint::fail) failures();
+                if (m_t > tLand) m_t = tLand;  // rounding of t + dt
+            }
             // try_step proposes the next step; a clipped step's proposal is kept only if larger.
             if (requested >= m_stepSize || dt > m_stepSize) m_stepSize = dt;
         } else {
-            const double dt = std::min(m_stepSize, tMax - m_t);
+            // A fixed step: clipping it beforehand is the same as taking it again.
+            const double end = std::min(tMax, tLand);
+            const double dt = std::min(m_stepSize, end - m_t);
             m_stepper.do_step(rhs, m_x, m_t, dt);
-            m_t = (dt == tMax - m_tPrevious) ? tMax : m_t + dt;
+            m_t = (dt == end - m_tPrevious) ? end : m_t + dt;
         }
         ++m_steps;
     }

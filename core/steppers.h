@@ -5,6 +5,7 @@
 
 #include "model.h"
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -39,8 +40,10 @@ public:
     virtual ~StepperDriver() = default;
     // (Re)starts at a segment boundary; a restart discards the stepper's history.
     virtual void start(const State& x, double t) = 0;
-    // One accepted step, ending at or before tMax.
-    virtual void step(const Rhs& rhs, double tMax) = 0;
+    // One accepted step, ending at or before tMax. A step that would end past tLand is taken
+    // again from its start, clipped to end on tLand: a time that is already a step end of the
+    // run is met by the very same steps, and any other time exactly (see Simulation::advanceLanding).
+    virtual void step(const Rhs& rhs, double tMax, double tLand) = 0;
     // The state at t in [previousTime(), time()].
     virtual void stateAt(const Rhs& rhs, double t, State& out) = 0;
     virtual double time() const = 0;

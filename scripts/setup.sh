@@ -5,7 +5,7 @@ set -euo pipefail
 
 GYRO_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 GYRO_BUILD="${GYRO_BUILD:-$GYRO_ROOT/build}"
-GYRO_PACKAGES=(cmake g++ make python3 qt6-base-dev qt6-3d-dev libqcustomplot-dev libeigen3-dev libboost-dev
+GYRO_PACKAGES=(cmake g++ make python3 qt6-base-dev qt6-3d-dev qt6-svg-dev libqcustomplot-dev libeigen3-dev libboost-dev
                xvfb xauth libgl1-mesa-dri)
 
 gyro_missing_packages() {

@@ -109,7 +109,7 @@ const std::vector<TimePlotSpec>& PlotPanel::timePlotSpecs() {
     return specs;
 }
 
-PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
+PlotPanel::PlotPanel(QWidget* parent, std::size_t historyCapacity) : QWidget(parent), m_history(historyCapacity) {
     setFocusPolicy(Qt::StrongFocus);  // a place for the keyboard while driving
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
@@ -210,11 +210,22 @@ void PlotPanel::refresh(double now, int plots) {
     m_now = now;
     if (m_freeze->isChecked() || m_history.size() == 0) return;
     const double from = now - windowSeconds();
-    const auto& t = m_history.times();
-    const std::size_t timePlots = timePlotSpecs().size(), all = m_plots.size();
+    const std::size_t all = m_plots.size();
     std::vector<bool> due(all, false);
     for (int i = 0; i < std::min<int>(plots, static_cast<int>(all)); ++i) due[(m_nextPlot + i) % all] = true;
     m_nextPlot = (m_nextPlot + static_cast<std::size_t>(std::min<int>(plots, static_cast<int>(all)))) % all;
+    draw(from, now, due);
+}
+
+void PlotPanel::refreshWhole(double now) {
+    m_now = now;
+    if (m_history.size() == 0) return;
+    draw(m_history.times().front(), now, std::vector<bool>(m_plots.size(), true));
+}
+
+void PlotPanel::draw(double from, double now, const std::vector<bool>& due) {
+    const auto& t = m_history.times();
+    const std::size_t timePlots = timePlotSpecs().size();
     for (std::size_t k = 0; k < timePlots; ++k) {
         if (!due[k]) continue;
         QCustomPlot* plot = m_plots[k];
@@ -231,7 +242,7 @@ void PlotPanel::refresh(double now, int plots) {
             }
             plot->graph(g)->data()->set(data, true);
         }
-        plot->xAxis->setRange(std::max(0.0, from), std::max(now, windowSeconds() * 0.05 + std::max(0.0, from)));
+        plot->xAxis->setRange(std::max(0.0, from), std::max(now, (now - from) * 0.05 + std::max(0.0, from)));
         if (std::isfinite(lo)) {
             const double pad = std::max(1e-9, 0.08 * (hi - lo) + 1e-6 * std::max(std::abs(lo), std::abs(hi)));
             plot->yAxis->setRange(lo - pad, hi + pad);

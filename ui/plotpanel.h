@@ -55,13 +55,15 @@ class PlotPanel : public QWidget {
     Q_OBJECT
 
 public:
-    explicit PlotPanel(QWidget* parent = nullptr);
+    explicit PlotPanel(QWidget* parent = nullptr, std::size_t historyCapacity = 60000);
 
     void clear();
     void append(const std::vector<Sample>& samples, const Parameters& params);
     // Redraws up to `plots` of the plots (round robin) for the simulated time now; a frame that
     // redraws two keeps the GUI thread's work per frame small.
     void refresh(double now, int plots = 1000);
+    // Redraws every plot over the whole history up to now (for figures and exports).
+    void refreshWhole(double now);
     std::size_t historySize() const { return m_history.size(); }
     double windowSeconds() const;
     void setWindowSeconds(double s);
@@ -82,6 +84,7 @@ private:
     History m_history;
     std::vector<std::size_t> m_firstColumn;  // first history column of each time plot
     std::size_t m_pathColumn = 0, m_axisColumn = 0;
+    void draw(double from, double now, const std::vector<bool>& due);
     double m_now = 0;
     std::size_t m_nextPlot = 0;
 };

@@ -1,0 +1,40 @@
+// Batch sweeps: every combination of the swept values, run in parallel on all cores; for each
+// run its CSV and a session file that replays it, and one sweep.csv row of headline results.
+#pragma once
+
+#include "cli.h"
+
+#include <iosfwd>
+
+namespace gyro::app {
+
+// The headline results of one run, as in sweep.csv.
+struct RunHeadline {
+    double finalX = 0, finalY = 0;  // m
+    double peakEta = 0;             // rad
+    double hDriftRelative = 0;      // max |H - H(0)| / |H(0)|
+    double slipTime = 0;            // s spent slipping
+    double stopTime = NAN;          // s: from here on the centre's speed stays below kRestSpeed; NaN if it never rests
+    double endTime = 0;             // s
+    RunStatus status = RunStatus::Finished;
+};
+
+constexpr double kRestSpeed = 1e-3;  // m/s
+
+// Accumulates the headline of a run from its samples and, at the end, its events.
+class HeadlineMeter {
+public:
+    void add(const Sample& s);
+    RunHeadline finish(const Simulation& sim) const;
+
+private:
+    bool m_first = true;
+    Vec3 m_H0 = Vec3::Zero();
+    RunHeadline m_h;
+    double m_lastMoving = 0;  // time of the last sample at or above kRestSpeed
+    bool m_everMoving = false;
+};
+
+int runSweep(const CommandLine& cl, std::ostream& out, std::ostream& err);
+
+}  // namespace gyro::app

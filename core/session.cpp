@@ -1,0 +1,111 @@
+#include "session.h"
+
+#include <cmath>
+
+namespace gyro {
+
+namespace {
+
+const std::pair<ChangeKind, const char*> kKindNames[] = {
+    {ChangeKind::Parameters, "parameters"}, {ChangeKind::Controller, "controller"}, {ChangeKind::Kick, "kick"},
+    {ChangeKind::ManualDrive, "manual-drive"}, {ChangeKind::Integrator, "integrator"}};
+
+std::string at(std::size_t i) { return "timeline[" + std::to_string(i) + "]"; }
+
+void checkIntegrator(const IntegratorSettings& s, const std::string& where) {
+    const auto positive = [&](double v, const char* name, const char* rule) {
+        if (!(std::isfinite(v) && v > 0))
+            throw InputError(where + "." + name + ": " + std::to_string(v) + " is not allowed: " + rule);
+    };
+    positive(s.rtol, "rtol", "a positive number");
+    positive(s.atol, "atol", "a positive number");
+    positive(s.dt, "dt", "a positive number of seconds");
+}
+
+}  // namespace
+
+const char* changeKindName(ChangeKind kind) {
+    for (const auto& [k, name] : kKindNames)
+        if (k == kind) return name;
+    return "?";
+}
+
+std::optional<ChangeKind> parseChangeKind(const std::string& name) {
+    for (const auto& [k, n] : kKindNames)
+        if (name == n) return k;
+    return std::nullopt;
+}
+
+std::vector<Assignment> liveDifferences(const Parameters& before, const Parameters& after) {
+    std::vector<Assignment> out;
+    for (const auto& spec : parameterTable())
+        if (spec.applies == Applies::Live && !sameParameter(before, after, spec))
+            out.emplace_back(spec.name, formatParameter(after, spec));
+    return out;
+}
+
+void applyChange(Simulation& sim, const SessionChange& change) {
+    if (change.kind == ChangeKind::Integrator) {
+        sim.setIntegratorSettings(change.integrator);
+        return;
+    }
+    Parameters p = sim.parameters();
+    for (const auto& [name, value] : change.assignments) setParameter(p, name, value);
+    std::string error;
+    if (!sim.setParameters(p, &error)) throw InputError(error);
+}
+
+void checkSession(const Session& s) {
+    try {
+        validate(s.start);
+    } catch (const InputError& e) {
+        throw InputError(std::string("parameters: ") + e.what());
+    }
+    checkIntegrator(s.settings.integrator, "integrator");
+    if (!(std::isfinite(s.settings.sampleInterval) && s.settings.sampleInterval > 0))
+        throw InputError("sample_dt: " + std::to_string(s.settings.sampleInterval) +
+                         " is not allowed: a positive number of seconds");
+    if (!(std::isfinite(s.duration) && s.duration >= 0 && s.duration <= 1e6))
+        throw InputError("duration: " + std::to_string(s.duration) + " is not allowed: a number of seconds in [0, 1e6]");
+    Parameters p = s.start;
+    double previous = 0;
+    for (std::size_t i = 0; i < s.timeline.size(); ++i) {
+        const SessionChange& c = s.timeline[i];
+        if (!(std::isfinite(c.t) && c.t >= previous && c.t <= s.duration))
+            throw InputError(at(i) + ".t: " + std::to_string(c.t) + " is not allowed: changes come in order, at times in [" +
+                             std::to_string(previous) + ", " + std::to_string(s.duration) + "] s (the duration)");
+        previous = c.t;
+        if (c.kind == ChangeKind::Integrator) {
+            checkIntegrator(c.integrator, at(i) + ".integrator");
+            continue;
+        }
+        for (const auto& [name, value] : c.assignments) {
+            const ParamSpec* spec = findParameter(name);
+            if (spec != nullptr && spec->applies != Applies::Live)
+                throw InputError(at(i) + ".set." + name + ": '" + name +
+                                 "' applies only at a reset, so it cannot change while running");
+            try {
+                setParameter(p, name, value);
+            } catch (const InputError& e) {
+                throw InputError(at(i) + ".set." + name + ": " + e.what());
+            }
+        }
+        try {
+            validate(p);
+        } catch (const InputError& e) {
+            throw InputError(at(i) + ": the set after this change is not allowed: " + e.what());
+        }
+    }
+}
+
+std::unique_ptr<Simulation> replaySession(const Session& session, const Simulation::SampleSink& sink) {
+    auto sim = std::make_unique<Simulation>(session.start, session.settings);
+    for (const SessionChange& change : session.timeline) {
+        if (sim->advanceLanding(change.t, sink) != RunStatus::Finished) return sim;
+        applyChange(*sim, change);
+    }
+    sim->advanceTo(session.duration, sink, false);
+    return sim;
+}
+
+}  // namespace gyro

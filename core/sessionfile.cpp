@@ -1,0 +1,322 @@
+#include "sessionfile.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonParseError>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+namespace gyro {
+
+namespace {
+
+constexpr char kSessionFormat[] = "gyrosphere-session";
+constexpr char kParameterSetFormat[] = "gyrosphere-parameter-set";
+
+std::string str(const QString& s) { return s.toStdString(); }
+
+std::string number(double v) { return QByteArray::number(v, 'g', QLocale::FloatingPointShortest).toStdString(); }
+
+const char* typeName(const QJsonValue& v) {
+    switch (v.type()) {
+    case QJsonValue::Null: return "null";
+    case QJsonValue::Bool: return "true/false";
+    case QJsonValue::Double: return "a number";
+    case QJsonValue::String: return "a string";
+    case QJsonValue::Array: return "a list";
+    case QJsonValue::Object: return "an object";
+    case QJsonValue::Undefined: return "nothing";
+    }
+    return "?";
+}
+
+[[noreturn]] void fail(const std::string& path, const std::string& problem) { throw InputError(path + ": " + problem); }
+
+// The line and column of a byte offset, for syntax errors.
+std::string position(const QByteArray& bytes, int offset) {
+    int line = 1, column = 1;
+    for (int i = 0; i < offset && i < bytes.size(); ++i) {
+        if (bytes[i] == '\n') {
+            ++line;
+            column = 1;
+        } else {
+            ++column;
+        }
+    }
+    return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+QJsonObject parseObject(const QByteArray& bytes) {
+    QJsonParseError error;
+    const QJsonDocument doc = QJsonDocument::fromJson(bytes, &error);
+    if (error.error != QJsonParseError::NoError)
+        throw InputError(position(bytes, error.offset) + ": " + str(error.errorString()) +
+                         (error.offset >= bytes.size() - 1 ? " (is the file cut short?)" : ""));
+    if (!doc.isObject()) throw InputError("line 1: the file must hold one JSON object { ... }");
+    return doc.object();
+}
+
+QJsonValue require(const QJsonObject& o, const QString& key, const std::string& path) {
+    if (!o.contains(key)) fail(path.empty() ? str(key) : path + "." + str(key), "missing");
+    return o.value(key);
+}
+
+double requireNumber(const QJsonObject& o, const QString& key, const std::string& path) {
+    const QJsonValue v = require(o, key, path);
+    const std::string where = path.empty() ? str(key) : path + "." + str(key);
+    if (!v.isDouble()) fail(where, std::string("expected a number, found ") + typeName(v));
+    return v.toDouble();
+}
+
+std::string requireString(const QJsonObject& o, const QString& key, const std::string& path) {
+    const QJsonValue v = require(o, key, path);
+    const std::string where = path.empty() ? str(key) : path + "." + str(key);
+    if (!v.isString()) fail(where, std::string("expected a string, found ") + typeName(v));
+    return str(v.toString());
+}
+
+// Checks the format and version keys every file starts with.
+void checkFormat(const QJsonObject& o, const char* format, int supported, const char* what) {
+    const std::string found = requireString(o, "format", "");
+    if (found != format)
+        fail("format", "'" + found + "' is not a " + what + " (expected '" + format + "')");
+    const double version = requireNumber(o, "version", "");
+    if (version != std::floor(version) || version < 1)
+        fail("version", number(version) + " is not a format version (a whole number from 1)");
+    if (version > supported)
+        fail("version", "format version " + number(version) + " is newer than this gyrosphere reads (up to " +
+                            std::to_string(supported) + "); open it with a newer gyrosphere");
+}
+
+QJsonValue valueJson(const Parameters& p, const ParamSpec& spec) {
+    return std::visit(
+        [&](auto member) -> QJsonValue {
+            using Field = std::remove_cvref_t<decltype(p.*member)>;
+            const auto& v = p.*member;
+            if constexpr (std::is_same_v<Field, double>) {
+                return v;
+            } else if constexpr (std::is_same_v<Field, Vec3>) {
+                return QJsonArray{v.x(), v.y(), v.z()};
+            } else if constexpr (std::is_same_v<Field, bool>) {
+                return v;
+            } else {
+                return QString(controllerName(v));
+            }
+        },
+        spec.field);
+}
+
+// The text setParameter reads for a JSON value of a row; throws naming path when its type is wrong.
+std::string valueText(const ParamSpec& spec, const QJsonValue& v, const std::string& path) {
+    const auto expected = [&](const char* what) {
+        fail(path, std::string("expected ") + what + ", found " + typeName(v) + " (allowed: " + allowedText(spec) + ")");
+    };
+    switch (spec.kind) {
+    case ParamKind::Scalar:
+        if (!v.isDouble()) expected("a number");
+        return number(v.toDouble());
+    case ParamKind::Vector:
+    case ParamKind::Diagonal: {
+        if (!v.isArray() || v.toArray().size() != 3) expected("a list of 3 numbers");
+        std::string text;
+        for (int i = 0; i < 3; ++i) {
+            const QJsonValue c = v.toArray().at(i);
+            if (!c.isDouble()) fail(path + "[" + std::to_string(i) + "]", std::string("expected a number, found ") + typeName(c));
+            if (i > 0) text += ',';
+            text += number(c.toDouble());
+        }
+        return text;
+    }
+    case ParamKind::Switch:
+        if (!v.isBool()) expected("true or false");
+        return v.toBool() ? "on" : "off";
+    case ParamKind::Choice:
+        if (!v.isString()) expected("a string");
+        return str(v.toString());
+    }
+    return {};
+}
+
+// An object of rows into assignments, each checked on its own (range, type, known name).
+std::vector<Assignment> readAssignments(const QJsonValue& value, const std::string& path) {
+    if (!value.isObject()) fail(path, std::string("expected an object of parameters, found ") + typeName(value));
+    std::vector<Assignment> out;
+    const QJsonObject o = value.toObject();
+    for (auto it = o.begin(); it != o.end(); ++it) {
+        const std::string name = str(it.key()), where = path + "." + name;
+        const ParamSpec* spec = findParameter(name);
+        if (spec == nullptr) {
+            std::string msg = "unknown parameter '" + name + "'";
+            if (const auto s = suggestParameter(name)) msg += " (did you mean " + *s + "?)";
+            fail(where, msg);
+        }
+        const std::string text = valueText(*spec, it.value(), where);
+        Parameters scratch = Parameters::defaults();
+        try {
+            setParameter(scratch, name, text);
+        } catch (const InputError& e) {
+            fail(where, e.what());
+        }
+        out.emplace_back(name, text);
+    }
+    return out;
+}
+
+QJsonObject assignmentsJson(const std::vector<Assignment>& assignments) {
+    Parameters p = Parameters::defaults();
+    QJsonObject o;
+    for (const auto& [name, value] : assignments) {
+        setParameter(p, name, value);
+        o[QString::fromStdString(name)] = valueJson(p, *findParameter(name));
+    }
+    return o;
+}
+
+QJsonObject integratorJson(const IntegratorSettings& s) {
+    return {{"stepper", stepperName(s.stepper)}, {"rtol", s.rtol}, {"atol", s.atol}, {"dt", s.dt}};
+}
+
+IntegratorSettings readIntegrator(const QJsonValue& value, const std::string& path) {
+    if (!value.isObject()) fail(path, std::string("expected an object, found ") + typeName(value));
+    const QJsonObject o = value.toObject();
+    IntegratorSettings s;
+    const std::string name = requireString(o, "stepper", path);
+    if (!parseStepper(name, s.stepper)) {
+        std::string names;
+        for (const auto& [kind, n] : stepperNames()) names += std::string(names.empty() ? "" : ", ") + n;
+        fail(path + ".stepper", "'" + name + "' is not a stepper (allowed: " + names + ")");
+    }
+    s.rtol = requireNumber(o, "rtol", path);
+    s.atol = requireNumber(o, "atol", path);
+    s.dt = requireNumber(o, "dt", path);
+    return s;
+}
+
+}  // namespace
+
+QJsonObject parametersToJson(const Parameters& p) {
+    QJsonObject o;
+    for (const auto& spec : parameterTable()) o[spec.name] = valueJson(p, spec);
+    return o;
+}
+
+QByteArray sessionToJson(const Session& s, const std::string& programVersion) {
+    QJsonObject o;
+    o["format"] = kSessionFormat;
+    o["version"] = kSessionFormatVersion;
+    o["program"] = QString::fromStdString("gyrosphere " + programVersion);
+    o["preset"] = QString::fromStdString(s.presetName);
+    o["parameters"] = parametersToJson(s.start);
+    o["integrator"] = integratorJson(s.settings.integrator);
+    o["sample_dt"] = s.settings.sampleInterval;
+    o["duration"] = s.duration;
+    QJsonArray timeline;
+    for (const auto& c : s.timeline) {
+        QJsonObject e{{"t", c.t}, {"kind", changeKindName(c.kind)}};
+        if (c.kind == ChangeKind::Integrator)
+            e["integrator"] = integratorJson(c.integrator);
+        else
+            e["set"] = assignmentsJson(c.assignments);
+        timeline.append(e);
+    }
+    o["timeline"] = timeline;
+    return QJsonDocument(o).toJson(QJsonDocument::Indented);
+}
+
+Session sessionFromJson(const QByteArray& bytes) {
+    const QJsonObject o = parseObject(bytes);
+    checkFormat(o, kSessionFormat, kSessionFormatVersion, "gyrosphere session");
+    Session s;
+    s.presetName = requireString(o, "preset", "");
+    Parameters p = Parameters::defaults();
+    for (const auto& [name, value] : readAssignments(require(o, "parameters", ""), "parameters")) setParameter(p, name, value);
+    s.start = p;
+    s.settings.integrator = readIntegrator(require(o, "integrator", ""), "integrator");
+    s.settings.sampleInterval = requireNumber(o, "sample_dt", "");
+    s.duration = requireNumber(o, "duration", "");
+    const QJsonValue timeline = require(o, "timeline", "");
+    if (!timeline.isArray()) fail("timeline", std::string("expected a list of changes, found ") + typeName(timeline));
+    const QJsonArray list = timeline.toArray();
+    for (int i = 0; i < list.size(); ++i) {
+        const std::string path = "timeline[" + std::to_string(i) + "]";
+        if (!list[i].isObject()) fail(path, std::string("expected an object, found ") + typeName(list[i]));
+        const QJsonObject e = list[i].toObject();
+        SessionChange c;
+        c.t = requireNumber(e, "t", path);
+        const std::string kind = requireString(e, "kind", path);
+        const auto parsed = parseChangeKind(kind);
+        if (!parsed) fail(path + ".kind", "'" + kind + "' is not a change (allowed: parameters, controller, kick, manual-drive, integrator)");
+        c.kind = *parsed;
+        if (c.kind == ChangeKind::Integrator)
+            c.integrator = readIntegrator(require(e, "integrator", path), path + ".integrator");
+        else
+            c.assignments = readAssignments(require(e, "set", path), path + ".set");
+        s.timeline.push_back(std::move(c));
+    }
+    checkSession(s);
+    return s;
+}
+
+QByteArray parameterSetToJson(const Preset& meta, const Parameters& p) {
+    QJsonObject o;
+    o["format"] = kParameterSetFormat;
+    o["version"] = kParameterSetFormatVersion;
+    o["name"] = QString::fromStdString(meta.name);
+    o["title"] = QString::fromStdString(meta.title);
+    o["look_for"] = QString::fromStdString(meta.lookFor);
+    o["duration"] = meta.duration;
+    o["parameters"] = parametersToJson(p);
+    return QJsonDocument(o).toJson(QJsonDocument::Indented);
+}
+
+Preset parameterSetFromJson(const QByteArray& bytes) {
+    const QJsonObject o = parseObject(bytes);
+    checkFormat(o, kParameterSetFormat, kParameterSetFormatVersion, "gyrosphere parameter set");
+    Preset preset;
+    preset.name = requireString(o, "name", "");
+    if (preset.name.empty()) fail("name", "must not be empty");
+    preset.title = o.contains("title") ? requireString(o, "title", "") : preset.name;
+    preset.lookFor = o.contains("look_for") ? requireString(o, "look_for", "") : "";
+    preset.duration = o.contains("duration") ? requireNumber(o, "duration", "") : 10.0;
+    if (!(preset.duration > 0 && preset.duration <= 1e6))
+        fail("duration", number(preset.duration) + " is not allowed: a number of seconds in (0, 1e6]");
+    for (const auto& [name, value] : readAssignments(require(o, "parameters", ""), "parameters"))
+        preset.assignments.push_back(name + "=" + value);
+    try {
+        validate(presetParameters(preset));
+    } catch (const InputError& e) {
+        fail("parameters", std::string("the set is not allowed: ") + e.what());
+    }
+    return preset;
+}
+
+QByteArray readFile(const QString& path) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) throw InputError("cannot read '" + str(path) + "' (" + str(f.errorString()) + ")");
+    return f.readAll();
+}
+
+bool writeFileAtomically(const QString& path, const QByteArray& data, QString* error) {
+    const QString temp = path + ".part";
+    QFile f(temp);
+    const auto failWith = [&](const QString& why) {
+        if (error) *error = QString("cannot write '%1' (%2)").arg(path, why);
+        f.close();
+        QFile::remove(temp);
+        return false;
+    };
+    if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate)) return failWith(f.errorString());
+    if (f.write(data) != data.size() || !f.flush()) return failWith(f.errorString());
+    f.close();
+    if (f.error() != QFileDevice::NoError) return failWith(f.errorString());
+    // rename() over an existing file: QFile::rename refuses to replace, std::rename does it atomically.
+    if (std::rename(QFile::encodeName(temp).constData(), QFile::encodeName(path).constData()) != 0)
+        return failWith(QString::fromLocal8Bit(std::strerror(errno)));
+    return true;
+}
+
+}  // namespace gyro

@@ -1,0 +1,27 @@
+// The standard figures of a run as PNG and SVG, drawn by the window's own plotting code
+// offscreen: w20 (nutation), x and y, the top view of the path, the gyro-axis trace on the
+// floor plane and the tilt eta, each with labelled axes and units.
+#pragma once
+
+#include "core/simulation.h"
+
+#include <string>
+#include <vector>
+
+class QCustomPlot;
+class QString;
+
+namespace gyro::ui {
+
+// Makes the folder if needed and checks that files can be written there.
+bool prepareFigureFolder(const std::string& dir, std::string& error);
+
+// Writes w20, position, path, axis-trace and eta as .png and .svg into dir. Needs a
+// QApplication (the offscreen platform will do).
+bool writeFigures(const std::vector<Sample>& samples, const Parameters& params, const std::string& dir,
+                  std::string& error);
+
+// One plot as SVG (vector, for slides and papers), width x height in pixels.
+bool savePlotSvg(QCustomPlot* plot, const QString& path, int width, int height);
+
+}  // namespace gyro::ui
