@@ -32,6 +32,7 @@ target_link_libraries(gyrosphere_core PUBLIC Eigen3::Eigen Boost::headers)
 # Session and parameter-set files (Qt Core's JSON) and the presets, shipped as such files.
 add_library(gyrosphere_files STATIC core/sessionfile.cpp core/presets.cpp)
 target_link_libraries(gyrosphere_files PUBLIC gyrosphere_core Qt6::Core)
+target_compile_definitions(gyrosphere_files PUBLIC GYROSPHERE_VERSION="${PROJECT_VERSION}")
 file(GLOB GYRO_PRESET_FILES RELATIVE ${CMAKE_SOURCE_DIR} CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/resources/presets/*.json)
 qt_add_resources(gyrosphere_files "presets" PREFIX "/presets" BASE resources/presets FILES ${GYRO_PRESET_FILES})
 
@@ -45,7 +46,6 @@ target_link_libraries(gyrosphere_ui PUBLIC gyrosphere_files Qt6::Widgets Qt6::Sv
 # The command line, the headless runner (figures drawn by the window's plots) and sweeps.
 add_library(gyrosphere_app STATIC app/cli.cpp app/headless.cpp app/sweep.cpp)
 target_link_libraries(gyrosphere_app PUBLIC gyrosphere_ui)
-target_compile_definitions(gyrosphere_app PUBLIC GYROSPHERE_VERSION="${PROJECT_VERSION}")
 
 add_executable(gyrosphere app/main.cpp app/gui.cpp)
 target_link_libraries(gyrosphere PRIVATE gyrosphere_app gyrosphere_ui)

@@ -147,6 +147,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
         else
             throw InputError("unknown option '" + args[i] + "' (see --help)");
     }
+    cl.runGiven = !setsRun.empty() || !cl.sessionPath.empty();
     if (!cl.sessionPath.empty()) {
         if (!setsRun.empty())
             throw InputError("option --session: the session fixes the preset, parameters, integrator and duration, so " +

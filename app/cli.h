@@ -41,6 +41,7 @@ struct CommandLine {
     std::vector<SweepAxis> sweep;
     std::optional<Session> session;  // read from sessionPath
     std::shared_ptr<Preset> loadedSet;  // read from paramsPath
+    bool runGiven = false;  // the command line chose the run (a preset, a file, a --set...)
 
     // Filled by resolve(): the preset's parameters with every --set applied and validated.
     Parameters parameters;

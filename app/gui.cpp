@@ -1,31 +1,20 @@
 #include "gui.h"
 
 #include "headless.h"
+#include "core/sessionfile.h"
 #include "ui/mainwindow.h"
 
 #include <QApplication>
 #include <QGuiApplication>
 #include <QPixmap>
 #include <QScreen>
+#include <QSettings>
+#include <QStatusBar>
 #include <QTimer>
 
 #include <cstdio>
 
 namespace gyro::app {
-
-namespace {
-
-// The whole window as on screen. A GL window container is empty in QWidget::grab, so where a
-// display exists the screen area is read back; the offscreen platform has no 3D view to miss.
-QPixmap grabWindow(QWidget& w) {
-    if (QGuiApplication::platformName() != "offscreen" && w.screen() != nullptr) {
-        const QRect frame = w.frameGeometry();
-        return w.screen()->grabWindow(0, frame.x(), frame.y(), frame.width(), frame.height());
-    }
-    return w.grab();
-}
-
-}  // namespace
 
 int runGui(int& argc, char** argv, const CommandLine& cl) {
     QApplication app(argc, argv);
@@ -35,7 +24,25 @@ int runGui(int& argc, char** argv, const CommandLine& cl) {
     options.presetName = cl.preset->name;
     options.parameters = cl.parameters;
     options.settings = cl.settings;
+    options.session = cl.session;
+    // Scripted pictures are made from the command line alone; a plain start remembers.
+    options.useSettings = cl.screenshotPath.empty();
+    QString restoreNote;
+    if (options.useSettings && !cl.runGiven) {
+        // The last-used parameters, if they still read as a valid set.
+        const QString saved = QSettings().value("last/parameters").toString();
+        if (!saved.isEmpty()) {
+            try {
+                const Preset last = parameterSetFromJson(saved.toUtf8());
+                options.parameters = presetParameters(last);
+                if (findPreset(last.name) != nullptr) options.presetName = last.name;
+            } catch (const InputError& e) {
+                restoreNote = QString("The last-used parameters were not restored: %1").arg(e.what());
+            }
+        }
+    }
     ui::MainWindow window(options);
+    if (!restoreNote.isEmpty()) window.statusBar()->showMessage(restoreNote, 15000);
     window.show();
 
     if (!cl.screenshotPath.empty() || cl.runFor > 0) {
@@ -56,9 +63,9 @@ int runGui(int& argc, char** argv, const CommandLine& cl) {
         if (!done || window.framesHandled() < 5) return;
         if (++settled < 25) return;  // 25 x 40 ms: plots replotted, 3D frames drawn
         poll->stop();
-        const QPixmap shot = grabWindow(window);
-        if (shot.isNull() || !shot.save(QString::fromStdString(cl.screenshotPath), "PNG")) {
-            std::fprintf(stderr, "gyrosphere: error: option --screenshot: cannot write '%s'\n", cl.screenshotPath.c_str());
+        QString error;
+        if (!window.saveWindowPicture(QString::fromStdString(cl.screenshotPath), &error)) {
+            std::fprintf(stderr, "gyrosphere: error: option --screenshot: %s\n", qPrintable(error));
             result = kExitBadInput;
         } else {
             result = kExitOk;

@@ -44,7 +44,9 @@ std::vector<Assignment> liveDifferences(const Parameters& before, const Paramete
 void applyChange(Simulation& sim, const SessionChange& change);
 
 // Checks what a file can get wrong beyond its syntax: a valid start set, positive settings,
-// a timeline in order inside [0, duration], live rows only, every changed set valid. Throws
+// a timeline in time order from 0, live rows only, every changed set valid. A change may lie
+// after the duration (the run was a step ahead of what was shown): a replay to the duration
+// does not reach it, a window that runs on applies it. Throws
 // InputError naming the place ("timeline[2].set.K1") and the rule.
 void checkSession(const Session& session);
 

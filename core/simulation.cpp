@@ -318,17 +318,22 @@ bool Simulation::handleEvents(const SampleSink& sink) {
 }
 
 RunStatus Simulation::advanceTo(double tEnd, const SampleSink& sink, bool stopExactly) {
-    return advance(tEnd, sink, stopExactly ? Stop::Exactly : Stop::AtStepEnd);
+    return advance(tEnd, sink, stopExactly ? Stop::Exactly : Stop::AtStepEnd, INFINITY);
 }
 
-RunStatus Simulation::advanceLanding(double tEnd, const SampleSink& sink) { return advance(tEnd, sink, Stop::Landing); }
+RunStatus Simulation::advanceLanding(double tEnd, const SampleSink& sink) {
+    return advance(tEnd, sink, Stop::AtStepEnd, tEnd);
+}
 
-RunStatus Simulation::advance(double tEnd, const SampleSink& sink, Stop mode) {
+RunStatus Simulation::advanceNoCrossing(double tEnd, double landAt, const SampleSink& sink) {
+    return advance(std::min(tEnd, landAt), sink, Stop::AtStepEnd, landAt);
+}
+
+RunStatus Simulation::advance(double tEnd, const SampleSink& sink, Stop mode, double land) {
     if (m_status != RunStatus::Running) return m_status;
     emitSamples(std::min(time(), tEnd), sink);
     const Rhs rhs{&m_context, &m_evaluations};
     const double limit = mode == Stop::Exactly ? tEnd : INFINITY;
-    const double land = mode == Stop::Landing ? tEnd : INFINITY;
     while (time() < tEnd - timeSlack(tEnd)) {
         const double boundary = nextBoundary(time(), limit);
         try {

@@ -66,6 +66,10 @@ public:
     // and a change at any other time exactly.
     RunStatus advanceLanding(double tEnd, const SampleSink& sink);
 
+    // Like advanceTo(tEnd, sink, false), but no step crosses landAt: one that would is taken
+    // again, clipped to end there. The window runs so while a scheduled change is pending.
+    RunStatus advanceNoCrossing(double tEnd, double landAt, const SampleSink& sink);
+
     // Changes the stepper or its tolerances now, at the current step boundary.
     void setIntegratorSettings(const IntegratorSettings& settings);
 
@@ -90,8 +94,8 @@ public:
     long evaluations() const { return m_evaluations; }
 
 private:
-    enum class Stop { AtStepEnd, Exactly, Landing };
-    RunStatus advance(double tEnd, const SampleSink& sink, Stop mode);
+    enum class Stop { AtStepEnd, Exactly };
+    RunStatus advance(double tEnd, const SampleSink& sink, Stop mode, double land);
     void restart(State x, double t);
     // Stick where the stick force is admissible, else slip; previousWasStick logs a switch.
     void chooseContactMode(const State& x, double t, bool previousWasStick);

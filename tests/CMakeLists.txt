@@ -26,6 +26,13 @@ if(EXISTS ${GYRO_CONTRACT})
   set_tests_properties(contract PROPERTIES TIMEOUT 600)
 endif()
 
+gyro_add_test(test_files gyrosphere_app)
+
+# The window's run, saved and exported, against the headless replay of its session.
+gyro_add_test(test_replay gyrosphere_ui)
+target_compile_definitions(test_replay PRIVATE GYROSPHERE_EXE="$<TARGET_FILE:gyrosphere>")
+add_dependencies(test_replay gyrosphere)
+
 # The window, offscreen (never a 3D window there).
 gyro_add_test(test_gui gyrosphere_ui)
 if(GYRO_TSAN)

@@ -2,6 +2,8 @@
 
 #include "parameterpanel.h"
 
+#include "core/sessionfile.h"
+
 #include <QAction>
 #include <QApplication>
 #include <QCheckBox>
@@ -9,7 +11,19 @@
 #include <QComboBox>
 #include <QDialog>
 #include <QDialogButtonBox>
+#include <QDir>
 #include <QDockWidget>
+#include <QElapsedTimer>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProgressDialog>
+#include <QScreen>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QUndoStack>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -25,7 +39,10 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
+#include <atomic>
 #include <cmath>
+#include <sstream>
+#include <thread>
 
 namespace gyro::ui {
 
@@ -55,11 +72,63 @@ bool isDriveKey(int key) {
 
 }  // namespace
 
+// One parameter edit, undoable. Edits of one row made in quick succession (a slider drag)
+// merge into one step.
+class EditCommand final : public QUndoCommand {
+public:
+    EditCommand(MainWindow* window, const Parameters& before, const Parameters& after)
+        : m_window(window), m_before(before), m_after(after) {
+        m_row = -1;
+        int changed = 0;
+        const auto& table = parameterTable();
+        for (std::size_t i = 0; i < table.size(); ++i)
+            if (!sameParameter(before, after, table[i])) {
+                m_row = static_cast<int>(i);
+                ++changed;
+            }
+        if (changed != 1) m_row = -1;
+        setText(m_row >= 0 ? QObject::tr("change of %1").arg(table[static_cast<std::size_t>(m_row)].name)
+                           : QObject::tr("change of %1 parameters").arg(changed));
+        m_clock.start();
+    }
+    int id() const override { return m_row >= 0 ? 1 + m_row : -1; }
+    bool mergeWith(const QUndoCommand* other) override {
+        const auto* o = static_cast<const EditCommand*>(other);
+        if (o->m_row != m_row || m_clock.elapsed() > 1500) return false;
+        m_after = o->m_after;
+        m_clock.restart();
+        return true;
+    }
+    void redo() override {
+        if (m_first) {
+            m_first = false;  // pushed after the edit was sent
+            return;
+        }
+        m_window->postEditWithoutUndo(m_after);
+    }
+    void undo() override { m_window->postEditWithoutUndo(m_before); }
+
+private:
+    MainWindow* m_window;
+    Parameters m_before, m_after;
+    int m_row;
+    bool m_first = true;
+    QElapsedTimer m_clock;
+};
+
 MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWindow(parent) {
     setWindowTitle(tr("gyrosphere: a gyro-driven spherical robot"));
     qRegisterMetaType<gyro::Parameters>();
     qRegisterMetaType<gyro::IntegratorSettings>();
+    m_useSettings = options.useSettings;
+    m_undo = new QUndoStack(this);
+    m_lastFolder = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+    if (m_useSettings) m_lastFolder = QSettings().value("files/lastFolder", m_lastFolder).toString();
     m_thread = std::make_unique<SimulationThread>(options.parameters, options.presetName, options.settings);
+    if (options.session) {
+        const Session session = *options.session;
+        m_thread->post([w = worker(), session] { w->openSession(session); });
+    }
     connect(worker(), &SimulationWorker::parameterRejected, this,
             [this](const QString& why) { statusBar()->showMessage(why, 8000); });
 
@@ -112,6 +181,18 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
     connect(m_frameTimer, &QTimer::timeout, this, &MainWindow::frame);
     m_frameTimer->start();
     resize(1600, 980);
+    connect(m_plots, &PlotPanel::exportRequested, this, [this](std::size_t index, bool svg) {
+        const QString path = askPath(true, svg ? tr("Save the plot as SVG") : tr("Save the plot as PNG"),
+                                     QString("plot-%1.%2").arg(index + 1).arg(svg ? "svg" : "png"),
+                                     svg ? tr("SVG pictures (*.svg)") : tr("PNG pictures (*.png)"));
+        if (!path.isEmpty() && !m_plots->exportPlot(index, path, svg))
+            fileError(tr("The plot was not saved."), tr("cannot write '%1'").arg(path));
+    });
+    if (m_useSettings) {
+        QSettings settings;
+        restoreGeometry(settings.value("window/geometry").toByteArray());
+        restoreState(settings.value("window/state").toByteArray());
+    }
 }
 
 MainWindow::~MainWindow() {
@@ -121,12 +202,82 @@ MainWindow::~MainWindow() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {
+    saveSettings();
     m_frameTimer->stop();
     m_thread.reset();
     e->accept();
 }
 
 void MainWindow::buildMenus() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(tr("Open Session..."), QKeySequence::Open, this, [this] {
+        const QString path = askPath(false, tr("Open a session"), "", tr("gyrosphere sessions (*.json)"));
+        QString error;
+        if (!path.isEmpty() && !openSession(path, &error)) fileError(tr("The session was not opened."), error);
+    });
+    file->addAction(tr("Save Session..."), QKeySequence::Save, this, [this] {
+        const QString path = askPath(true, tr("Save the session"), "session.json", tr("gyrosphere sessions (*.json)"));
+        QString error;
+        if (!path.isEmpty() && !saveSession(path, &error)) fileError(tr("The session was not saved."), error);
+    });
+    file->addSeparator();
+    const auto exportAction = [this](bool whole) {
+        const QString path = askPath(true, whole ? tr("Export the whole run") : tr("Export the plotted window"),
+                                     "gyrosphere-run.csv", tr("CSV tables (*.csv)"));
+        QString error;
+        if (!path.isEmpty() && !exportData(path, whole, &error))
+            fileError(tr("The data was not exported; it is still here, so try another folder."), error);
+    };
+    file->addAction(tr("Export Data: Whole Run..."), QKeySequence(Qt::CTRL | Qt::Key_E), this, [=] { exportAction(true); });
+    file->addAction(tr("Export Data: Plotted Window..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E), this,
+                    [=] { exportAction(false); });
+    file->addSeparator();
+    file->addAction(tr("Load Parameter Set..."), this, [this] {
+        const QString path = askPath(false, tr("Load a parameter set"), "", tr("gyrosphere parameter sets (*.json)"));
+        QString error;
+        if (!path.isEmpty() && !loadParameterSet(path, &error)) fileError(tr("The parameter set was not loaded."), error);
+    });
+    file->addAction(tr("Save Parameter Set..."), this, [this] {
+        QDir().mkpath(userSetFolder());
+        QString dialogFolder = m_lastFolder;
+        m_lastFolder = userSetFolder();  // saved there, a set appears in the Presets menu
+        const QString path = askPath(true, tr("Save the parameter set"), "my-set.json", tr("gyrosphere parameter sets (*.json)"));
+        if (path.isEmpty()) m_lastFolder = dialogFolder;
+        QString error;
+        if (!path.isEmpty() && !saveParameterSet(path, &error)) fileError(tr("The parameter set was not saved."), error);
+    });
+    file->addSeparator();
+    file->addAction(tr("Save Window Picture..."), this, [this] {
+        const QString path = askPath(true, tr("Save a picture of the window"), "gyrosphere.png", tr("PNG pictures (*.png)"));
+        QString error;
+        if (!path.isEmpty() && !saveWindowPicture(path, &error)) fileError(tr("The picture was not saved."), error);
+    });
+    file->addAction(tr("Save 3D View Picture..."), this, [this] {
+        const QString path = askPath(true, tr("Save a picture of the 3D view"), "gyrosphere-3d.png", tr("PNG pictures (*.png)"));
+        if (path.isEmpty()) return;
+        if (!m_scene->rendersPixels()) {
+            if (!m_scene->widget()->grab().save(path, "PNG")) fileError(tr("The picture was not saved."), path);
+            return;
+        }
+        m_scene->captureFrame([this, path](const QImage& image) {
+            if (image.isNull() || !image.save(path, "PNG"))
+                fileError(tr("The picture was not saved."), tr("cannot write '%1'").arg(path));
+        });
+    });
+    file->addSeparator();
+    file->addAction(tr("Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+    QMenu* editMenu = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = m_undo->createUndoAction(this, tr("Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = m_undo->createRedoAction(this, tr("Redo"));
+    redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence::Redo});
+    editMenu->addAction(undo);
+    editMenu->addAction(redo);
+
+    m_presetMenu = menuBar()->addMenu(tr("&Presets"));
+    rebuildPresetChoices();
+
     QMenu* sim = menuBar()->addMenu(tr("&Simulation"));
     QAction* playPause = sim->addAction(tr("Play / pause"), this, [this] { m_thread->post([w = worker()] { w->togglePlay(); }); });
     playPause->setShortcut(Qt::Key_Space);
@@ -138,8 +289,6 @@ void MainWindow::buildMenus() {
     reset->setShortcut(Qt::Key_R);
     QAction* kick = sim->addAction(tr("Kick (impulse now)"), this, [this] { m_thread->post([w = worker()] { w->kick(); }); });
     kick->setShortcut(Qt::Key_K);
-    sim->addSeparator();
-    sim->addAction(tr("Quit"), QKeySequence::Quit, this, &QWidget::close);
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     const auto toggle = [&](const QString& text, bool on, auto apply) {
@@ -157,6 +306,9 @@ void MainWindow::buildMenus() {
     toggle(tr("Arrow: angular momentum H"), m_sceneOptions.showMomentum,
            [](SceneOptions& o, bool v) { o.showMomentum = v; });
     view->addAction(tr("Clear the trail"), this, [this] { m_scene->clearTrail(); });
+    view->addSeparator();
+    view->addAction(tr("Pin This Run as Reference"), QKeySequence(Qt::CTRL | Qt::Key_P), this, &MainWindow::pinReference);
+    view->addAction(tr("Clear the Reference"), this, &MainWindow::clearReference);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     QAction* h = help->addAction(tr("Help"), this, &MainWindow::showHelp);
@@ -199,7 +351,6 @@ QWidget* MainWindow::buildControls() {
     auto* p = new QVBoxLayout(presetBox);
     m_preset = new QComboBox;
     m_preset->setObjectName("preset");
-    for (const auto& preset : presets()) m_preset->addItem(QString::fromStdString(preset.title), QString::fromStdString(preset.name));
     m_presetText = new QLabel;
     m_presetText->setWordWrap(true);
     p->addWidget(m_preset);
@@ -254,6 +405,7 @@ QWidget* MainWindow::buildIntegratorPanel() {
     m_stepper->setObjectName("stepper");
     for (const auto& [kind, name] : stepperNames()) m_stepper->addItem(name, static_cast<int>(kind));
     m_rtol = new QComboBox;
+    m_rtol->setObjectName("rtol");
     m_atol = new QComboBox;
     for (double v : kTolerances) m_rtol->addItem(QString::number(v, 'g', 2), v);
     for (double v : kTolerances) m_atol->addItem(QString::number(v * 1e-2, 'g', 2), v * 1e-2);
@@ -281,7 +433,15 @@ QWidget* MainWindow::buildIntegratorPanel() {
 }
 
 void MainWindow::postEdit(const Parameters& p) {
+    const Parameters before = m_haveEditBase ? m_editBase : m_last.resetParameters;
+    postEditWithoutUndo(p);
+    m_undo->push(new EditCommand(this, before, p));
+}
+
+void MainWindow::postEditWithoutUndo(const Parameters& p) {
     ++m_editsPosted;
+    m_editBase = p;
+    m_haveEditBase = true;
     m_thread->post([w = worker(), p] { w->applyEdit(p); });
 }
 
@@ -298,7 +458,61 @@ void MainWindow::play() { m_thread->post([w = worker()] { w->play(); }); }
 void MainWindow::pause() { m_thread->post([w = worker()] { w->pause(); }); }
 
 void MainWindow::selectPreset(const QString& name) {
-    m_thread->post([w = worker(), name] { w->setPreset(name); });
+    if (const Preset* p = presetNamed(name.toStdString())) startSet(*p);
+}
+
+void MainWindow::startSet(const Preset& set) {
+    if (findPreset(set.name) != nullptr) {
+        const QString name = QString::fromStdString(set.name);
+        m_thread->post([w = worker(), name] { w->setPreset(name); });
+        return;
+    }
+    // A user's own set: a fresh run of it with the integrator in use.
+    SimulationSettings settings;
+    settings.integrator = m_last.integrator;
+    settings.sampleInterval = m_last.sampleInterval;
+    const Session session{set.name, presetParameters(set), settings, 0, {}};
+    m_thread->post([w = worker(), session] { w->openSession(session); });
+}
+
+const Preset* MainWindow::presetNamed(const std::string& name) const {
+    if (const Preset* p = findPreset(name)) return p;
+    for (const auto& p : m_userSets)
+        if (p.name == name) return &p;
+    return nullptr;
+}
+
+QString MainWindow::userSetFolder() {
+    return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/parameter-sets";
+}
+
+void MainWindow::rebuildPresetChoices() {
+    m_userSets.clear();
+    QStringList skipped;
+    const QDir dir(userSetFolder());
+    for (const QString& file : dir.entryList({"*.json"}, QDir::Files, QDir::Name)) {
+        try {
+            Preset set = parameterSetFromJson(readFile(dir.filePath(file)));
+            if (findPreset(set.name) != nullptr) set.name = "user:" + set.name;  // never shadow a shipped preset
+            m_userSets.push_back(std::move(set));
+        } catch (const InputError& e) {
+            skipped << QString("%1 (%2)").arg(file, e.what());
+        }
+    }
+    if (!skipped.isEmpty()) statusBar()->showMessage(tr("Parameter sets skipped: %1").arg(skipped.join("; ")), 15000);
+    const QString current = m_preset->currentData().toString();
+    m_preset->clear();
+    m_presetMenu->clear();
+    const auto add = [this](const Preset& p) {
+        const QString name = QString::fromStdString(p.name), title = QString::fromStdString(p.title);
+        m_preset->addItem(title, name);
+        m_presetMenu->addAction(title, this, [this, name] { selectPreset(name); });
+    };
+    for (const auto& p : presets()) add(p);
+    if (!m_userSets.empty()) m_presetMenu->addSection(tr("Your parameter sets"));
+    for (const auto& p : m_userSets) add(p);
+    const int index = m_preset->findData(current);
+    if (index >= 0) m_preset->setCurrentIndex(index);
 }
 
 void MainWindow::setSpeedIndex(int index) {
@@ -317,8 +531,11 @@ void MainWindow::frame() {
     if (s.generation != m_generation) {
         m_generation = s.generation;
         m_plots->clear();
+        m_exportRows.clear();
+        m_undo->clear();
+        m_haveEditBase = false;
         m_banner->hide();
-        const Preset* preset = findPreset(s.presetName);
+        const Preset* preset = presetNamed(s.presetName);
         if (preset) {
             m_preset->setCurrentIndex(m_preset->findData(QString::fromStdString(preset->name)));
             m_presetText->setText(QString::fromStdString(preset->lookFor));
@@ -326,6 +543,8 @@ void MainWindow::frame() {
         }
     }
     m_plots->append(s.newSamples, s.parameters);
+    for (const Sample& sample : s.newSamples) m_exportRows.push_back(csvRow(sample));
+    while (m_exportRows.size() > kExportRows) m_exportRows.pop_front();
     // The 3D view at 30 Hz: on software GL every scene change costs a full redraw, which would
     // otherwise take the CPU the window and the simulation need. Its trail gets every sample.
     m_sceneSamples.insert(m_sceneSamples.end(), s.newSamples.begin(), s.newSamples.end());
@@ -443,6 +662,180 @@ void MainWindow::showHelp() {
     connect(close, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
     layout->addWidget(close);
     dialog.exec();
+}
+
+// ---- files ----
+
+QString MainWindow::askPath(bool save, const QString& title, const QString& name, const QString& filter) {
+    const QString start = QDir(m_lastFolder).filePath(name);
+    const QString path = save ? QFileDialog::getSaveFileName(this, title, start, filter)
+                              : QFileDialog::getOpenFileName(this, title, m_lastFolder, filter);
+    if (!path.isEmpty()) m_lastFolder = QFileInfo(path).absolutePath();
+    return path;
+}
+
+void MainWindow::fileError(const QString& what, const QString& error) {
+    QMessageBox::warning(this, tr("gyrosphere"), QString("%1\n\n%2").arg(what, error));
+}
+
+bool MainWindow::saveSession(const QString& path, QString* error) {
+    Session session = worker()->sessionRecord();
+    session.duration = std::min(session.duration, m_last.t);  // what the window shows
+    return writeFileAtomically(path, sessionToJson(session, GYROSPHERE_VERSION), error);
+}
+
+bool MainWindow::openSession(const QString& path, QString* error) {
+    Session session;
+    try {
+        session = sessionFromJson(readFile(path));
+    } catch (const InputError& e) {
+        if (error) *error = QString("%1: %2").arg(path, e.what());
+        return false;  // the run in the window stays as it is
+    }
+    m_thread->post([w = worker(), session] { w->openSession(session); });
+    statusBar()->showMessage(tr("Opened %1: %2 changes, %3 s; press Play to run it")
+                                 .arg(QFileInfo(path).fileName())
+                                 .arg(session.timeline.size())
+                                 .arg(session.duration),
+                             10000);
+    return true;
+}
+
+bool MainWindow::writeRows(const QString& csvPath, const std::deque<CsvRow>& rows, const Session& session,
+                           bool wholeRun, QString* error) {
+    std::ostringstream csv;
+    csv << csvHeader() << '\n';
+    for (const CsvRow& row : rows) writeCsvRow(csv, row);
+    QJsonObject sidecar = QJsonDocument::fromJson(sessionToJson(session, GYROSPHERE_VERSION)).object();
+    QJsonArray columns;
+    for (const auto& c : csvColumns())
+        columns.append(QJsonObject{{"name", c.name}, {"unit", c.unit}, {"description", c.description}});
+    sidecar["columns"] = columns;
+    sidecar["export"] = QJsonObject{{"csv", QFileInfo(csvPath).fileName()},
+                                    {"range", wholeRun ? "whole run" : "plotted window"},
+                                    {"from", rows.empty() ? 0.0 : rows.front()[0]},
+                                    {"to", rows.empty() ? 0.0 : rows.back()[0]},
+                                    {"rows", static_cast<double>(rows.size())}};
+    QString sidecarPath = csvPath;
+    if (sidecarPath.endsWith(".csv", Qt::CaseInsensitive)) sidecarPath.chop(4);
+    sidecarPath += ".session.json";
+    return writeFileAtomically(csvPath, QByteArray::fromStdString(csv.str()), error) &&
+           writeFileAtomically(sidecarPath, QJsonDocument(sidecar).toJson(QJsonDocument::Indented), error);
+}
+
+bool MainWindow::exportData(const QString& csvPath, bool wholeRun, QString* error) {
+    Session session = worker()->sessionRecord();
+    session.duration = std::min(session.duration, m_last.t);
+    if (!wholeRun) {
+        const double from = m_last.t - m_plots->windowSeconds();
+        std::deque<CsvRow> rows;
+        for (const CsvRow& row : m_exportRows)
+            if (row[0] >= from - 1e-12) rows.push_back(row);
+        return writeRows(csvPath, rows, session, false, error);
+    }
+    if (!m_exportRows.empty() && m_exportRows.front()[0] == 0.0) return writeRows(csvPath, m_exportRows, session, true, error);
+    // Older samples have left memory: the session replays the run exactly, off the GUI thread.
+    std::deque<CsvRow> rows;
+    std::atomic<double> reached{0};
+    std::atomic<bool> done{false};
+    std::string failure;
+    std::thread replay([&] {
+        try {
+            replaySession(session, [&](const Sample& s) {
+                rows.push_back(csvRow(s));
+                reached = s.t;
+            });
+        } catch (const InputError& e) {
+            failure = e.what();
+        }
+        done = true;
+    });
+    QProgressDialog progress(tr("Replaying the run to export all of it..."), QString(), 0, 1000, this);
+    progress.setWindowModality(Qt::WindowModal);
+    progress.setMinimumDuration(300);
+    while (!done) {
+        progress.setValue(static_cast<int>(1000 * reached / std::max(session.duration, 1e-9)));
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 30);
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    replay.join();
+    if (!failure.empty()) {
+        if (error) *error = QString::fromStdString(failure);
+        return false;
+    }
+    return writeRows(csvPath, rows, session, true, error);
+}
+
+bool MainWindow::saveParameterSet(const QString& path, QString* error) {
+    Preset meta;
+    meta.name = QFileInfo(path).completeBaseName().toStdString();
+    meta.title = meta.name;
+    const Preset* from = presetNamed(m_last.presetName);
+    meta.lookFor = from ? "From " + from->title + ", changed in gyrosphere." : "";
+    meta.duration = from ? from->duration : 10.0;
+    const Parameters p = m_parameters->shown();
+    if (!writeFileAtomically(path, parameterSetToJson(meta, p), error)) return false;
+    if (QFileInfo(path).absolutePath() == QFileInfo(userSetFolder()).absoluteFilePath()) rebuildPresetChoices();
+    return true;
+}
+
+bool MainWindow::loadParameterSet(const QString& path, QString* error) {
+    try {
+        Preset set = parameterSetFromJson(readFile(path));
+        if (findPreset(set.name) != nullptr) set.name = "file:" + set.name;
+        m_userSets.push_back(set);
+        startSet(m_userSets.back());
+    } catch (const InputError& e) {
+        if (error) *error = QString("%1: %2").arg(path, e.what());
+        return false;
+    }
+    return true;
+}
+
+bool MainWindow::saveWindowPicture(const QString& path, QString* error) {
+    // A GL window container is empty in QWidget::grab: where a display exists, read the screen.
+    QPixmap shot;
+    if (QGuiApplication::platformName() != "offscreen" && screen() != nullptr) {
+        const QRect frame = frameGeometry();
+        shot = screen()->grabWindow(0, frame.x(), frame.y(), frame.width(), frame.height());
+    } else {
+        shot = grab();
+    }
+    const QString temp = path + ".part";
+    if (shot.isNull() || !shot.save(temp, "PNG")) {
+        QFile::remove(temp);
+        if (error) *error = tr("cannot write '%1'").arg(path);
+        return false;
+    }
+    QFile::remove(path);
+    if (!QFile::rename(temp, path)) {
+        if (error) *error = tr("cannot write '%1'").arg(path);
+        return false;
+    }
+    return true;
+}
+
+void MainWindow::pinReference() {
+    m_plots->pinReference();
+    m_scene->setReferencePath(m_plots->referencePath());
+    statusBar()->showMessage(tr("Pinned: this run stays on the plots and in the 3D view as a grey ghost"), 8000);
+}
+
+void MainWindow::clearReference() {
+    m_plots->clearReference();
+    m_scene->setReferencePath({});
+}
+
+void MainWindow::saveSettings() {
+    if (!m_useSettings) return;
+    QSettings settings;
+    settings.setValue("window/geometry", saveGeometry());
+    settings.setValue("window/state", saveState());
+    settings.setValue("files/lastFolder", m_lastFolder);
+    Preset meta{m_last.presetName, m_last.presetName, "", 10.0, {}};
+    if (const Preset* p = presetNamed(m_last.presetName)) meta = *p;
+    meta.assignments.clear();
+    settings.setValue("last/parameters", QString::fromUtf8(parameterSetToJson(meta, m_last.resetParameters)));
 }
 
 }  // namespace gyro::ui

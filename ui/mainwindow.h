@@ -2,6 +2,7 @@
 // parameter sliders, the integrator panel and the status line.
 #pragma once
 
+#include "core/export.h"
 #include "plotpanel.h"
 #include "sceneview.h"
 #include "simulationworker.h"
@@ -11,6 +12,7 @@
 
 #include <deque>
 #include <memory>
+#include <optional>
 #include <set>
 
 class QComboBox;
@@ -19,6 +21,8 @@ class QPushButton;
 class QDoubleSpinBox;
 class QTimer;
 class QCheckBox;
+class QMenu;
+class QUndoStack;
 
 namespace gyro::ui {
 
@@ -29,6 +33,8 @@ struct WindowOptions {
     Parameters parameters = Parameters::defaults();
     SimulationSettings settings;
     bool allow3D = true;  // false: always the fallback view (tests on the offscreen platform)
+    bool useSettings = false;  // remember layout, folder and parameters in QSettings (the program; not tests)
+    std::optional<Session> session;  // open this session at start
 };
 
 class MainWindow : public QMainWindow {
@@ -53,6 +59,27 @@ public:
     void selectPreset(const QString& name);
     void setSpeedIndex(int index);
 
+    // Files. Each returns false with the reason in error and leaves the window's run as it was;
+    // the menu actions ask for the path and show the reason.
+    bool saveSession(const QString& path, QString* error);
+    bool openSession(const QString& path, QString* error);
+    // CSV with the headless --csv columns and a sidecar PATH-without-.csv + ".session.json" (the
+    // session, the columns' units, the exported range). The whole run, or the plotted window.
+    bool exportData(const QString& csvPath, bool wholeRun, QString* error);
+    bool saveParameterSet(const QString& path, QString* error);
+    bool loadParameterSet(const QString& path, QString* error);
+    bool saveWindowPicture(const QString& path, QString* error);
+    // The run so far as exported rows (the newest kExportRows), for export and tests.
+    const std::deque<CsvRow>& exportRows() const { return m_exportRows; }
+    static constexpr std::size_t kExportRows = 60000;
+
+    // Compare runs: the current run's curves and path stay as ghosts.
+    void pinReference();
+    void clearReference();
+    QUndoStack* undoStack() const { return m_undo; }
+    // The user's own parameter sets (listed in the Presets menu) live here.
+    static QString userSetFolder();
+
 protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
     void closeEvent(QCloseEvent* e) override;
@@ -67,6 +94,16 @@ private:
     void updateManualDrive();
     void applyIntegrator();
     void postEdit(const Parameters& p);
+    friend class EditCommand;
+    void postEditWithoutUndo(const Parameters& p);
+    QString askPath(bool save, const QString& title, const QString& name, const QString& filter);
+    void fileError(const QString& what, const QString& error);
+    void rebuildPresetChoices();
+    const Preset* presetNamed(const std::string& name) const;
+    void startSet(const Preset& set);
+    void saveSettings();
+    bool writeRows(const QString& csvPath, const std::deque<CsvRow>& rows, const Session& session, bool wholeRun,
+                   QString* error);
 
     std::unique_ptr<SimulationThread> m_thread;
     std::unique_ptr<SceneView> m_scene;
@@ -100,6 +137,14 @@ private:
     QComboBox* m_atol = nullptr;
     QComboBox* m_dt = nullptr;
     QLabel* m_integratorRates = nullptr;
+    QUndoStack* m_undo = nullptr;
+    Parameters m_editBase;        // the set the next edit starts from (for undo)
+    bool m_haveEditBase = false;
+    std::deque<CsvRow> m_exportRows;
+    QString m_lastFolder;
+    std::vector<Preset> m_userSets;
+    QMenu* m_presetMenu = nullptr;
+    bool m_useSettings = false;
 };
 
 }  // namespace gyro::ui

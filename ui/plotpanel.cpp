@@ -1,12 +1,16 @@
 #include "plotpanel.h"
 
+#include "figures.h"
+
 #include <qcustomplot.h>
 
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QGridLayout>
 #include <QHBoxLayout>
+#include <QFile>
 #include <QLabel>
+#include <QMenu>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -140,6 +144,17 @@ PlotPanel::PlotPanel(QWidget* parent, std::size_t historyCapacity) : QWidget(par
             g->setPen(QPen(series.color, 1.5, series.color == kGrey ? Qt::DashLine : Qt::SolidLine));
             ++column;
         }
+        m_liveGraphs.push_back(spec.series.size());
+        // Ghosts of a pinned reference run: the same series, pale, behind the live ones.
+        for (std::size_t i = 0; i < spec.series.size(); ++i) {
+            QCPGraph* ghost = plot->addGraph();
+            QColor pale = spec.series[i].color;
+            pale.setAlpha(90);
+            ghost->setPen(QPen(pale, 2.5));
+            ghost->setName(tr("pinned reference"));
+            ghost->setVisible(false);
+            ghost->removeFromLegend();
+        }
         if (spec.series.size() > 1) {
             plot->legend->setVisible(true);
             plot->legend->setFont(QFont("Sans", 8));
@@ -155,16 +170,93 @@ PlotPanel::PlotPanel(QWidget* parent, std::size_t historyCapacity) : QWidget(par
 
     m_path = new QCustomPlot;
     styleAxes(m_path, tr("Path of the contact point (top view)"), "x (m)", "y (m)");
+    m_pathGhost = new QCPCurve(m_path->xAxis, m_path->yAxis);
+    m_pathGhost->setPen(QPen(QColor(120, 120, 130, 120), 2.5));
+    m_pathGhost->setVisible(false);
     m_pathCurve = new QCPCurve(m_path->xAxis, m_path->yAxis);
     m_pathCurve->setPen(QPen(kBlue, 1.5));
     m_axisTrace = new QCustomPlot;
     styleAxes(m_axisTrace, tr("Gyro-axis tip on the floor plane"), "axis x", "axis y");
+    m_axisGhost = new QCPCurve(m_axisTrace->xAxis, m_axisTrace->yAxis);
+    m_axisGhost->setPen(QPen(QColor(120, 120, 130, 120), 2.0));
+    m_axisGhost->setVisible(false);
     m_axisCurve = new QCPCurve(m_axisTrace->xAxis, m_axisTrace->yAxis);
     m_axisCurve->setPen(QPen(kOrange, 1.2));
     grid->addWidget(m_path, cell / 2, 0);
     grid->addWidget(m_axisTrace, cell / 2, 1);
     m_plots.push_back(m_path);
     m_plots.push_back(m_axisTrace);
+    for (std::size_t i = 0; i < m_plots.size(); ++i) {
+        QCustomPlot* plot = m_plots[i];
+        plot->setContextMenuPolicy(Qt::CustomContextMenu);
+        connect(plot, &QWidget::customContextMenuRequested, this, [this, plot, i](const QPoint& at) {
+            QMenu menu;
+            menu.addAction(tr("Save this plot as PNG..."), this, [this, i] { emit exportRequested(i, false); });
+            menu.addAction(tr("Save this plot as SVG..."), this, [this, i] { emit exportRequested(i, true); });
+            menu.exec(plot->mapToGlobal(at));
+        });
+    }
+}
+
+void PlotPanel::pinReference() {
+    m_reference = m_history;
+    const bool on = m_reference.size() > 0;
+    for (std::size_t k = 0; k < timePlotSpecs().size(); ++k) {
+        QCustomPlot* plot = m_plots[k];
+        for (int g = static_cast<int>(m_liveGraphs[k]); g < plot->graphCount(); ++g) {
+            plot->graph(g)->setVisible(on);
+            plot->graph(g)->data()->clear();
+            if (g == static_cast<int>(m_liveGraphs[k])) {
+                if (on) plot->graph(g)->addToLegend();
+                else plot->graph(g)->removeFromLegend();
+            }
+        }
+        plot->legend->setVisible(on || timePlotSpecs()[k].series.size() > 1);
+    }
+    // The planar ghosts are fixed: the reference's whole history, thinned.
+    const auto fill = [&](QCPCurve* curve, std::size_t cx) {
+        QVector<QCPCurveData> data;
+        if (on) {
+            const auto& xs = m_reference.values(cx);
+            const auto& ys = m_reference.values(cx + 1);
+            const std::size_t n = xs.size(), stride = std::max<std::size_t>(1, n / 4000);
+            for (std::size_t i = 0; i < n; i += stride) data.append(QCPCurveData(static_cast<double>(data.size()), xs[i], ys[i]));
+        }
+        curve->data()->set(data, true);
+        curve->setVisible(on);
+    };
+    fill(m_pathGhost, m_pathColumn);
+    fill(m_axisGhost, m_axisColumn);
+    refresh(m_now);
+    for (QCustomPlot* plot : m_plots) plot->replot();
+}
+
+void PlotPanel::clearReference() {
+    m_reference.clear();
+    pinReference();  // with an empty reference: hides every ghost
+}
+
+std::vector<std::pair<double, double>> PlotPanel::referencePath() const {
+    std::vector<std::pair<double, double>> path;
+    if (m_reference.size() == 0) return path;
+    const auto& xs = m_reference.values(m_pathColumn);
+    const auto& ys = m_reference.values(m_pathColumn + 1);
+    for (std::size_t i = 0; i < xs.size(); ++i) path.emplace_back(xs[i], ys[i]);
+    return path;
+}
+
+bool PlotPanel::exportPlot(std::size_t index, const QString& path, bool svg) {
+    if (index >= m_plots.size()) return false;
+    QCustomPlot* plot = m_plots[index];
+    const int w = std::max(400, plot->width()), h = std::max(300, plot->height());
+    if (svg) return savePlotSvg(plot, path, w, h);
+    const QString temp = path + ".part";
+    if (!plot->savePng(temp, w, h, 1.0)) {
+        QFile::remove(temp);
+        return false;
+    }
+    QFile::remove(path);
+    return QFile::rename(temp, path);
 }
 
 double PlotPanel::measuredNutationPeriod(double window) const {
@@ -224,15 +316,16 @@ void PlotPanel::refreshWhole(double now) {
 }
 
 void PlotPanel::draw(double from, double now, const std::vector<bool>& due) {
-    const auto& t = m_history.times();
     const std::size_t timePlots = timePlotSpecs().size();
     for (std::size_t k = 0; k < timePlots; ++k) {
         if (!due[k]) continue;
         QCustomPlot* plot = m_plots[k];
         const int pixels = std::max(50, plot->axisRect()->width());
         double lo = INFINITY, hi = -INFINITY;
-        for (int g = 0; g < plot->graphCount(); ++g) {
-            const auto points = decimate(t, m_history.values(m_firstColumn[k] + g), from, now, pixels);
+        const int live = static_cast<int>(m_liveGraphs[k]);
+        // Graph g of the plot from one history column, widening the y range [lo, hi].
+        const auto fill = [&](int g, const History& h, std::size_t column) {
+            const auto points = decimate(h.times(), h.values(column), from, now, pixels);
             QVector<QCPGraphData> data;
             data.reserve(static_cast<int>(points.size()));
             for (const auto& [x, y] : points) {
@@ -241,6 +334,10 @@ void PlotPanel::draw(double from, double now, const std::vector<bool>& due) {
                 hi = std::max(hi, y);
             }
             plot->graph(g)->data()->set(data, true);
+        };
+        for (int g = 0; g < live; ++g) {
+            fill(g, m_history, m_firstColumn[k] + static_cast<std::size_t>(g));
+            if (m_reference.size() > 0) fill(live + g, m_reference, m_firstColumn[k] + static_cast<std::size_t>(g));
         }
         plot->xAxis->setRange(std::max(0.0, from), std::max(now, (now - from) * 0.05 + std::max(0.0, from)));
         if (std::isfinite(lo)) {

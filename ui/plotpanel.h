@@ -73,6 +73,20 @@ public:
     // crossings of its mean).
     double measuredNutationPeriod(double window) const;
 
+    // Pins the history as a reference run: its curves stay on every plot as grey ghosts (at
+    // the same simulated times) while a new run is drawn over them.
+    void pinReference();
+    void clearReference();
+    bool hasReference() const { return m_reference.size() > 0; }
+    // The reference run's contact path (x, y), for the 3D view.
+    std::vector<std::pair<double, double>> referencePath() const;
+    // Saves plot `index` (of plots()) as PNG or SVG at its size on screen; false if it cannot be written.
+    bool exportPlot(std::size_t index, const QString& path, bool svg);
+
+signals:
+    // The user asked for a plot's picture (its context menu).
+    void exportRequested(std::size_t index, bool svg);
+
 private:
     std::vector<QCustomPlot*> m_plots;
     QCustomPlot* m_path = nullptr;
@@ -82,6 +96,10 @@ private:
     QCheckBox* m_freeze = nullptr;
     QDoubleSpinBox* m_window = nullptr;
     History m_history;
+    History m_reference;
+    std::vector<std::size_t> m_liveGraphs;  // graphs of each time plot before the ghosts
+    QCPCurve* m_pathGhost = nullptr;
+    QCPCurve* m_axisGhost = nullptr;
     std::vector<std::size_t> m_firstColumn;  // first history column of each time plot
     std::size_t m_pathColumn = 0, m_axisColumn = 0;
     void draw(double from, double now, const std::vector<bool>& due);

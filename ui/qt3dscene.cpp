@@ -324,6 +324,7 @@ void Qt3DSceneView::buildScene(double radius) {
     }
 
     m_trail = std::make_unique<Polyline>(m_world, QColor(20, 90, 200), kTrailPoints);
+    m_reference = std::make_unique<Polyline>(m_world, QColor(120, 120, 130), kTrailPoints);
 
     // The shell: translucent sphere with three great circles fixed in it, so rolling shows.
     auto* shellEntity = new Qt3DCore::QEntity(m_world);
@@ -417,6 +418,16 @@ void Qt3DSceneView::setOptions(const SceneOptions& o) {
     m_options = o;
     m_rateArrow->setVisible(o.showShellRate);
     m_momentumArrow->setVisible(o.showMomentum);
+}
+
+void Qt3DSceneView::setReferencePath(const std::vector<std::pair<double, double>>& path) {
+    m_reference->clear();
+    const std::size_t stride = std::max<std::size_t>(1, path.size() / (kTrailPoints - 1));
+    for (std::size_t i = 0; i < path.size(); i += stride)
+        m_reference->append(QVector3D(static_cast<float>(path[i].first), static_cast<float>(path[i].second), 0.0015f));
+    if (!path.empty())
+        m_reference->append(QVector3D(static_cast<float>(path.back().first), static_cast<float>(path.back().second), 0.0015f));
+    m_reference->flush();
 }
 
 void Qt3DSceneView::clearTrail() {

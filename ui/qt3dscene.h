@@ -41,6 +41,7 @@ public:
     bool rendersPixels() const override { return true; }
     void captureFrame(std::function<void(const QImage&)> done) override;
     long framesDrawn() const override { return m_frames; }
+    void setReferencePath(const std::vector<std::pair<double, double>>& path) override;
     Qt3DExtras::Qt3DWindow* window() const { return m_window; }
     // Draw every frame (Qt3D's "Always") instead of on demand: for measuring the draw rate
     // against another scene under the same policy.
@@ -64,6 +65,7 @@ private:
     bool m_shellShowsSlip = false;
     std::unique_ptr<Arrow> m_axisArrow, m_rateArrow, m_momentumArrow;
     std::unique_ptr<Polyline> m_trail;
+    std::unique_ptr<Polyline> m_reference;  // a pinned run's path, grey
     SceneOptions m_options;
     int m_generation = -1;
     double m_radius = 0;

@@ -29,6 +29,8 @@ public:
     // Asks for the next rendered frame; done gets it (a null image where nothing renders).
     virtual void captureFrame(std::function<void(const QImage&)> done) = 0;
     virtual long framesDrawn() const = 0;
+    // A pinned reference run's contact path (x, y on the floor, m), drawn as a ghost; empty clears it.
+    virtual void setReferencePath(const std::vector<std::pair<double, double>>& path) = 0;
 };
 
 // Shown where no OpenGL context can be made (the offscreen platform): says so; never crashes.
@@ -42,6 +44,7 @@ public:
     bool rendersPixels() const override { return false; }
     void captureFrame(std::function<void(const QImage&)> done) override { done(QImage()); }
     long framesDrawn() const override { return 0; }
+    void setReferencePath(const std::vector<std::pair<double, double>>&) override {}
 
 private:
     QLabel* m_label;

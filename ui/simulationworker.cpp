@@ -28,6 +28,8 @@ void SimulationWorker::rebuild() {
     m_h0 = m_H0.norm();
     m_hDrift = 0;
     m_message = m_sim->status() == RunStatus::Running ? QString() : QString::fromStdString(m_sim->stopReason());
+    m_session = Session{m_presetName, m_resetParams, m_settings, 0, {}};
+    m_schedule.assign(m_opened.begin(), m_opened.end());
     ++m_generation;
 }
 
@@ -86,10 +88,20 @@ void SimulationWorker::setPreset(const QString& name) {
     }
     m_resetParams = presetParameters(*preset);
     m_presetName = preset->name;
+    m_opened.clear();
     reset();
 }
 
-void SimulationWorker::setParameters(const Parameters& p) {
+void SimulationWorker::openSession(const Session& session) {
+    m_running = false;
+    m_resetParams = session.start;
+    m_presetName = session.presetName;
+    m_settings = session.settings;
+    m_opened = session.timeline;
+    reset();
+}
+
+void SimulationWorker::change(const Parameters& p, ChangeKind kind) {
     try {
         validate(p);
     } catch (const InputError& e) {
@@ -99,15 +111,32 @@ void SimulationWorker::setParameters(const Parameters& p) {
     m_resetParams = p;
     {
         QMutexLocker lock(&m_stateMutex);
-        m_sim->setParameters(p);
+        auto assignments = liveDifferences(m_sim->parameters(), p);
+        if (m_sim->setParameters(p) && !assignments.empty() && m_sim->status() == RunStatus::Running)
+            m_session.timeline.push_back(SessionChange{m_sim->time(), kind, std::move(assignments), {}});
     }
     publish();
 }
 
+void SimulationWorker::setParameters(const Parameters& p) { change(p, ChangeKind::Parameters); }
+
 void SimulationWorker::applyEdit(const Parameters& p) {
     ++m_editsApplied;
-    setParameters(p);
-    publish();
+    // A switch of the controller alone is logged as such; anything else as a parameter change.
+    const auto d = liveDifferences(currentParameters(), p);
+    change(p, d.size() == 1 && d.front().first == "controller" ? ChangeKind::Controller : ChangeKind::Parameters);
+}
+
+void SimulationWorker::applyScheduled(const SessionChange& c) {
+    // Called with m_stateMutex held, at the change's time.
+    try {
+        applyChange(*m_sim, c);
+        m_session.timeline.push_back(c);
+        m_session.timeline.back().t = m_sim->time();
+        if (c.kind == ChangeKind::Integrator) m_settings.integrator = c.integrator;
+    } catch (const InputError& e) {
+        m_message = tr("a change of the opened session at t = %1 s was refused: %2").arg(c.t).arg(e.what());
+    }
 }
 
 void SimulationWorker::setSpeed(double factor) {
@@ -121,6 +150,8 @@ void SimulationWorker::setIntegrator(const IntegratorSettings& s) {
     {
         QMutexLocker lock(&m_stateMutex);
         m_sim->setIntegratorSettings(s);
+        if (m_sim->status() == RunStatus::Running)
+            m_session.timeline.push_back(SessionChange{m_sim->time(), ChangeKind::Integrator, {}, s});
     }
     publish();
 }
@@ -129,7 +160,7 @@ void SimulationWorker::kick() {
     Parameters p = currentParameters();
     p.controller = ControllerKind::Impulse;
     p.impulse_start = currentTime();
-    setParameters(p);
+    change(p, ChangeKind::Kick);
 }
 
 void SimulationWorker::setManualDrive(double wx, double wy) {
@@ -137,7 +168,7 @@ void SimulationWorker::setManualDrive(double wx, double wy) {
     p.controller = ControllerKind::Feedback;
     p.w_d = Vec3(wx, wy, 0);
     p.t_d = 1e6;  // hold the set-point: the driver steers
-    setParameters(p);
+    change(p, ChangeKind::ManualDrive);
 }
 
 void SimulationWorker::runUntil(double t) {
@@ -148,10 +179,18 @@ void SimulationWorker::runUntil(double t) {
 void SimulationWorker::advanceDisplayTo(double t) {
     QMutexLocker lock(&m_stateMutex);
     if (m_sim->status() != RunStatus::Running) return;
-    const RunStatus status = m_sim->advanceTo(t, [&](const Sample& s) {
+    const auto sink = [&](const Sample& s) {
         m_hDrift = std::max(m_hDrift, m_h0 > 0 ? (s.diagnostics.angularMomentum - m_H0).norm() / m_h0 : 0.0);
         m_pendingSamples.push_back(s);
-    }, false);
+    };
+    // An opened session's changes: the steps land on each change's time (as on replay).
+    while (!m_schedule.empty() && m_schedule.front().t <= t && m_sim->status() == RunStatus::Running) {
+        if (m_sim->time() < m_schedule.front().t) m_sim->advanceLanding(m_schedule.front().t, sink);
+        if (m_sim->status() == RunStatus::Running) applyScheduled(m_schedule.front());
+        m_schedule.pop_front();
+    }
+    const RunStatus status = m_schedule.empty() ? m_sim->advanceTo(t, sink, false)
+                                                : m_sim->advanceNoCrossing(t, m_schedule.front().t, sink);
     if (status == RunStatus::LiftOff || status == RunStatus::IntegratorFailure) {
         m_displayTime = m_sim->endTime();
         m_running = false;
@@ -270,6 +309,18 @@ bool SimulationWorker::isRunning() const { return m_running; }
 std::vector<Event> SimulationWorker::eventLog() const {
     QMutexLocker lock(&m_stateMutex);
     return m_sim->events();
+}
+
+Session SimulationWorker::sessionRecord() const {
+    QMutexLocker lock(&m_stateMutex);
+    Session s = m_session;
+    s.duration = m_displayTime;
+    return s;
+}
+
+std::size_t SimulationWorker::scheduledChanges() const {
+    QMutexLocker lock(&m_stateMutex);
+    return m_schedule.size();
 }
 
 SimulationThread::SimulationThread(const Parameters& params, const std::string& presetName,

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/presets.h"
+#include "core/session.h"
 #include "core/simulation.h"
 
 #include <QElapsedTimer>
@@ -59,6 +60,11 @@ public:
     double currentTime() const;
     bool isRunning() const;
     std::vector<Event> eventLog() const;
+    // The session of the run since the last reset: its start, every change so far and the
+    // simulated time shown (the duration), ready to save or replay.
+    Session sessionRecord() const;
+    // Changes of an opened session still to come.
+    std::size_t scheduledChanges() const;
 
     static constexpr double kFrameSeconds = 1.0 / 60.0;
     static constexpr double kPhysicsShare = 0.7;   // of a frame, at most
@@ -82,6 +88,9 @@ public slots:
     void kick();                          // controller 1's impulse, starting now
     void setManualDrive(double wx, double wy);  // desired shell rate, inertial rad/s
     void runUntil(double t);              // plays, then pauses exactly at simulated time t
+    // Starts the session's run (paused): its preset, start set and integrator; its timeline is
+    // applied as the run passes each change's time, again after every reset.
+    void openSession(const gyro::Session& session);
 
 signals:
     void parameterRejected(const QString& reason);
@@ -91,6 +100,9 @@ private:
     void advanceDisplayTo(double t);
     void publish();
     void rebuild();
+    // Applies p's live rows now, logged in the session as a change of the given kind.
+    void change(const Parameters& p, ChangeKind kind);
+    void applyScheduled(const SessionChange& c);
     void anchorClocks();
 
     mutable QMutex m_stateMutex;  // guards m_sim for the thread-safe reads
@@ -114,6 +126,9 @@ private:
     double m_h0 = 0, m_hDrift = 0;
     Vec3 m_H0 = Vec3::Zero();
     QString m_message;
+    Session m_session;                     // the run since the last reset (guarded by m_stateMutex)
+    std::vector<SessionChange> m_opened;   // the timeline of an opened session, replayed after each reset
+    std::deque<SessionChange> m_schedule;  // its changes still to come
 
     QMutex m_mailboxMutex;
     Snapshot m_mailbox;
@@ -141,3 +156,4 @@ private:
 
 Q_DECLARE_METATYPE(gyro::Parameters)
 Q_DECLARE_METATYPE(gyro::IntegratorSettings)
+Q_DECLARE_METATYPE(gyro::Session)

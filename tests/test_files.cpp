@@ -1,0 +1,341 @@
+// Session and parameter-set files: round trips, every way a file can be wrong (each refused
+// with the place in the file named), atomic writes where nothing can be written, the presets
+// shipped as files, and a sweep's table against its own runs.
+#include "app/sweep.h"
+#include "core/export.h"
+#include "core/sessionfile.h"
+
+#include <QDir>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <sstream>
+#include <unistd.h>
+
+using namespace gyro;
+
+namespace {
+
+Session sampleSession() {
+    Session s;
+    s.presetName = "case3";
+    s.start = presetParameters(*findPreset("case3"));
+    s.start.K1 = 0.1 + 0.2;  // a value with no short decimal form
+    s.settings.integrator.stepper = StepperKind::Rkck54;
+    s.settings.integrator.rtol = 1e-9;
+    s.settings.sampleInterval = 0.02;
+    s.duration = 4.25;
+    s.timeline.push_back({0.123456789012345, ChangeKind::Parameters, {{"K1", "2.5"}, {"R2", "0.001,0,-0.002"}}, {}});
+    s.timeline.push_back({1.0, ChangeKind::Kick, {{"controller", "impulse"}, {"impulse_start", "1"}}, {}});
+    s.timeline.push_back({2.0, ChangeKind::Controller, {{"controller", "none"}}, {}});
+    s.timeline.push_back({2.5, ChangeKind::ManualDrive, {{"controller", "feedback"}, {"w_d", "1.5,0,0"}, {"t_d", "1000000"}}, {}});
+    IntegratorSettings rk4;
+    rk4.stepper = StepperKind::Rk4;
+    rk4.dt = 5e-4;
+    s.timeline.push_back({3.0, ChangeKind::Integrator, {}, rk4});
+    return s;
+}
+
+QJsonObject validSessionJson() { return QJsonDocument::fromJson(sessionToJson(sampleSession(), "test")).object(); }
+
+QByteArray json(const QJsonObject& o) { return QJsonDocument(o).toJson(); }
+
+bool sameSets(const Parameters& a, const Parameters& b) {
+    for (const auto& spec : parameterTable())
+        if (!sameParameter(a, b, spec)) return false;
+    return true;
+}
+
+}  // namespace
+
+class TestFiles : public QObject {
+    Q_OBJECT
+
+private slots:
+    void sessionRoundTrip();
+    void parameterSetRoundTrip();
+    void presetsShipAsFiles();
+    void malformedSessionIsRefused_data();
+    void malformedSessionIsRefused();
+    void malformedParameterSetIsRefused_data();
+    void malformedParameterSetIsRefused();
+    void atomicWriteWhereNothingCanBeWritten();
+    void replayAppliesChangesAtTheirTimes();
+    void sweepTableMatchesItsRuns();
+};
+
+void TestFiles::sessionRoundTrip() {
+    const Session a = sampleSession();
+    const Session b = sessionFromJson(sessionToJson(a, "test"));
+    QCOMPARE(b.presetName, a.presetName);
+    QVERIFY(sameSets(a.start, b.start));
+    QCOMPARE(b.start.K1, 0.1 + 0.2);  // bit for bit
+    QVERIFY(b.settings.integrator.stepper == StepperKind::Rkck54);
+    QCOMPARE(b.settings.integrator.rtol, 1e-9);
+    QCOMPARE(b.settings.sampleInterval, 0.02);
+    QCOMPARE(b.duration, 4.25);
+    QCOMPARE(b.timeline.size(), a.timeline.size());
+    for (std::size_t i = 0; i < a.timeline.size(); ++i) {
+        QCOMPARE(b.timeline[i].t, a.timeline[i].t);
+        QVERIFY(b.timeline[i].kind == a.timeline[i].kind);
+        QCOMPARE(b.timeline[i].assignments.size(), a.timeline[i].assignments.size());
+        Parameters pa = a.start, pb = a.start;
+        for (const auto& [n, v] : a.timeline[i].assignments) setParameter(pa, n, v);
+        for (const auto& [n, v] : b.timeline[i].assignments) setParameter(pb, n, v);
+        QVERIFY(sameSets(pa, pb));
+    }
+    QVERIFY(b.timeline[4].integrator.stepper == StepperKind::Rk4);
+    QCOMPARE(b.timeline[4].integrator.dt, 5e-4);
+    // Written again, the same bytes.
+    QCOMPARE(sessionToJson(b, "test"), sessionToJson(a, "test"));
+}
+
+void TestFiles::parameterSetRoundTrip() {
+    Parameters p = presetParameters(*findPreset("case3"));
+    p.mu = 0.55;
+    p.R1 = Vec3(0.001, -0.002, 1.0 / 3.0 * 0.01);
+    p.friction_spin = false;
+    p.m2 = 2.9;
+    const Preset meta{"mine", "My set", "Watch the tilt.", 42.0, {}};
+    const Preset back = parameterSetFromJson(parameterSetToJson(meta, p));
+    QCOMPARE(back.name, std::string("mine"));
+    QCOMPARE(back.title, std::string("My set"));
+    QCOMPARE(back.lookFor, std::string("Watch the tilt."));
+    QCOMPARE(back.duration, 42.0);
+    QVERIFY(sameSets(presetParameters(back), p));
+}
+
+void TestFiles::presetsShipAsFiles() {
+    QStringList names;
+    for (const auto& p : presets()) names << QString::fromStdString(p.name);
+    QCOMPARE(names, QStringList({"case1", "case2", "case3", "free"}));
+    const Parameters c3 = presetParameters(*findPreset("case3"));
+    QCOMPARE(c3.R2, Vec3(0.004, -0.006, -0.007));
+    QCOMPARE(c3.R3, Vec3(0, 0, 0.01));
+    QCOMPARE(findPreset("case3")->duration, 70.0);
+    const Parameters c1 = presetParameters(*findPreset("case1"));
+    QVERIFY(c1.controller == ControllerKind::Impulse && !c1.friction_rolling && !c1.friction_spin && !c1.friction_internal);
+    // Every shipped file reads on its own, as a user's file would.
+    const QDir dir(":/presets");
+    QCOMPARE(dir.entryList({"*.json"}).size(), 4);
+    for (const QString& f : dir.entryList({"*.json"})) parameterSetFromJson(readFile(dir.filePath(f)));
+}
+
+void TestFiles::malformedSessionIsRefused_data() {
+    QTest::addColumn<QByteArray>("file");
+    QTest::addColumn<QString>("expected");
+    const QJsonObject base = validSessionJson();
+    const auto with = [&](auto change) {
+        QJsonObject o = base;
+        change(o);
+        return json(o);
+    };
+    const auto timelineWith = [&](int i, const QString& key, const QJsonValue& v) {
+        return with([&](QJsonObject& o) {
+            QJsonArray t = o["timeline"].toArray();
+            QJsonObject e = t[i].toObject();
+            e[key] = v;
+            t[i] = e;
+            o["timeline"] = t;
+        });
+    };
+    const auto paramWith = [&](const QString& key, const QJsonValue& v) {
+        return with([&](QJsonObject& o) {
+            QJsonObject p = o["parameters"].toObject();
+            p[key] = v;
+            o["parameters"] = p;
+        });
+    };
+    QByteArray full = json(base);
+    QTest::newRow("not JSON") << QByteArray("{ format: gyrosphere }") << "line 1, column 4";
+    QTest::newRow("cut short") << full.left(full.size() / 2) << "cut short";
+    QTest::newRow("empty file") << QByteArray() << "line 1, column 1";
+    QTest::newRow("a list, not an object") << QByteArray("[1, 2]") << "one JSON object";
+    QTest::newRow("another format") << with([](QJsonObject& o) { o["format"] = "gyrosphere-parameter-set"; })
+                                    << "format: 'gyrosphere-parameter-set' is not a gyrosphere session";
+    QTest::newRow("newer version") << with([](QJsonObject& o) { o["version"] = 2; }) << "version: format version 2 is newer";
+    QTest::newRow("version not whole") << with([](QJsonObject& o) { o["version"] = 1.5; }) << "version: 1.5 is not a format version";
+    QTest::newRow("no version") << with([](QJsonObject& o) { o.remove("version"); }) << "version: missing";
+    QTest::newRow("no parameters") << with([](QJsonObject& o) { o.remove("parameters"); }) << "parameters: missing";
+    QTest::newRow("unknown parameter") << paramWith("K3", 1.0) << "parameters.K3: unknown parameter 'K3' (did you mean";
+    QTest::newRow("text for a number") << paramWith("mu", "high") << "parameters.mu: expected a number, found a string";
+    QTest::newRow("two components") << paramWith("R2", QJsonArray{0, 0}) << "parameters.R2: expected a list of 3 numbers";
+    QTest::newRow("component not a number") << paramWith("R2", QJsonArray{0, "a", 0}) << "parameters.R2[1]: expected a number";
+    QTest::newRow("switch as text") << paramWith("friction_spin", "maybe") << "parameters.friction_spin: expected true or false";
+    QTest::newRow("out of range") << paramWith("K1", -4.0) << "parameters.K1: parameter K1 = -4 is out of range";
+    QTest::newRow("unknown controller") << paramWith("controller", "pid") << "parameters.controller:";
+    QTest::newRow("unphysical set") << paramWith("mu_k", 0.9) << "parameters: ";
+    QTest::newRow("unknown stepper")
+        << with([](QJsonObject& o) { o["integrator"] = QJsonObject{{"stepper", "euler"}, {"rtol", 1e-8}, {"atol", 1e-10}, {"dt", 1e-3}}; })
+        << "integrator.stepper: 'euler' is not a stepper";
+    QTest::newRow("negative tolerance")
+        << with([](QJsonObject& o) { o["integrator"] = QJsonObject{{"stepper", "dopri5"}, {"rtol", -1}, {"atol", 1e-10}, {"dt", 1e-3}}; })
+        << "integrator.rtol: -1 is not allowed";
+    QTest::newRow("zero sample interval") << with([](QJsonObject& o) { o["sample_dt"] = 0; }) << "sample_dt: 0 is not allowed";
+    QTest::newRow("negative duration") << with([](QJsonObject& o) { o["duration"] = -1; }) << "duration: -1 is not allowed";
+    QTest::newRow("timeline not a list") << with([](QJsonObject& o) { o["timeline"] = 3; }) << "timeline: expected a list";
+    QTest::newRow("change out of order") << timelineWith(1, "t", 0.01) << "timeline[1].t: 0.01 is not allowed";
+    QTest::newRow("change at negative time") << timelineWith(0, "t", -0.5) << "timeline[0].t: -0.5 is not allowed";
+    QTest::newRow("unknown change kind") << timelineWith(0, "kind", "teleport") << "timeline[0].kind: 'teleport' is not a change";
+    QTest::newRow("change without time") << with([](QJsonObject& o) {
+        QJsonArray t = o["timeline"].toArray();
+        QJsonObject e = t[0].toObject();
+        e.remove("t");
+        t[0] = e;
+        o["timeline"] = t;
+    }) << "timeline[0].t: missing";
+    QTest::newRow("reset-only row while running") << timelineWith(0, "set", QJsonObject{{"m1", 2.0}})
+                                                  << "timeline[0].set.m1: 'm1' applies only at a reset";
+    QTest::newRow("change out of range") << timelineWith(0, "set", QJsonObject{{"K2", 1e9}}) << "timeline[0].set.K2:";
+    QTest::newRow("change makes the set unphysical") << timelineWith(0, "set", QJsonObject{{"mu", 0.1}})
+                                                     << "timeline[0]: the set after this change is not allowed";
+}
+
+void TestFiles::malformedSessionIsRefused() {
+    QFETCH(QByteArray, file);
+    QFETCH(QString, expected);
+    try {
+        sessionFromJson(file);
+        QFAIL("accepted");
+    } catch (const InputError& e) {
+        QVERIFY2(QString(e.what()).contains(expected), e.what());
+    }
+}
+
+void TestFiles::malformedParameterSetIsRefused_data() {
+    QTest::addColumn<QByteArray>("file");
+    QTest::addColumn<QString>("expected");
+    QJsonObject base = QJsonDocument::fromJson(parameterSetToJson({"s", "S", "", 10, {}}, Parameters::defaults())).object();
+    const auto with = [&](auto change) {
+        QJsonObject o = base;
+        change(o);
+        return json(o);
+    };
+    QTest::newRow("a session, not a set") << json(validSessionJson()) << "format: 'gyrosphere-session' is not a gyrosphere parameter set";
+    QTest::newRow("no name") << with([](QJsonObject& o) { o.remove("name"); }) << "name: missing";
+    QTest::newRow("empty name") << with([](QJsonObject& o) { o["name"] = ""; }) << "name: must not be empty";
+    QTest::newRow("zero duration") << with([](QJsonObject& o) { o["duration"] = 0; }) << "duration: 0 is not allowed";
+    QTest::newRow("offset outside the shell")
+        << with([](QJsonObject& o) {
+               QJsonObject p = o["parameters"].toObject();
+               p["R2"] = QJsonArray{0, 0, 0.5};
+               o["parameters"] = p;
+           })
+        << "parameters: the set is not allowed";
+    QTest::newRow("newer version") << with([](QJsonObject& o) { o["version"] = 7; }) << "version: format version 7 is newer";
+}
+
+void TestFiles::malformedParameterSetIsRefused() {
+    QFETCH(QByteArray, file);
+    QFETCH(QString, expected);
+    try {
+        parameterSetFromJson(file);
+        QFAIL("accepted");
+    } catch (const InputError& e) {
+        QVERIFY2(QString(e.what()).contains(expected), e.what());
+    }
+}
+
+void TestFiles::atomicWriteWhereNothingCanBeWritten() {
+    QTemporaryDir dir;
+    QString error;
+    // A path through a plain file: no one can make a file there, root included.
+    const QString plain = dir.filePath("plain");
+    QVERIFY(writeFileAtomically(plain, "first", &error));
+    QVERIFY(!writeFileAtomically(plain + "/run.csv", "data", &error));
+    QVERIFY2(error.contains(plain + "/run.csv"), qPrintable(error));
+    // A folder without write permission (root ignores permissions; the kernel's /proc does not).
+    QString locked = dir.filePath("locked");
+    QVERIFY(QDir().mkpath(locked));
+    QVERIFY(writeFileAtomically(locked + "/run.csv", "old", &error));
+    if (geteuid() == 0) {
+        locked = "/proc/gyrosphere-no-such-folder";
+    } else {
+        QFile::setPermissions(locked, QFileDevice::ReadOwner | QFileDevice::ExeOwner);
+    }
+    error.clear();
+    QVERIFY(!writeFileAtomically(locked + "/run.csv", "new", &error));
+    QVERIFY2(error.startsWith("cannot write '" + locked + "/run.csv'"), qPrintable(error));
+    QVERIFY(!QFileInfo::exists(locked + "/run.csv.part"));
+    QFile::setPermissions(dir.filePath("locked"), QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
+    // The file that was there is untouched, and an overwrite replaces it whole.
+    QCOMPARE(readFile(dir.filePath("locked/run.csv")), QByteArray("old"));
+    QVERIFY(writeFileAtomically(dir.filePath("locked/run.csv"), "replaced", &error));
+    QCOMPARE(readFile(dir.filePath("locked/run.csv")), QByteArray("replaced"));
+    QVERIFY(!QFileInfo::exists(dir.filePath("locked/run.csv.part")));
+}
+
+void TestFiles::replayAppliesChangesAtTheirTimes() {
+    // A hand-written time that is no step end is met exactly; the change takes effect there.
+    Session s;
+    s.presetName = "case2";
+    s.start = presetParameters(*findPreset("case2"));
+    s.duration = 2.0;
+    s.timeline.push_back({0.7312345, ChangeKind::Parameters, {{"K1", "4"}}, {}});
+    auto sim = replaySession(s, nullptr);
+    bool logged = false;
+    for (const auto& e : sim->events())
+        if (e.kind == EventKind::ParameterChange) {
+            QCOMPARE(e.t, 0.7312345);
+            QCOMPARE(e.detail, std::string("K1: 1 -> 4"));
+            logged = true;
+        }
+    QVERIFY(logged);
+    QCOMPARE(sim->parameters().K1, 4.0);
+}
+
+void TestFiles::sweepTableMatchesItsRuns() {
+    QTemporaryDir dir;
+    const auto cl = app::parseCommandLine({"--headless", "--preset", "case2", "--duration", "3", "--sweep", "K1=0.5:2:2",
+                                           "--sweep", "mu_i=0.05,0.2", "--jobs", "2", "--out-dir",
+                                           dir.path().toStdString()});
+    std::ostringstream out, err;
+    QCOMPARE(app::runSweep(cl, out, err), 0);
+    QString header;
+    QFile table(dir.filePath("sweep.csv"));
+    QVERIFY(table.open(QIODevice::ReadOnly));
+    header = QString::fromUtf8(table.readLine()).trimmed();
+    QCOMPARE(header, QString("run,K1,mu_i,status,end_time,final_x,final_y,peak_eta,H_drift_relative,slip_time,stop_time,wall_time_s"));
+    const std::vector<std::pair<double, double>> combos = {{0.5, 0.05}, {0.5, 0.2}, {2, 0.05}, {2, 0.2}};
+    int rows = 0;
+    while (!table.atEnd()) {
+        const QStringList cells = QString::fromUtf8(table.readLine()).trimmed().split(',');
+        QCOMPARE(cells.size(), 12);
+        const int k = rows++;
+        QCOMPARE(cells[0], QString("run-%1").arg(k + 1, 3, 10, QChar('0')));
+        QCOMPARE(cells[1].toDouble(), combos[k].first);
+        QCOMPARE(cells[2].toDouble(), combos[k].second);
+        QCOMPARE(cells[3], QString("finished"));
+        // Against the run's own CSV: its last row and the peak of its eta column.
+        QFile csv(dir.filePath(cells[0] + ".csv"));
+        QVERIFY(csv.open(QIODevice::ReadOnly));
+        QCOMPARE(QString::fromUtf8(csv.readLine()).trimmed(), QString::fromStdString(csvHeader()));
+        QStringList last;
+        double peakEta = 0;
+        while (!csv.atEnd()) {
+            last = QString::fromUtf8(csv.readLine()).trimmed().split(',');
+            peakEta = std::max(peakEta, last[25].toDouble());
+        }
+        QCOMPARE(last[0].toDouble(), 3.0);
+        QCOMPARE(cells[5].toDouble(), last[1].toDouble());
+        QCOMPARE(cells[6].toDouble(), last[2].toDouble());
+        QCOMPARE(cells[7].toDouble(), peakEta);
+        // And against replaying the run's session file.
+        const Session session = sessionFromJson(readFile(dir.filePath(cells[0] + ".session.json")));
+        QCOMPARE(session.start.K1, combos[k].first);
+        QCOMPARE(session.start.mu_i, combos[k].second);
+        Sample end;
+        replaySession(session, [&](const Sample& s) { end = s; });
+        QCOMPARE(end.t, 3.0);
+        QVERIFY(std::abs(end.x[idx::r0] - cells[5].toDouble()) <= 1e-14);
+    }
+    QCOMPARE(rows, 4);
+    // Different gains give different runs.
+    QVERIFY(out.str().find("4 of 4 runs finished") != std::string::npos);
+}
+
+QTEST_MAIN(TestFiles)
+#include "test_files.moc"

@@ -1,0 +1,214 @@
+// A run made in the window (offscreen), driven through a scripted session of every kind of
+// change, saved and exported, then replayed by the headless runner: the two trajectories must
+// agree to 1e-9 in every column. Also: an opened session replays its changes in the window.
+#include "core/sessionfile.h"
+#include "ui/mainwindow.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QKeyEvent>
+#include <QProcess>
+#include <QPushButton>
+#include <QSlider>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <cmath>
+
+using namespace gyro;
+using namespace gyro::ui;
+
+namespace {
+
+std::vector<std::vector<double>> readCsv(const QString& path, QString& header) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) return {};
+    header = QString::fromUtf8(f.readLine()).trimmed();
+    std::vector<std::vector<double>> rows;
+    while (!f.atEnd()) {
+        const QList<QByteArray> cells = f.readLine().trimmed().split(',');
+        std::vector<double> row;
+        for (const QByteArray& c : cells) row.push_back(c.toDouble());
+        rows.push_back(std::move(row));
+    }
+    return rows;
+}
+
+// Waits (processing events) until the window shows simulated time t or later.
+bool waitForTime(MainWindow& w, double t, int timeoutMs = 60000) {
+    QElapsedTimer clock;
+    clock.start();
+    while (w.lastSnapshot().t < t) {
+        if (clock.elapsed() > timeoutMs) return false;
+        QTest::qWait(5);
+    }
+    return true;
+}
+
+// Pauses and waits until the window has every sample the simulation produced.
+void pauseAndSettle(MainWindow& w) {
+    w.pause();
+    QTRY_VERIFY(!w.lastSnapshot().running);
+    QTest::qWait(100);
+}
+
+}  // namespace
+
+class TestReplay : public QObject {
+    Q_OBJECT
+
+private slots:
+    void windowRunReplaysHeadlessExactly();
+    void openedSessionReplaysInTheWindow();
+    void badSessionLeavesTheWindowAlone();
+};
+
+void TestReplay::windowRunReplaysHeadlessExactly() {
+    QTemporaryDir dir;
+    WindowOptions o;
+    o.presetName = "case2";
+    o.parameters = presetParameters(*findPreset("case2"));
+    MainWindow w(o);
+    w.show();
+    w.setSpeedIndex(6);  // 4x
+    w.play();
+
+    // 1. a slider (K1), 2. a kick, 3. a controller switch, 4. manual drive keys, 5. the integrator.
+    QVERIFY(waitForTime(w, 0.4));
+    w.findChild<QSlider*>("slider-K1")->setValue(500);  // K1 = 2.5
+    QTRY_COMPARE(w.worker()->currentParameters().K1, 2.5);
+    QVERIFY(waitForTime(w, 0.9));
+    w.findChild<QPushButton*>("kick")->click();
+    QTRY_VERIFY(w.worker()->currentParameters().controller == ControllerKind::Impulse);
+    QVERIFY(waitForTime(w, 1.4));
+    auto* controller = w.findChild<QComboBox*>("controller");
+    emit controller->activated(2);  // velocity feedback
+    QTRY_VERIFY(w.worker()->currentParameters().controller == ControllerKind::Feedback);
+    QVERIFY(waitForTime(w, 1.8));
+    controller->setCurrentIndex(3);
+    emit controller->activated(3);  // manual drive
+    QTRY_COMPARE(w.worker()->currentParameters().t_d, 1e6);
+    w.activateWindow();
+    QTest::keyPress(w.plots(), Qt::Key_Up);
+    QTRY_COMPARE(w.worker()->currentParameters().w_d.y(), 1.5);
+    QVERIFY(waitForTime(w, 2.3));
+    QTest::keyRelease(w.plots(), Qt::Key_Up);
+    QTRY_COMPARE(w.worker()->currentParameters().w_d.y(), 0.0);
+    QVERIFY(waitForTime(w, 2.5));
+    auto* rtol = w.findChild<QComboBox*>("rtol");
+    rtol->setCurrentIndex(2);  // 1e-8
+    emit rtol->activated(2);
+    QVERIFY(waitForTime(w, 3.0));
+    pauseAndSettle(w);
+
+    const Session recorded = w.worker()->sessionRecord();
+    QStringList kinds;
+    for (const auto& c : recorded.timeline) kinds << changeKindName(c.kind);
+    qInfo("recorded timeline: %s", qPrintable(kinds.join(", ")));
+    for (const char* k : {"parameters", "kick", "controller", "manual-drive", "integrator"})
+        QVERIFY2(kinds.contains(k), k);
+
+    const QString session = dir.filePath("run.session.json"), exported = dir.filePath("window.csv"),
+                  replayed = dir.filePath("replay.csv");
+    QString error;
+    QVERIFY2(w.saveSession(session, &error), qPrintable(error));
+    QVERIFY2(w.exportData(exported, true, &error), qPrintable(error));
+    QVERIFY(QFileInfo::exists(dir.filePath("window.session.json")));
+
+    QProcess headless;
+    headless.start(GYROSPHERE_EXE, {"--headless", "--session", session, "--csv", replayed});
+    QVERIFY(headless.waitForFinished(60000));
+    QCOMPARE(headless.exitCode(), 0);
+
+    QString h1, h2;
+    const auto a = readCsv(exported, h1), b = readCsv(replayed, h2);
+    QCOMPARE(h1, h2);
+    QVERIFY(a.size() > 290);  // 3 s at 0.01 s
+    QCOMPARE(a.size(), b.size());
+    double worst = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        QCOMPARE(a[i].size(), b[i].size());
+        for (std::size_t k = 0; k < a[i].size(); ++k)
+            worst = std::max(worst, std::abs(a[i][k] - b[i][k]) / std::max(1.0, std::abs(a[i][k])));
+    }
+    qInfo("%zu rows, %zu changes; largest difference between the window's export and the headless replay: %.3g",
+          a.size(), recorded.timeline.size(), worst);
+    QVERIFY(worst <= 1e-9);
+    // The changes really changed the run: without them the trajectory is another one.
+    QProcess plain;
+    const QString plainCsv = dir.filePath("plain.csv");
+    plain.start(GYROSPHERE_EXE, {"--headless", "--preset", "case2", "--duration", QString::number(recorded.duration),
+                                 "--csv", plainCsv});
+    QVERIFY(plain.waitForFinished(60000));
+    QString h3;
+    const auto c = readCsv(plainCsv, h3);
+    QVERIFY(c.size() >= a.size());
+    QVERIFY(std::abs(c[a.size() - 1][1] - a.back()[1]) > 1e-3);  // x at the end differs by more than 1 mm
+}
+
+void TestReplay::openedSessionReplaysInTheWindow() {
+    // A prepared demo: Case 2 with K1 raised at 0.5 s and a kick at 1 s.
+    Session s;
+    s.presetName = "case2";
+    s.start = presetParameters(*findPreset("case2"));
+    s.duration = 1.5;
+    s.timeline.push_back({0.5, ChangeKind::Parameters, {{"K1", "3"}}, {}});
+    s.timeline.push_back({1.0, ChangeKind::Kick, {{"controller", "impulse"}, {"impulse_start", "1"}}, {}});
+    QTemporaryDir dir;
+    const QString path = dir.filePath("demo.json");
+    QString error;
+    QVERIFY(writeFileAtomically(path, sessionToJson(s, "test"), &error));
+
+    WindowOptions o;
+    MainWindow w(o);
+    w.show();
+    QVERIFY2(w.openSession(path, &error), qPrintable(error));
+    QTRY_COMPARE(w.worker()->scheduledChanges(), std::size_t(2));
+    w.setSpeedIndex(9);
+    w.simulation()->post([wk = w.worker()] { wk->runUntil(1.5); });
+    QTRY_VERIFY_WITH_TIMEOUT(w.lastSnapshot().t >= 1.5 - 1e-9 && !w.lastSnapshot().running, 30000);
+    QCOMPARE(w.worker()->currentParameters().K1, 3.0);
+    QVERIFY(w.worker()->currentParameters().controller == ControllerKind::Impulse);
+    const Session again = w.worker()->sessionRecord();
+    QCOMPARE(again.timeline.size(), std::size_t(2));
+    QCOMPARE(again.timeline[0].t, 0.5);  // landed exactly on the scheduled times
+    QCOMPARE(again.timeline[1].t, 1.0);
+    // And the window's run equals the headless replay of the file.
+    QVERIFY(w.exportData(dir.filePath("w.csv"), true, &error));
+    QProcess headless;
+    headless.start(GYROSPHERE_EXE, {"--headless", "--session", path, "--csv", dir.filePath("h.csv")});
+    QVERIFY(headless.waitForFinished(60000));
+    QCOMPARE(headless.exitCode(), 0);
+    QString h1, h2;
+    const auto a = readCsv(dir.filePath("w.csv"), h1), b = readCsv(dir.filePath("h.csv"), h2);
+    QCOMPARE(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i)
+        for (std::size_t k = 0; k < a[i].size(); ++k) QVERIFY(std::abs(a[i][k] - b[i][k]) <= 1e-9 * std::max(1.0, std::abs(a[i][k])));
+}
+
+void TestReplay::badSessionLeavesTheWindowAlone() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("bad.json");
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("{\"format\": \"gyrosphere-session\", \"version\": 1, \"preset\": \"case1\", \"parameters\": {\"K1\": -4}}");
+    f.close();
+    WindowOptions o;
+    o.presetName = "case2";
+    o.parameters = presetParameters(*findPreset("case2"));
+    MainWindow w(o);
+    w.show();
+    w.play();
+    QTRY_VERIFY(w.lastSnapshot().t > 0.2);
+    const int generation = w.lastSnapshot().generation;
+    QString error;
+    QVERIFY(!w.openSession(path, &error));
+    QVERIFY2(error.contains("parameters.K1") && error.contains("-4"), qPrintable(error));
+    QTest::qWait(200);
+    QCOMPARE(w.lastSnapshot().generation, generation);  // no reset: the run goes on
+    QCOMPARE(w.lastSnapshot().presetName, std::string("case2"));
+    QVERIFY(w.lastSnapshot().running);
+}
+
+QTEST_MAIN(TestReplay)
+#include "test_replay.moc"
