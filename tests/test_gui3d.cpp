@@ -2,6 +2,9 @@
 // the sphere moves, and --screenshot writes the whole window with the 3D view's pixels.
 #include "ui/mainwindow.h"
 
+#include <qcustomplot.h>
+
+#include <QAbstractSlider>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -52,7 +55,57 @@ class TestGui3D : public QObject {
 private slots:
     void viewRendersAndFollowsTheMotion();
     void screenshotHoldsTheWholeWindow();
+    void pinnedReferenceShowsAsGhost();
 };
+
+// Pixels within a few levels of the reference path's colour (165, 95, 200).
+int referencePixels(const QImage& image) {
+    int n = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+            const QRgb p = image.pixel(x, y);
+            if (std::abs(qRed(p) - 165) < 14 && std::abs(qGreen(p) - 95) < 14 && std::abs(qBlue(p) - 200) < 14) ++n;
+        }
+    return n;
+}
+
+void TestGui3D::pinnedReferenceShowsAsGhost() {
+    WindowOptions o;
+    o.presetName = "case2";
+    o.parameters = presetParameters(*findPreset("case2"));
+    MainWindow w(o);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.setSpeedIndex(9);
+    w.simulation()->post([wk = w.worker()] { wk->runUntil(4.0); });
+    QTRY_VERIFY_WITH_TIMEOUT(w.lastSnapshot().t >= 4.0 - 1e-9 && !w.lastSnapshot().running, 30000);
+    QTest::qWait(300);
+    const int before = referencePixels(capture(w.scene()));
+    w.pinReference();
+    QVERIFY(w.plots()->hasReference());
+    // A new run from the start with a lower gain: the pinned run stays as a ghost.
+    w.findChild<QAbstractSlider*>("slider-K1")->setValue(60);  // K1 = 0.3
+    QTRY_COMPARE(w.worker()->currentParameters().K1, 0.3);
+    w.simulation()->post([wk = w.worker()] { wk->reset(); wk->runUntil(2.0); });
+    QTRY_VERIFY_WITH_TIMEOUT(w.lastSnapshot().t >= 2.0 - 1e-9 && !w.lastSnapshot().running && w.lastSnapshot().t < 3, 30000);
+    QTest::qWait(500);
+    const int after = referencePixels(capture(w.scene()));
+    qInfo("reference-coloured pixels in the 3D view: %d before pinning, %d with the pinned path", before, after);
+    QVERIFY(after > before + 100);
+    // Every time plot carries the reference's curves over the new run's window.
+    for (std::size_t k = 0; k < PlotPanel::timePlotSpecs().size(); ++k) {
+        QCustomPlot* plot = w.plots()->plots()[k];
+        const int live = static_cast<int>(PlotPanel::timePlotSpecs()[k].series.size());
+        QVERIFY(plot->graph(live)->visible());
+        QVERIFY(plot->graph(live)->dataCount() > 50);
+    }
+    QString error;
+    const QString picture = qEnvironmentVariable("GYRO_TEST_PICTURES", QDir::tempPath()) + "/reference-ghost.png";
+    QVERIFY2(w.saveWindowPicture(picture, &error), qPrintable(error));
+    w.clearReference();
+    QVERIFY(!w.plots()->hasReference());
+    QVERIFY(!w.plots()->plots()[0]->graph(2)->visible());
+}
 
 void TestGui3D::viewRendersAndFollowsTheMotion() {
     WindowOptions o;

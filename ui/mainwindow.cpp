@@ -818,7 +818,7 @@ bool MainWindow::saveWindowPicture(const QString& path, QString* error) {
 void MainWindow::pinReference() {
     m_plots->pinReference();
     m_scene->setReferencePath(m_plots->referencePath());
-    statusBar()->showMessage(tr("Pinned: this run stays on the plots and in the 3D view as a grey ghost"), 8000);
+    statusBar()->showMessage(tr("Pinned: this run stays on the plots as pale curves and in the 3D view as a violet path"), 8000);
 }
 
 void MainWindow::clearReference() {

@@ -155,12 +155,10 @@ PlotPanel::PlotPanel(QWidget* parent, std::size_t historyCapacity) : QWidget(par
             ghost->setVisible(false);
             ghost->removeFromLegend();
         }
-        if (spec.series.size() > 1) {
-            plot->legend->setVisible(true);
-            plot->legend->setFont(QFont("Sans", 8));
-            plot->legend->setBrush(QColor(255, 255, 255, 200));
-            plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
-        }
+        plot->legend->setVisible(spec.series.size() > 1);  // one curve needs no legend until a reference joins it
+        plot->legend->setFont(QFont("Sans", 8));
+        plot->legend->setBrush(QColor(255, 255, 255, 200));
+        plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
         grid->addWidget(plot, cell / 2, cell % 2);
         m_plots.push_back(plot);
         ++cell;
@@ -171,14 +169,14 @@ PlotPanel::PlotPanel(QWidget* parent, std::size_t historyCapacity) : QWidget(par
     m_path = new QCustomPlot;
     styleAxes(m_path, tr("Path of the contact point (top view)"), "x (m)", "y (m)");
     m_pathGhost = new QCPCurve(m_path->xAxis, m_path->yAxis);
-    m_pathGhost->setPen(QPen(QColor(120, 120, 130, 120), 2.5));
+    m_pathGhost->setPen(QPen(QColor(165, 95, 200, 110), 2.5));  // the colour of the pinned path in the 3D view
     m_pathGhost->setVisible(false);
     m_pathCurve = new QCPCurve(m_path->xAxis, m_path->yAxis);
     m_pathCurve->setPen(QPen(kBlue, 1.5));
     m_axisTrace = new QCustomPlot;
     styleAxes(m_axisTrace, tr("Gyro-axis tip on the floor plane"), "axis x", "axis y");
     m_axisGhost = new QCPCurve(m_axisTrace->xAxis, m_axisTrace->yAxis);
-    m_axisGhost->setPen(QPen(QColor(120, 120, 130, 120), 2.0));
+    m_axisGhost->setPen(QPen(QColor(165, 95, 200, 110), 2.0));
     m_axisGhost->setVisible(false);
     m_axisCurve = new QCPCurve(m_axisTrace->xAxis, m_axisTrace->yAxis);
     m_axisCurve->setPen(QPen(kOrange, 1.2));
@@ -200,6 +198,11 @@ PlotPanel::PlotPanel(QWidget* parent, std::size_t historyCapacity) : QWidget(par
 
 void PlotPanel::pinReference() {
     m_reference = m_history;
+    showReference();
+}
+
+// The ghosts follow m_reference: shown with its data, or hidden when it is empty.
+void PlotPanel::showReference() {
     const bool on = m_reference.size() > 0;
     for (std::size_t k = 0; k < timePlotSpecs().size(); ++k) {
         QCustomPlot* plot = m_plots[k];
@@ -233,7 +236,7 @@ void PlotPanel::pinReference() {
 
 void PlotPanel::clearReference() {
     m_reference.clear();
-    pinReference();  // with an empty reference: hides every ghost
+    showReference();  // with an empty reference: hides every ghost
 }
 
 std::vector<std::pair<double, double>> PlotPanel::referencePath() const {

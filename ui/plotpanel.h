@@ -103,6 +103,7 @@ private:
     std::vector<std::size_t> m_firstColumn;  // first history column of each time plot
     std::size_t m_pathColumn = 0, m_axisColumn = 0;
     void draw(double from, double now, const std::vector<bool>& due);
+    void showReference();  // the ghosts from m_reference (hidden when it is empty)
     double m_now = 0;
     std::size_t m_nextPlot = 0;
 };

@@ -45,6 +45,7 @@ const QColor kFloorColour(228, 231, 236);
 const QColor kGridColour(172, 178, 188);
 const QColor kMajorGridColour(128, 134, 146);
 const QColor kShellSlipColour(235, 120, 110);
+const QColor kReferenceColour(165, 95, 200);  // a pinned run's path: apart from the grid's greys and the trail's blue
 
 QQuaternion toQuaternion(const Mat3& A) {
     float values[9];
@@ -324,7 +325,7 @@ void Qt3DSceneView::buildScene(double radius) {
     }
 
     m_trail = std::make_unique<Polyline>(m_world, QColor(20, 90, 200), kTrailPoints);
-    m_reference = std::make_unique<Polyline>(m_world, QColor(120, 120, 130), kTrailPoints);
+    m_reference = std::make_unique<Polyline>(m_world, kReferenceColour, kTrailPoints);
 
     // The shell: translucent sphere with three great circles fixed in it, so rolling shows.
     auto* shellEntity = new Qt3DCore::QEntity(m_world);
