@@ -1,6 +1,7 @@
 // The window on the offscreen platform: it builds with the 3D fallback, the sliders reach the
 // running simulation, the transport does what it says, presets reset, plots fill, and closing
 // while running stops the simulation thread cleanly.
+#include "core/sessionfile.h"
 #include "ui/mainwindow.h"
 #include "ui/parameterpanel.h"
 
@@ -11,6 +12,8 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QSlider>
+#include <QTemporaryDir>
+#include <QUndoStack>
 #include <QtTest>
 
 using namespace gyro;
@@ -41,6 +44,10 @@ private slots:
     void manualDriveFollowsTheKeys();
     void liftOffPausesAndSaysSo();
     void thousandsOfChangesWhileRunning();
+    void undoAndRedoParameterChanges();
+    void plotsExportAsPngAndSvg();
+    void refusedExportKeepsTheData();
+    void parameterSetSavesAndLoads();
 };
 
 void TestGui::buildsWithFallbackView() {
@@ -223,6 +230,113 @@ void TestGui::liftOffPausesAndSaysSo() {
     QVERIFY2(banner->text().contains("lift-off at t = 0.0166"), qPrintable(banner->text()));
     QVERIFY(!w.findChild<QPushButton*>("play")->isEnabled());
     QVERIFY(w.plots()->historySize() >= 2);  // the data so far is kept
+}
+
+void TestGui::undoAndRedoParameterChanges() {
+    MainWindow w(options("case2"));
+    w.show();
+    QTRY_VERIFY(w.framesHandled() > 2);
+    auto* spin = w.findChild<QDoubleSpinBox*>("param-K1");
+    spin->setValue(2.0);
+    QTRY_COMPARE(w.worker()->currentParameters().K1, 2.0);
+    spin->setValue(2.2);  // soon after: the same step, as a slider drag would be
+    QTRY_COMPARE(w.worker()->currentParameters().K1, 2.2);
+    QTest::qWait(1700);
+    spin->setValue(3.0);  // later: a step of its own
+    QTRY_COMPARE(w.worker()->currentParameters().K1, 3.0);
+    w.findChild<QDoubleSpinBox*>("param-mu_i")->setValue(0.5);
+    QTRY_COMPARE(w.worker()->currentParameters().mu_i, 0.5);
+    QCOMPARE(w.undoStack()->count(), 3);
+    w.undoStack()->undo();
+    QTRY_COMPARE(w.worker()->currentParameters().mu_i, 0.2);
+    QCOMPARE(w.worker()->currentParameters().K1, 3.0);
+    w.undoStack()->undo();
+    QTRY_COMPARE(w.worker()->currentParameters().K1, 2.2);
+    w.undoStack()->undo();
+    QTRY_COMPARE(w.worker()->currentParameters().K1, 1.0);
+    QTRY_COMPARE(spin->value(), 1.0);  // the widget follows the simulation
+    w.undoStack()->redo();
+    QTRY_COMPARE(w.worker()->currentParameters().K1, 2.2);
+    // Ctrl+Z and Ctrl+Shift+Z reach the same stack.
+    bool undoKey = false, redoKey = false;
+    for (QAction* a : w.findChildren<QAction*>()) {
+        undoKey = undoKey || a->shortcut() == QKeySequence(Qt::CTRL | Qt::Key_Z);
+        redoKey = redoKey || a->shortcuts().contains(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z));
+    }
+    QVERIFY(undoKey && redoKey);
+}
+
+void TestGui::plotsExportAsPngAndSvg() {
+    MainWindow w(options("case1"));
+    w.resize(1400, 900);
+    w.show();
+    w.play();
+    QTRY_VERIFY(w.plots()->historySize() > 100);
+    QTemporaryDir dir;
+    for (std::size_t i : {std::size_t(1), std::size_t(6)}) {
+        const QString png = dir.filePath(QString("plot%1.png").arg(i)), svg = dir.filePath(QString("plot%1.svg").arg(i));
+        QVERIFY(w.plots()->exportPlot(i, png, false));
+        QVERIFY(w.plots()->exportPlot(i, svg, true));
+        const QImage image(png);
+        QVERIFY(image.width() >= 400 && image.height() >= 300);
+        QFile f(svg);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray text = f.readAll();
+        QVERIFY(text.contains("<svg") && text.size() > 5000);
+    }
+    QVERIFY(!w.plots()->exportPlot(1, "/proc/no-such-folder/plot.png", false));
+}
+
+void TestGui::refusedExportKeepsTheData() {
+    MainWindow w(options("case2"));
+    w.show();
+    w.play();
+    QTRY_VERIFY(w.exportRows().size() > 50);
+    w.pause();
+    QTRY_VERIFY(!w.lastSnapshot().running);
+    const std::size_t rows = w.exportRows().size();
+    QString error;
+    QVERIFY(!w.exportData("/proc/no-such-folder/run.csv", true, &error));
+    QVERIFY2(error.contains("/proc/no-such-folder/run.csv"), qPrintable(error));
+    QCOMPARE(w.exportRows().size(), rows);  // nothing lost: try again elsewhere
+    QTemporaryDir dir;
+    QVERIFY2(w.exportData(dir.filePath("run.csv"), true, &error), qPrintable(error));
+    QFile csv(dir.filePath("run.csv"));
+    QVERIFY(csv.open(QIODevice::ReadOnly));
+    QCOMPARE(static_cast<std::size_t>(csv.readAll().count('\n')), rows + 1);
+    // The sidecar: the session, replayable, with the units of the columns.
+    const Session s = sessionFromJson(readFile(dir.filePath("run.session.json")));
+    QCOMPARE(s.presetName, std::string("case2"));
+    QVERIFY(readFile(dir.filePath("run.session.json")).contains("\"unit\": \"rad/s\""));
+}
+
+void TestGui::parameterSetSavesAndLoads() {
+    MainWindow w(options("case2"));
+    w.show();
+    QTRY_VERIFY(w.framesHandled() > 2);
+    w.findChild<QDoubleSpinBox*>("param-K2")->setValue(2.75);
+    QTRY_COMPARE(w.worker()->currentParameters().K2, 2.75);
+    QTemporaryDir dir;
+    QString error;
+    QVERIFY2(w.saveParameterSet(dir.filePath("lab3.json"), &error), qPrintable(error));
+    const Preset set = parameterSetFromJson(readFile(dir.filePath("lab3.json")));
+    QCOMPARE(set.name, std::string("lab3"));
+    QCOMPARE(presetParameters(set).K2, 2.75);
+    MainWindow other(options("case1"));
+    other.show();
+    QTRY_VERIFY(other.framesHandled() > 2);
+    QVERIFY2(other.loadParameterSet(dir.filePath("lab3.json"), &error), qPrintable(error));
+    QTRY_COMPARE(other.worker()->currentParameters().K2, 2.75);
+    QTRY_COMPARE(other.lastSnapshot().presetName, std::string("lab3"));
+    QVERIFY(other.worker()->currentParameters().controller == ControllerKind::Feedback);
+    // A broken set is refused, and the run stays.
+    QFile broken(dir.filePath("broken.json"));
+    QVERIFY(broken.open(QIODevice::WriteOnly));
+    broken.write("{\"format\": \"gyrosphere-parameter-set\", \"version\": 1, \"name\": \"x\", \"parameters\": {\"mu\": \"lots\"}}");
+    broken.close();
+    QVERIFY(!other.loadParameterSet(dir.filePath("broken.json"), &error));
+    QVERIFY2(error.contains("parameters.mu: expected a number"), qPrintable(error));
+    QCOMPARE(other.lastSnapshot().presetName, std::string("lab3"));
 }
 
 QTEST_MAIN(TestGui)

@@ -535,6 +535,19 @@ void MainWindow::frame() {
         m_undo->clear();
         m_haveEditBase = false;
         m_banner->hide();
+        // The integrator in use (an opened session brings its own) shows in the panel.
+        const auto show = [](QComboBox* combo, double value) {
+            int i = combo->findData(value);
+            if (i < 0) {
+                combo->addItem(QString::number(value, 'g', 3), value);
+                i = combo->count() - 1;
+            }
+            combo->setCurrentIndex(i);
+        };
+        m_stepper->setCurrentIndex(m_stepper->findData(static_cast<int>(s.integrator.stepper)));
+        show(m_rtol, s.integrator.rtol);
+        show(m_atol, s.integrator.atol);
+        show(m_dt, s.integrator.dt);
         const Preset* preset = presetNamed(s.presetName);
         if (preset) {
             m_preset->setCurrentIndex(m_preset->findData(QString::fromStdString(preset->name)));

@@ -136,7 +136,10 @@ PlotPanel::PlotPanel(QWidget* parent, std::size_t historyCapacity) : QWidget(par
     int cell = 0;
     for (const auto& spec : timePlotSpecs()) {
         auto* plot = new QCustomPlot;
-        styleAxes(plot, spec.title, tr("t (s)"), QString::fromUtf8(spec.unit));
+        // One curve: its name on the axis; several: the unit, and a legend names them.
+        const QString unit = QString::fromUtf8(spec.unit);
+        styleAxes(plot, spec.title, tr("t (s)"),
+                  spec.series.size() == 1 ? QString("%1 (%2)").arg(spec.series.front().name, unit) : unit);
         m_firstColumn.push_back(column);
         for (const auto& series : spec.series) {
             QCPGraph* g = plot->addGraph();
