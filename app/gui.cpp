@@ -28,19 +28,7 @@ int runGui(int& argc, char** argv, const CommandLine& cl) {
     // Scripted pictures are made from the command line alone; a plain start remembers.
     options.useSettings = cl.screenshotPath.empty();
     QString restoreNote;
-    if (options.useSettings && !cl.runGiven) {
-        // The last-used parameters, if they still read as a valid set.
-        const QString saved = QSettings().value("last/parameters").toString();
-        if (!saved.isEmpty()) {
-            try {
-                const Preset last = parameterSetFromJson(saved.toUtf8());
-                options.parameters = presetParameters(last);
-                if (findPreset(last.name) != nullptr) options.presetName = last.name;
-            } catch (const InputError& e) {
-                restoreNote = QString("The last-used parameters were not restored: %1").arg(e.what());
-            }
-        }
-    }
+    if (options.useSettings && !cl.runGiven) ui::MainWindow::restoreLastUsed(options, &restoreNote);
     ui::MainWindow window(options);
     if (!restoreNote.isEmpty()) window.statusBar()->showMessage(restoreNote, 15000);
     window.show();

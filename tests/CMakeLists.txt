@@ -38,8 +38,9 @@ gyro_add_test(test_gui gyrosphere_ui)
 if(GYRO_TSAN)
   # Debian's Qt is not instrumented: its own locks are invisible to ThreadSanitizer, so accesses
   # made inside Qt's libraries are not judged; every access in gyrosphere's code still is.
-  set_tests_properties(test_gui PROPERTIES ENVIRONMENT
-    "QT_QPA_PLATFORM=offscreen;TSAN_OPTIONS=ignore_noninstrumented_modules=1 halt_on_error=1")
+  # test_replay starts the headless program with QProcess (a fork of a threaded process).
+  set_tests_properties(test_gui test_replay PROPERTIES ENVIRONMENT
+    "QT_QPA_PLATFORM=offscreen;TSAN_OPTIONS=ignore_noninstrumented_modules=1 halt_on_error=1 die_after_fork=0")
 endif()
 
 # The 3D view needs GL: under a virtual X display with Mesa's software renderer.

@@ -1,6 +1,7 @@
 // The window on the offscreen platform: it builds with the 3D fallback, the sliders reach the
-// running simulation, the transport does what it says, presets reset, plots fill, and closing
-// while running stops the simulation thread cleanly.
+// running simulation, the transport does what it says, presets reset, plots fill, closing
+// while running stops the simulation thread cleanly; undo and redo, plot pictures, exports
+// (refused, and beyond what memory keeps), parameter sets and the remembered settings.
 #include "core/sessionfile.h"
 #include "ui/mainwindow.h"
 #include "ui/parameterpanel.h"
@@ -11,10 +12,13 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QPushButton>
+#include <QSettings>
 #include <QSlider>
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
+
+#include <sstream>
 
 using namespace gyro;
 using namespace gyro::ui;
@@ -48,6 +52,8 @@ private slots:
     void plotsExportAsPngAndSvg();
     void refusedExportKeepsTheData();
     void parameterSetSavesAndLoads();
+    void settingsRememberTheLastParameters();
+    void wholeRunBeyondMemoryIsReplayedForExport();
 };
 
 void TestGui::buildsWithFallbackView() {
@@ -337,6 +343,67 @@ void TestGui::parameterSetSavesAndLoads() {
     QVERIFY(!other.loadParameterSet(dir.filePath("broken.json"), &error));
     QVERIFY2(error.contains("parameters.mu: expected a number"), qPrintable(error));
     QCOMPARE(other.lastSnapshot().presetName, std::string("lab3"));
+}
+
+void TestGui::settingsRememberTheLastParameters() {
+    // A settings store of this test's own, not the user's.
+    QCoreApplication::setOrganizationName("gyrosphere-test");
+    QCoreApplication::setApplicationName(QString("settings-%1").arg(QCoreApplication::applicationPid()));
+    QSettings().clear();
+    WindowOptions none;
+    QVERIFY(!MainWindow::restoreLastUsed(none, nullptr));  // nothing saved yet
+    {
+        WindowOptions o = options("case3");
+        o.useSettings = true;
+        MainWindow w(o);
+        w.show();
+        QTRY_VERIFY(w.framesHandled() > 2);
+        w.findChild<QDoubleSpinBox*>("param-K1")->setValue(1.75);
+        QTRY_COMPARE(w.lastSnapshot().resetParameters.K1, 1.75);
+        w.close();
+    }
+    WindowOptions restored;
+    QString note;
+    QVERIFY(MainWindow::restoreLastUsed(restored, &note));
+    QCOMPARE(restored.parameters.K1, 1.75);
+    QCOMPARE(restored.parameters.R2, presetParameters(*findPreset("case3")).R2);
+    QCOMPARE(restored.presetName, std::string("case3"));
+    QVERIFY(QSettings().contains("window/geometry"));
+    // A damaged entry is not used, and says why.
+    QSettings().setValue("last/parameters", "{\"format\": \"gyrosphere-parameter-set\", \"version\": 1}");
+    WindowOptions damaged;
+    QVERIFY(!MainWindow::restoreLastUsed(damaged, &note));
+    QVERIFY2(note.contains("name: missing"), qPrintable(note));
+    QCOMPARE(damaged.parameters.K1, Parameters::defaults().K1);
+    QSettings().clear();
+    QFile::remove(QSettings().fileName());
+}
+
+void TestGui::wholeRunBeyondMemoryIsReplayedForExport() {
+    WindowOptions o = options("case2");
+    o.exportRows = 150;  // 1.5 s of samples in memory
+    MainWindow w(o);
+    w.show();
+    w.setSpeedIndex(9);
+    w.simulation()->post([wk = w.worker()] { wk->runUntil(4.0); });
+    QTRY_VERIFY_WITH_TIMEOUT(w.lastSnapshot().t >= 4.0 - 1e-9 && !w.lastSnapshot().running, 30000);
+    QTest::qWait(100);
+    QCOMPARE(w.exportRows().size(), std::size_t(150));
+    QVERIFY(w.exportRows().front()[0] > 2.0);
+    QTemporaryDir dir;
+    QString error;
+    QVERIFY2(w.exportData(dir.filePath("all.csv"), true, &error), qPrintable(error));
+    QFile f(dir.filePath("all.csv"));
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QList<QByteArray> lines = f.readAll().trimmed().split('\n');
+    QCOMPARE(lines.size(), 1 + 401);  // the header, then t = 0, 0.01, ..., 4
+    QVERIFY(lines[1].startsWith("0,"));
+    // The replayed rows are the window's own: the last 150 equal what it kept, as written text.
+    for (std::size_t i = 0; i < 150; ++i) {
+        std::ostringstream kept;
+        writeCsvRow(kept, w.exportRows()[i]);
+        QCOMPARE(lines[static_cast<int>(401 - 150 + 1 + i)] + "\n", QByteArray::fromStdString(kept.str()));
+    }
 }
 
 QTEST_MAIN(TestGui)

@@ -89,6 +89,7 @@ void TestReplay::windowRunReplaysHeadlessExactly() {
     emit controller->activated(3);  // manual drive
     QTRY_COMPARE(w.worker()->currentParameters().t_d, 1e6);
     w.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&w));  // the drive keys go to the active window only
     QTest::keyPress(w.plots(), Qt::Key_Up);
     QTRY_COMPARE(w.worker()->currentParameters().w_d.y(), 1.5);
     QVERIFY(waitForTime(w, 2.3));

@@ -121,6 +121,7 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
     qRegisterMetaType<gyro::Parameters>();
     qRegisterMetaType<gyro::IntegratorSettings>();
     m_useSettings = options.useSettings;
+    m_exportCapacity = std::max<std::size_t>(1, options.exportRows);
     m_undo = new QUndoStack(this);
     m_lastFolder = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
     if (m_useSettings) m_lastFolder = QSettings().value("files/lastFolder", m_lastFolder).toString();
@@ -557,7 +558,7 @@ void MainWindow::frame() {
     }
     m_plots->append(s.newSamples, s.parameters);
     for (const Sample& sample : s.newSamples) m_exportRows.push_back(csvRow(sample));
-    while (m_exportRows.size() > kExportRows) m_exportRows.pop_front();
+    while (m_exportRows.size() > m_exportCapacity) m_exportRows.pop_front();
     // The 3D view at 30 Hz: on software GL every scene change costs a full redraw, which would
     // otherwise take the CPU the window and the simulation need. Its trail gets every sample.
     m_sceneSamples.insert(m_sceneSamples.end(), s.newSamples.begin(), s.newSamples.end());
@@ -837,6 +838,20 @@ void MainWindow::pinReference() {
 void MainWindow::clearReference() {
     m_plots->clearReference();
     m_scene->setReferencePath({});
+}
+
+bool MainWindow::restoreLastUsed(WindowOptions& options, QString* note) {
+    const QString saved = QSettings().value("last/parameters").toString();
+    if (saved.isEmpty()) return false;
+    try {
+        const Preset last = parameterSetFromJson(saved.toUtf8());
+        options.parameters = presetParameters(last);
+        options.presetName = last.name;
+        return true;
+    } catch (const InputError& e) {
+        if (note) *note = tr("The last-used parameters were not restored: %1").arg(e.what());
+        return false;
+    }
 }
 
 void MainWindow::saveSettings() {

@@ -35,6 +35,7 @@ struct WindowOptions {
     bool allow3D = true;  // false: always the fallback view (tests on the offscreen platform)
     bool useSettings = false;  // remember layout, folder and parameters in QSettings (the program; not tests)
     std::optional<Session> session;  // open this session at start
+    std::size_t exportRows = 60000;  // samples kept for export (600 s at 0.01 s); older ones are replayed
 };
 
 class MainWindow : public QMainWindow {
@@ -69,14 +70,16 @@ public:
     bool saveParameterSet(const QString& path, QString* error);
     bool loadParameterSet(const QString& path, QString* error);
     bool saveWindowPicture(const QString& path, QString* error);
-    // The run so far as exported rows (the newest kExportRows), for export and tests.
+    // The run so far as exported rows (the newest WindowOptions::exportRows), for export and tests.
     const std::deque<CsvRow>& exportRows() const { return m_exportRows; }
-    static constexpr std::size_t kExportRows = 60000;
 
     // Compare runs: the current run's curves and path stay as ghosts.
     void pinReference();
     void clearReference();
     QUndoStack* undoStack() const { return m_undo; }
+    // The parameters the window last closed with (QSettings), if they still read as a valid
+    // set; false with the reason in note when they do not (nothing saved: false, no note).
+    static bool restoreLastUsed(WindowOptions& options, QString* note);
     // The user's own parameter sets (listed in the Presets menu) live here.
     static QString userSetFolder();
 
@@ -141,6 +144,7 @@ private:
     Parameters m_editBase;        // the set the next edit starts from (for undo)
     bool m_haveEditBase = false;
     std::deque<CsvRow> m_exportRows;
+    std::size_t m_exportCapacity = 60000;
     QString m_lastFolder;
     std::vector<Preset> m_userSets;
     QMenu* m_presetMenu = nullptr;
