@@ -1,14 +1,10 @@
 #include "gui.h"
 
 #include "headless.h"
-#include "core/sessionfile.h"
 #include "ui/mainwindow.h"
 
 #include <QApplication>
 #include <QGuiApplication>
-#include <QPixmap>
-#include <QScreen>
-#include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
 

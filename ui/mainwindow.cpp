@@ -589,7 +589,10 @@ void MainWindow::updateStatus(const Snapshot& s) {
     const int controllerIndex =
         (s.parameters.controller == ControllerKind::Feedback && s.parameters.t_d >= 1e6) ? 3
                                                                                          : static_cast<int>(s.parameters.controller);
-    if (m_controller->currentIndex() != controllerIndex) m_controller->setCurrentIndex(controllerIndex);
+    // Like the sliders: only once every edit sent has been taken, so that a frame still
+    // showing the old controller does not flip the choice back (and drop the drive keys).
+    if (s.editsApplied >= m_editsPosted && m_controller->currentIndex() != controllerIndex)
+        m_controller->setCurrentIndex(controllerIndex);
     m_statusTime->setText(tr("t = %1 s").arg(s.t, 0, 'f', 2));
     const QString target = s.targetSpeed > 0 ? number(s.targetSpeed, 3) + "x" : tr("max");
     m_statusSpeed->setText(s.running ? tr("speed: target %1, actual %2x").arg(target, number(s.actualSpeed, 3))
@@ -654,6 +657,11 @@ void MainWindow::showHelp() {
         "<tr><td>Space</td><td>play / pause</td></tr><tr><td>.</td><td>one sample step (hold to repeat)</td></tr>"
         "<tr><td>R</td><td>reset to the preset's start</td></tr><tr><td>K</td><td>kick: the impulse now</td></tr>"
         "<tr><td>arrows / WASD</td><td>manual drive (choose it under Drive)</td></tr>"
+        "<tr><td>Ctrl+O / Ctrl+S</td><td>open / save a session (the run's start and every change, replayable)</td></tr>"
+        "<tr><td>Ctrl+E / Ctrl+Shift+E</td><td>export the whole run / the plotted window as CSV with a JSON sidecar</td></tr>"
+        "<tr><td>Ctrl+Z / Ctrl+Shift+Z</td><td>undo / redo a parameter change</td></tr>"
+        "<tr><td>Ctrl+P</td><td>pin this run as a reference (ghost curves, violet path)</td></tr>"
+        "<tr><td>right click on a plot</td><td>save it as PNG or SVG</td></tr>"
         "<tr><td>F1</td><td>this help</td></tr><tr><td>mouse</td><td>3D view: left drag orbits, right drag pans, "
         "wheel zooms</td></tr></table>"
         "<h3>Symbols and frames</h3><ul>"
