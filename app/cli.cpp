@@ -2,6 +2,7 @@
 
 #include "core/sessionfile.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -171,6 +172,8 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
         return cl;
     }
     if (!cl.paramsPath.empty()) {
+        if (std::find(setsRun.begin(), setsRun.end(), "--preset") != setsRun.end())
+            throw InputError("option --params: give a preset or a parameter-set file, not both (--preset was given too)");
         try {
             cl.loadedSet = std::make_shared<Preset>(parameterSetFromJson(readFile(QString::fromStdString(cl.paramsPath))));
         } catch (const InputError& e) {

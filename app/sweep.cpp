@@ -108,10 +108,6 @@ RunHeadline HeadlineMeter::finish(const Simulation& sim) const {
 
 int runSweep(const CommandLine& cl, std::ostream& out, std::ostream& err) {
     namespace fs = std::filesystem;
-    std::error_code ec;
-    fs::create_directories(cl.outDir, ec);
-    if (ec || !fs::is_directory(cl.outDir))
-        throw InputError("option --out-dir: cannot make the folder '" + cl.outDir + "'" + (ec ? " (" + ec.message() + ")" : ""));
 
     // Every combination, the first axis varying slowest; each checked before any runs.
     std::vector<Job> jobs(1, Job{"", cl.parameters, {}});
@@ -134,6 +130,11 @@ int runSweep(const CommandLine& cl, std::ostream& out, std::ostream& err) {
             throw InputError("option --sweep: " + runName(i) + " (" + jobs[i].label + "): " + e.what());
         }
     }
+    // Only now, with every run allowed, the folder.
+    std::error_code ec;
+    fs::create_directories(cl.outDir, ec);
+    if (ec || !fs::is_directory(cl.outDir))
+        throw InputError("option --out-dir: cannot make the folder '" + cl.outDir + "'" + (ec ? " (" + ec.message() + ")" : ""));
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     const std::size_t workers = std::min<std::size_t>(jobs.size(), cl.jobs > 0 ? static_cast<std::size_t>(cl.jobs) : cores);
     out << "gyrosphere sweep: " << jobs.size() << " runs of " << cl.runDuration << " s (" << cl.preset->name << "), "

@@ -18,6 +18,7 @@ private slots:
     void refusesBadInput_data();
     void refusesBadInput();
     void unwritableCsvIsRefused();
+    void filesOnTheCommandLineAreChecked();
     void liftOffStopsWithExit3AndKeepsData();
     void csvAndSummary();
     void tooStiffStopsInsteadOfHanging();
@@ -62,6 +63,44 @@ void TestCli::refusesBadInput_data() {
     row("missing-value", {"--duration"}, {"--duration needs a value"});
     row("unknown-option", {"--speed", "2"}, {"unknown option '--speed'"});
     row("bad-sample-dt", {"--sample-dt", "0"}, {"--sample-dt"});
+    const QString out = QDir::temp().filePath("gyrosphere-test-cli-sweep");
+    row("sweep-without-out-dir", {"--sweep", "K1=1,2"}, {"--sweep needs --out-dir"});
+    row("sweep-unknown-parameter", {"--sweep", "K3=1,2", "--out-dir", out}, {"--sweep 'K3=1,2'", "unknown parameter 'K3'"});
+    row("sweep-of-a-vector", {"--sweep", "R2=0:1:2", "--out-dir", out}, {"R2 is not a single number"});
+    row("sweep-count-zero", {"--sweep", "K1=0:1:0", "--out-dir", out}, {"the count '0' is not allowed"});
+    row("sweep-value-out-of-range", {"--sweep", "K1=-1,2", "--out-dir", out}, {"K1 = -1 is out of range"});
+    row("sweep-twice", {"--sweep", "K1=1,2", "--sweep", "K1=3", "--out-dir", out}, {"K1 is swept twice"});
+    row("sweep-unphysical-combination", {"--sweep", "mu_k=0.5,0.9", "--out-dir", out},
+        {"run-002 (mu_k=0.9)", "mu_k = 0.9"});
+    row("sweep-out-dir-through-a-file", {"--sweep", "K1=1,2", "--out-dir", "/proc/self/status/runs"},
+        {"--out-dir", "cannot make the folder '/proc/self/status/runs'"});
+    row("jobs-zero", {"--jobs", "0"}, {"--jobs", "'0'", "1 to 256"});
+    row("jobs-without-sweep", {"--jobs", "2"}, {"--jobs belongs to a sweep"});
+    row("session-with-preset", {"--session", "x.json"}, {"--session", "--preset cannot be given with it"});
+    row("params-with-preset", {"--params", "x.json"}, {"--params", "not both"});
+    row("figures-where-no-folder-can-be", {"--figures", "/proc/gyrosphere-figures"}, {"--figures", "cannot make the folder"});
+}
+
+void TestCli::filesOnTheCommandLineAreChecked() {
+    QTemporaryDir dir;
+    Result r = run({"--headless", "--session", dir.filePath("missing.json")});
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains("--session") && r.err.contains("missing.json") && r.err.contains("cannot read"), qPrintable(r.err));
+    QFile bad(dir.filePath("set.json"));
+    QVERIFY(bad.open(QIODevice::WriteOnly));
+    bad.write("{\"format\": \"gyrosphere-parameter-set\", \"version\": 1, \"name\": \"lab\", \"parameters\": {\"R2\": [0, 0]}}");
+    bad.close();
+    r = run({"--headless", "--params", dir.filePath("set.json")});
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains("set.json: parameters.R2: expected a list of 3 numbers"), qPrintable(r.err));
+    // A good set runs, under its own name.
+    QVERIFY(bad.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    bad.write("{\"format\": \"gyrosphere-parameter-set\", \"version\": 1, \"name\": \"lab\", \"duration\": 0.5, "
+              "\"parameters\": {\"K1\": 2.5}}");
+    bad.close();
+    r = run({"--headless", "--params", dir.filePath("set.json")});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains("gyrosphere lab:") && r.out.contains("0.5 s simulated"), qPrintable(r.out));
 }
 
 void TestCli::refusesBadInput() {
@@ -71,6 +110,7 @@ void TestCli::refusesBadInput() {
     QCOMPARE(r.code, 2);
     for (const QString& s : mustSay) QVERIFY2(r.err.contains(s), qPrintable(r.err));
     QVERIFY(r.out.isEmpty());  // refused before any run
+    QVERIFY(!QFileInfo::exists(QDir::temp().filePath("gyrosphere-test-cli-sweep")));  // and before any folder is made
 }
 
 void TestCli::unwritableCsvIsRefused() {
