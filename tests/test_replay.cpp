@@ -172,6 +172,7 @@ void TestReplay::openedSessionReplaysInTheWindow() {
     QTRY_VERIFY_WITH_TIMEOUT(w.lastSnapshot().t >= 1.5 - 1e-9 && !w.lastSnapshot().running, 30000);
     QCOMPARE(w.worker()->currentParameters().K1, 3.0);
     QVERIFY(w.worker()->currentParameters().controller == ControllerKind::Impulse);
+    QTRY_COMPARE(w.findChild<QDoubleSpinBox*>("param-K1")->value(), 3.0);  // the panel shows the live set
     const Session again = w.worker()->sessionRecord();
     QCOMPARE(again.timeline.size(), std::size_t(2));
     QCOMPARE(again.timeline[0].t, 0.5);  // landed exactly on the scheduled times

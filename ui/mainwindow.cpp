@@ -434,7 +434,7 @@ QWidget* MainWindow::buildIntegratorPanel() {
 }
 
 void MainWindow::postEdit(const Parameters& p) {
-    const Parameters before = m_haveEditBase ? m_editBase : m_last.resetParameters;
+    const Parameters before = m_haveEditBase ? m_editBase : shownParameters(m_last);
     postEditWithoutUndo(p);
     m_undo->push(new EditCommand(this, before, p));
 }
@@ -523,6 +523,15 @@ void MainWindow::setSpeedIndex(int index) {
     m_thread->post([w = worker(), factor] { w->setSpeed(factor); });
 }
 
+Parameters MainWindow::shownParameters(const Snapshot& s) {
+    // The live rows as the simulation has them (an opened session changes them as it runs), the
+    // at-reset rows as they will apply at the next reset.
+    Parameters shown = s.resetParameters;
+    for (const auto& spec : parameterTable())
+        if (spec.applies == Applies::Live) copyParameter(shown, s.parameters, spec);
+    return shown;
+}
+
 void MainWindow::frame() {
     if (!m_thread) return;
     QElapsedTimer work;
@@ -570,7 +579,7 @@ void MainWindow::frame() {
         m_sceneGeneration = s.generation;
     }
     m_plots->refresh(s.t, 2);  // each of the 8 plots at 15 Hz
-    if (s.editsApplied >= m_editsPosted) m_parameters->showParameters(s.resetParameters);
+    if (s.editsApplied >= m_editsPosted) m_parameters->showParameters(shownParameters(s));
     updateStatus(s);
     m_last = std::move(s);
     ++m_framesHandled;
@@ -871,7 +880,7 @@ void MainWindow::saveSettings() {
     Preset meta{m_last.presetName, m_last.presetName, "", 10.0, {}};
     if (const Preset* p = presetNamed(m_last.presetName)) meta = *p;
     meta.assignments.clear();
-    settings.setValue("last/parameters", QString::fromUtf8(parameterSetToJson(meta, m_last.resetParameters)));
+    settings.setValue("last/parameters", QString::fromUtf8(parameterSetToJson(meta, shownParameters(m_last))));
 }
 
 }  // namespace gyro::ui

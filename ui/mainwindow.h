@@ -97,6 +97,7 @@ private:
     void updateManualDrive();
     void applyIntegrator();
     void postEdit(const Parameters& p);
+    static Parameters shownParameters(const Snapshot& s);
     friend class EditCommand;
     void postEditWithoutUndo(const Parameters& p);
     QString askPath(bool save, const QString& title, const QString& name, const QString& filter);
