@@ -83,16 +83,6 @@ QJsonObject stateJson(const Sample& s) {
     return o;
 }
 
-const char* statusName(RunStatus s) {
-    switch (s) {
-    case RunStatus::Running:
-    case RunStatus::Finished: return "finished";
-    case RunStatus::LiftOff: return "lift_off";
-    case RunStatus::IntegratorFailure: return "integrator_failure";
-    }
-    return "?";
-}
-
 }  // namespace
 
 int runHeadless(const CommandLine& cl, std::ostream& out, std::ostream& err) {
@@ -155,7 +145,7 @@ int runHeadless(const CommandLine& cl, std::ostream& out, std::ostream& err) {
         o["dt"] = integ.dt;
         o["sample_dt"] = cl.settings.sampleInterval;
         o["duration"] = cl.runDuration;
-        o["status"] = statusName(status);
+        o["status"] = runStatusName(status);
         o["stop_reason"] = QString::fromStdString(sim.stopReason());
         o["steps"] = static_cast<double>(sim.steps());
         o["rhs_evaluations"] = static_cast<double>(sim.evaluations());

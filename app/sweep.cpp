@@ -25,16 +25,6 @@ extern "C" void onInterrupt(int) { g_interrupted = 1; }
 
 std::string shortest(double v) { return QByteArray::number(v, 'g', QLocale::FloatingPointShortest).toStdString(); }
 
-const char* statusText(RunStatus s) {
-    switch (s) {
-    case RunStatus::Running:
-    case RunStatus::Finished: return "finished";
-    case RunStatus::LiftOff: return "lift_off";
-    case RunStatus::IntegratorFailure: return "integrator_failure";
-    }
-    return "?";
-}
-
 std::string runName(std::size_t index) {
     char name[32];
     std::snprintf(name, sizeof name, "run-%03zu", index + 1);
@@ -234,7 +224,7 @@ int runSweep(const CommandLine& cl, std::ostream& out, std::ostream& err) {
         if (!o.done) continue;
         const RunHeadline& h = o.headline;
         char line[512];
-        std::snprintf(line, sizeof line, ",%s,%.15g,%.15g,%.15g,%.15g,%.6g,%.15g,", statusText(h.status), h.endTime,
+        std::snprintf(line, sizeof line, ",%s,%.15g,%.15g,%.15g,%.15g,%.6g,%.15g,", runStatusName(h.status), h.endTime,
                       h.finalX + 0.0, h.finalY + 0.0, h.peakEta, h.hDriftRelative, h.slipTime);
         table << runName(i);
         for (double v : jobs[i].values) table << "," << shortest(v);

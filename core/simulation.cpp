@@ -44,6 +44,16 @@ const char* eventName(EventKind kind) {
     return "?";
 }
 
+const char* runStatusName(RunStatus status) {
+    switch (status) {
+    case RunStatus::Running:
+    case RunStatus::Finished: return "finished";
+    case RunStatus::LiftOff: return "lift_off";
+    case RunStatus::IntegratorFailure: return "integrator_failure";
+    }
+    return "?";
+}
+
 Sample makeSample(double t, const State& x, const SegmentContext& ctx) {
     Sample s;
     s.t = t;

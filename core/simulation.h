@@ -36,6 +36,10 @@ const char* eventName(EventKind kind);
 
 enum class RunStatus { Running, Finished, LiftOff, IntegratorFailure };
 
+// How a run ended, as the summary and sweep.csv say it ("finished", "lift_off",
+// "integrator_failure"); a run still going counts as finished so far.
+const char* runStatusName(RunStatus status);
+
 struct SimulationSettings {
     IntegratorSettings integrator;
     double sampleInterval = 0.01;  // s
