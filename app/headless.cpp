@@ -1,5 +1,7 @@
 #include "headless.h"
 
+#include "atomicfile.h"
+
 #include "sweep.h"
 #include "core/session.h"
 #include "ui/figures.h"
@@ -11,51 +13,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <ostream>
 
 namespace gyro::app {
 
 namespace {
-
-// Writes to PATH.part and renames it to PATH when done, so that a reader never sees half a file.
-class AtomicFile {
-public:
-    AtomicFile(const std::string& option, const std::string& path) : m_path(path), m_temp(path + ".part") {
-        if (path.empty()) return;
-        m_stream.open(m_temp, std::ios::out | std::ios::trunc);
-        if (!m_stream)
-            throw InputError("option " + option + ": cannot write '" + path + "' (" + std::strerror(errno) + ")");
-    }
-    ~AtomicFile() {
-        if (m_stream.is_open()) {
-            m_stream.close();
-            std::remove(m_temp.c_str());
-        }
-    }
-    bool active() const { return m_stream.is_open(); }
-    std::ostream& stream() { return m_stream; }
-    bool commit(std::string& error) {
-        if (!active()) return true;
-        m_stream.flush();
-        const bool ok = static_cast<bool>(m_stream);
-        m_stream.close();
-        std::error_code ec;
-        if (ok) std::filesystem::rename(m_temp, m_path, ec);
-        if (!ok || ec) {
-            error = "cannot write '" + m_path + "'" + (ec ? " (" + ec.message() + ")" : std::string(" (write failed)"));
-            std::remove(m_temp.c_str());
-            return false;
-        }
-        return true;
-    }
-
-private:
-    std::string m_path, m_temp;
-    std::ofstream m_stream;
-};
 
 QJsonArray toJson(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 

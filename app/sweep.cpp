@@ -1,5 +1,6 @@
 #include "sweep.h"
 
+#include "atomicfile.h"
 #include "headless.h"
 #include "core/export.h"
 #include "core/sessionfile.h"
@@ -9,8 +10,8 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <mutex>
+#include <optional>
 #include <ostream>
 #include <sstream>
 #include <thread>
@@ -162,17 +163,18 @@ int runSweep(const CommandLine& cl, std::ostream& out, std::ostream& err) {
             const auto runStart = std::chrono::steady_clock::now();
             Outcome& o = outcomes[i];
             const std::string base = (fs::path(cl.outDir) / runName(i)).string();
-            const std::string csvPath = base + ".csv", temp = csvPath + ".part";
-            std::ofstream csv(temp, std::ios::trunc);
-            if (!csv) {
-                o.error = "cannot write '" + csvPath + "'";
+            std::optional<AtomicFile> csv;
+            try {
+                csv.emplace("--out-dir", base + ".csv");
+            } catch (const InputError& e) {
+                o.error = e.what();
                 continue;
             }
-            csv << csvHeader() << '\n';
+            csv->stream() << csvHeader() << '\n';
             HeadlineMeter meter;
             Simulation sim(jobs[i].parameters, cl.settings);
             const auto sink = [&](const Sample& s) {
-                writeCsvRow(csv, s);
+                writeCsvRow(csv->stream(), s);
                 meter.add(s);
             };
             // In slices, to answer Ctrl+C; the steps are those of one uninterrupted run.
@@ -180,19 +182,15 @@ int runSweep(const CommandLine& cl, std::ostream& out, std::ostream& err) {
                 t = std::min(cl.runDuration, t + 0.5);
                 sim.advanceTo(t, sink, false);
             }
-            csv.close();
-            if (g_interrupted) {
-                std::remove(temp.c_str());
-                break;
-            }
-            Session session{cl.preset->name,
-                            jobs[i].parameters, cl.settings, cl.runDuration, {}};
-            QString error;
-            if (!csv || std::rename(temp.c_str(), csvPath.c_str()) != 0 ||
+            if (g_interrupted) break;  // the unfinished CSV goes with csv
+            const Session session{cl.preset->name, jobs[i].parameters, cl.settings, cl.runDuration, {}};
+            std::string csvError;
+            QString sessionError;
+            if (!csv->commit(csvError) ||
                 !writeFileAtomically(QString::fromStdString(base + ".session.json"),
-                                     sessionToJson(session, GYROSPHERE_VERSION), &error)) {
-                std::remove(temp.c_str());
-                o.error = "cannot write the files of " + runName(i) + (error.isEmpty() ? "" : ": " + error.toStdString());
+                                     sessionToJson(session, GYROSPHERE_VERSION), &sessionError)) {
+                o.error = "cannot write the files of " + runName(i) + ": " +
+                          (csvError.empty() ? sessionError.toStdString() : csvError);
                 continue;
             }
             o.headline = meter.finish(sim);
