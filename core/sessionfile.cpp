@@ -300,23 +300,37 @@ QByteArray readFile(const QString& path) {
     return f.readAll();
 }
 
-bool writeFileAtomically(const QString& path, const QByteArray& data, QString* error) {
+bool replaceFileAtomically(const QString& path, const std::function<bool(const QString& temp, QString* why)>& write,
+                           QString* error) {
     const QString temp = path + ".part";
-    QFile f(temp);
-    const auto failWith = [&](const QString& why) {
-        if (error) *error = QString("cannot write '%1' (%2)").arg(path, why);
-        f.close();
-        QFile::remove(temp);
-        return false;
-    };
-    if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate)) return failWith(f.errorString());
-    if (f.write(data) != data.size() || !f.flush()) return failWith(f.errorString());
-    f.close();
-    if (f.error() != QFileDevice::NoError) return failWith(f.errorString());
+    QString why;
+    bool ok = write(temp, &why);
     // rename() over an existing file: QFile::rename refuses to replace, std::rename does it atomically.
-    if (std::rename(QFile::encodeName(temp).constData(), QFile::encodeName(path).constData()) != 0)
-        return failWith(QString::fromLocal8Bit(std::strerror(errno)));
-    return true;
+    if (ok && std::rename(QFile::encodeName(temp).constData(), QFile::encodeName(path).constData()) != 0) {
+        why = QString::fromLocal8Bit(std::strerror(errno));
+        ok = false;
+    }
+    if (!ok) {
+        QFile::remove(temp);
+        if (error) *error = why.isEmpty() ? QString("cannot write '%1'").arg(path) : QString("cannot write '%1' (%2)").arg(path, why);
+    }
+    return ok;
+}
+
+bool writeFileAtomically(const QString& path, const QByteArray& data, QString* error) {
+    return replaceFileAtomically(
+        path,
+        [&](const QString& temp, QString* why) {
+            QFile f(temp);
+            const bool ok = f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(data) == data.size() && f.flush();
+            f.close();
+            if (!ok || f.error() != QFileDevice::NoError) {
+                *why = f.errorString();
+                return false;
+            }
+            return true;
+        },
+        error);
 }
 
 }  // namespace gyro

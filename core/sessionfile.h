@@ -11,6 +11,8 @@
 #include <QJsonObject>
 #include <QString>
 
+#include <functional>
+
 namespace gyro {
 
 constexpr int kSessionFormatVersion = 1;
@@ -33,5 +35,9 @@ QByteArray readFile(const QString& path);
 // Writes PATH.part, then renames it over PATH: a reader never sees half a file, and a failed
 // write leaves an existing PATH as it was. Returns false with the reason in error.
 bool writeFileAtomically(const QString& path, const QByteArray& data, QString* error);
+// The same for any writer (an image's save, a plot's PNG or SVG): write fills the temporary
+// file it is given and returns false, with why set when it knows, if it could not.
+bool replaceFileAtomically(const QString& path, const std::function<bool(const QString& temp, QString* why)>& write,
+                           QString* error);
 
 }  // namespace gyro

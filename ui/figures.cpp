@@ -1,6 +1,7 @@
 #include "figures.h"
 
 #include "plotpanel.h"
+#include "core/sessionfile.h"
 
 #include <qcustomplot.h>
 
@@ -25,23 +26,25 @@ bool prepareFigureFolder(const std::string& dir, std::string& error) {
     return true;
 }
 
-bool savePlotSvg(QCustomPlot* plot, const QString& path, int width, int height) {
-    // Written beside, then renamed: a failed write leaves no half picture.
-    const QString temp = path + ".part";
-    {
-        QSvgGenerator svg;
-        svg.setFileName(temp);
-        svg.setSize(QSize(width, height));
-        svg.setViewBox(QRect(0, 0, width, height));
-        svg.setTitle(plot->objectName());
-        QCPPainter painter;
-        if (!painter.begin(&svg)) return false;
-        plot->toPainter(&painter, width, height);
-        painter.end();
-    }
-    if (!QFileInfo(temp).exists() || QFileInfo(temp).size() == 0) return false;
-    QFile::remove(path);
-    return QFile::rename(temp, path);
+bool savePlot(QCustomPlot* plot, const QString& path, int width, int height, bool svg, QString* error) {
+    return replaceFileAtomically(
+        path,
+        [&](const QString& temp, QString*) {
+            if (!svg) return plot->savePng(temp, width, height, 1.0);
+            {
+                QSvgGenerator generator;
+                generator.setFileName(temp);
+                generator.setSize(QSize(width, height));
+                generator.setViewBox(QRect(0, 0, width, height));
+                generator.setTitle(plot->objectName());
+                QCPPainter painter;
+                if (!painter.begin(&generator)) return false;
+                plot->toPainter(&painter, width, height);
+                painter.end();
+            }
+            return QFileInfo(temp).exists() && QFileInfo(temp).size() > 0;
+        },
+        error);
 }
 
 bool writeFigures(const std::vector<Sample>& samples, const Parameters& params, const std::string& dir, std::string& error) {
@@ -55,23 +58,25 @@ bool writeFigures(const std::vector<Sample>& samples, const Parameters& params, 
     panel.refreshWhole(samples.back().t);
     // The plots of PlotPanel, in its order: position, w20, eta, H, energy, forces, path, axis trace.
     const std::pair<int, const char*> wanted[] = {{1, "w20"}, {0, "position"}, {6, "path"}, {7, "axis-trace"}, {2, "eta"}};
+    const auto size = [](int index) { return index >= 6 ? QSize(800, 800) : QSize(1000, 560); };  // planar ones square
+    // Each plot at its figure size first (decimation follows the pixel width), then one redraw.
+    for (const auto& [index, name] : wanted) {
+        QCustomPlot* plot = panel.plots()[static_cast<std::size_t>(index)];
+        plot->resize(size(index));
+        plot->setNotAntialiasedElements(QCP::aeNone);  // the live view saves time there; a figure should not
+        plot->setAntialiasedElements(QCP::aeAll);
+    }
+    panel.refreshWhole(samples.back().t);
     const QDir out(QString::fromStdString(dir));
     for (const auto& [index, name] : wanted) {
         QCustomPlot* plot = panel.plots()[static_cast<std::size_t>(index)];
-        const bool square = index >= 6;
-        const int w = square ? 800 : 1000, h = square ? 800 : 560;
-        plot->resize(w, h);
-        plot->setNotAntialiasedElements(QCP::aeNone);  // the live view saves time there; a figure should not
-        plot->setAntialiasedElements(QCP::aeAll);
-        panel.refreshWhole(samples.back().t);
-        const QString png = out.filePath(QString(name) + ".png"), svg = out.filePath(QString(name) + ".svg");
-        if (!plot->savePng(png, w, h, 1.0)) {
-            error = "cannot write '" + png.toStdString() + "'";
-            return false;
-        }
-        if (!savePlotSvg(plot, svg, w, h)) {
-            error = "cannot write '" + svg.toStdString() + "'";
-            return false;
+        for (const bool svg : {false, true}) {
+            QString why;
+            if (!savePlot(plot, out.filePath(QString(name) + (svg ? ".svg" : ".png")), size(index).width(),
+                          size(index).height(), svg, &why)) {
+                error = why.toStdString();
+                return false;
+            }
         }
     }
     return true;

@@ -21,7 +21,8 @@ bool prepareFigureFolder(const std::string& dir, std::string& error);
 bool writeFigures(const std::vector<Sample>& samples, const Parameters& params, const std::string& dir,
                   std::string& error);
 
-// One plot as SVG (vector, for slides and papers), width x height in pixels.
-bool savePlotSvg(QCustomPlot* plot, const QString& path, int width, int height);
+// One plot as PNG or SVG (vector, for slides and papers), width x height in pixels, written
+// atomically; false with the reason in error.
+bool savePlot(QCustomPlot* plot, const QString& path, int width, int height, bool svg, QString* error);
 
 }  // namespace gyro::ui

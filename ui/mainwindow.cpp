@@ -186,8 +186,8 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
         const QString path = askPath(true, svg ? tr("Save the plot as SVG") : tr("Save the plot as PNG"),
                                      QString("plot-%1.%2").arg(index + 1).arg(svg ? "svg" : "png"),
                                      svg ? tr("SVG pictures (*.svg)") : tr("PNG pictures (*.png)"));
-        if (!path.isEmpty() && !m_plots->exportPlot(index, path, svg))
-            fileError(tr("The plot was not saved."), tr("cannot write '%1'").arg(path));
+        QString error;
+        if (!path.isEmpty() && !m_plots->exportPlot(index, path, svg, &error)) fileError(tr("The plot was not saved."), error);
     });
     if (m_useSettings) {
         QSettings settings;
@@ -832,18 +832,8 @@ bool MainWindow::saveWindowPicture(const QString& path, QString* error) {
     } else {
         shot = grab();
     }
-    const QString temp = path + ".part";
-    if (shot.isNull() || !shot.save(temp, "PNG")) {
-        QFile::remove(temp);
-        if (error) *error = tr("cannot write '%1'").arg(path);
-        return false;
-    }
-    QFile::remove(path);
-    if (!QFile::rename(temp, path)) {
-        if (error) *error = tr("cannot write '%1'").arg(path);
-        return false;
-    }
-    return true;
+    return replaceFileAtomically(
+        path, [&](const QString& temp, QString*) { return !shot.isNull() && shot.save(temp, "PNG"); }, error);
 }
 
 void MainWindow::pinReference() {

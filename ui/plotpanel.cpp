@@ -8,7 +8,6 @@
 #include <QDoubleSpinBox>
 #include <QGridLayout>
 #include <QHBoxLayout>
-#include <QFile>
 #include <QLabel>
 #include <QMenu>
 #include <QVBoxLayout>
@@ -251,18 +250,10 @@ std::vector<std::pair<double, double>> PlotPanel::referencePath() const {
     return path;
 }
 
-bool PlotPanel::exportPlot(std::size_t index, const QString& path, bool svg) {
+bool PlotPanel::exportPlot(std::size_t index, const QString& path, bool svg, QString* error) {
     if (index >= m_plots.size()) return false;
     QCustomPlot* plot = m_plots[index];
-    const int w = std::max(400, plot->width()), h = std::max(300, plot->height());
-    if (svg) return savePlotSvg(plot, path, w, h);
-    const QString temp = path + ".part";
-    if (!plot->savePng(temp, w, h, 1.0)) {
-        QFile::remove(temp);
-        return false;
-    }
-    QFile::remove(path);
-    return QFile::rename(temp, path);
+    return savePlot(plot, path, std::max(400, plot->width()), std::max(300, plot->height()), svg, error);
 }
 
 double PlotPanel::measuredNutationPeriod(double window) const {

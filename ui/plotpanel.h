@@ -80,8 +80,9 @@ public:
     bool hasReference() const { return m_reference.size() > 0; }
     // The reference run's contact path (x, y), for the 3D view.
     std::vector<std::pair<double, double>> referencePath() const;
-    // Saves plot `index` (of plots()) as PNG or SVG at its size on screen; false if it cannot be written.
-    bool exportPlot(std::size_t index, const QString& path, bool svg);
+    // Saves plot `index` (of plots()) as PNG or SVG at its size on screen; false, with the
+    // reason in error, if it cannot be written.
+    bool exportPlot(std::size_t index, const QString& path, bool svg, QString* error = nullptr);
 
 signals:
     // The user asked for a plot's picture (its context menu).
