@@ -419,15 +419,18 @@ bool Simulation::setParameters(const Parameters& p, std::string* error) {
         return false;
     }
     std::string changes;
+    Parameters next = m_params;
     for (const auto& spec : parameterTable()) {
         if (spec.applies != Applies::Live || sameParameter(m_params, p, spec)) continue;
         changes += std::string(changes.empty() ? "" : "; ") + spec.name + ": " + formatParameter(m_params, spec) +
                    " -> " + formatParameter(p, spec);
-        copyParameter(m_params, p, spec);
+        copyParameter(next, p, spec);
     }
     if (changes.empty()) return true;
     const double t = time();
+    // The samples inside the last step belong to the old set: their forces and torques too.
     holdPendingSamples();
+    m_params = next;
     m_events.push_back({t, EventKind::ParameterChange, changes});
     State x = m_stepper->state();
     chooseContactMode(x, t, m_context.mode == ContactMode::Stick);

@@ -14,6 +14,7 @@ private slots:
     void framePacedRunIsTheSameRun();
     void parameterChangeIsLoggedAndApplied();
     void samplesSurviveRestarts();
+    void samplesHeldAcrossAChangeKeepTheOldSet();
 };
 
 void TestSimulation::framePacedRunIsTheSameRun() {
@@ -73,6 +74,33 @@ void TestSimulation::samplesSurviveRestarts() {
     QCOMPARE(t.size(), std::size_t(101));
     for (std::size_t i = 0; i < t.size(); ++i) QCOMPARE(t[i], static_cast<double>(i) * 0.01);
     QVERIFY(QString::fromStdString(sim.events().back().detail).startsWith("integrator: rk4"));
+}
+
+void TestSimulation::samplesHeldAcrossAChangeKeepTheOldSet() {
+    // A change lands at the end of the last step, which can lie past a sample not yet
+    // emitted; that sample is of the old set: state, forces and motor torque alike.
+    const Parameters p = presetWith("case2");
+    Simulation changed(p, SimulationSettings{}), plain(p, SimulationSettings{});
+    // Shown times just before a sample (sample k is at k h), until a step ends past it.
+    double held = 0;
+    for (int k = 30; k < 1000 && held == 0; ++k) {
+        changed.advanceTo(k * 0.01 - 1e-4, nullptr, false);
+        if (changed.time() > k * 0.01) held = k * 0.01;
+    }
+    const double changeAt = changed.time();
+    QVERIFY(held < changeAt);
+    Parameters q = p;
+    q.K1 = 4.0;
+    QVERIFY(changed.setParameters(q));
+    Sample fromChanged, fromPlain;
+    changed.advanceTo(held, [&](const Sample& s) { if (s.t == held) fromChanged = s; }, false);
+    plain.advanceTo(held, [&](const Sample& s) { if (s.t == held) fromPlain = s; }, false);
+    QCOMPARE(fromChanged.t, held);
+    QCOMPARE(fromPlain.t, held);
+    QVERIFY(fromChanged.x == fromPlain.x);
+    QCOMPARE(fromChanged.contact.motorTorque, fromPlain.contact.motorTorque);  // K1 = 1 still
+    QCOMPARE(fromChanged.contact.frictionForce, fromPlain.contact.frictionForce);
+    QCOMPARE(fromChanged.contact.normalForce, fromPlain.contact.normalForce);
 }
 
 QTEST_APPLESS_MAIN(TestSimulation)
