@@ -24,8 +24,6 @@ namespace {
 volatile std::sig_atomic_t g_interrupted = 0;
 extern "C" void onInterrupt(int) { g_interrupted = 1; }
 
-std::string shortest(double v) { return QByteArray::number(v, 'g', QLocale::FloatingPointShortest).toStdString(); }
-
 std::string runName(std::size_t index) {
     char name[32];
     std::snprintf(name, sizeof name, "run-%03zu", index + 1);
@@ -107,9 +105,9 @@ int runSweep(const CommandLine& cl, std::ostream& out, std::ostream& err) {
         for (const Job& j : jobs)
             for (double v : axis.values) {
                 Job k = j;
-                setParameter(k.parameters, axis.name, shortest(v));
+                setParameter(k.parameters, axis.name, formatNumber(v));
                 k.values.push_back(v);
-                k.label += (k.label.empty() ? "" : " ") + axis.name + "=" + shortest(v);
+                k.label += (k.label.empty() ? "" : " ") + axis.name + "=" + formatNumber(v);
                 next.push_back(std::move(k));
             }
         jobs = std::move(next);
@@ -225,10 +223,10 @@ int runSweep(const CommandLine& cl, std::ostream& out, std::ostream& err) {
         std::snprintf(line, sizeof line, ",%s,%.15g,%.15g,%.15g,%.15g,%.6g,%.15g,", runStatusName(h.status), h.endTime,
                       h.finalX + 0.0, h.finalY + 0.0, h.peakEta, h.hDriftRelative, h.slipTime);
         table << runName(i);
-        for (double v : jobs[i].values) table << "," << shortest(v);
+        for (double v : jobs[i].values) table << "," << formatNumber(v);
         char stop[32] = "";
         if (std::isfinite(h.stopTime)) std::snprintf(stop, sizeof stop, "%.12g", h.stopTime);
-        table << line << stop << "," << shortest(o.wall) << "\n";
+        table << line << stop << "," << formatNumber(o.wall) << "\n";
     }
     QString error;
     if (!writeFileAtomically(QString::fromStdString((fs::path(cl.outDir) / "sweep.csv").string()),

@@ -79,22 +79,6 @@ const std::vector<ParamSpec> kTable = {
 
 const char* kChoices[] = {"none", "impulse", "feedback"};
 
-std::string formatNumber(double x) {
-    char buf[40];
-    if (std::isfinite(x) && x == std::floor(x) && std::abs(x) < 1e15) {
-        std::snprintf(buf, sizeof buf, "%.0f", x);
-        return buf;
-    }
-    std::snprintf(buf, sizeof buf, "%.17g", x);
-    // Shortest text that reads back to the same double.
-    for (int prec = 1; prec <= 17; ++prec) {
-        char shortBuf[40];
-        std::snprintf(shortBuf, sizeof shortBuf, "%.*g", prec, x);
-        if (std::strtod(shortBuf, nullptr) == x) return shortBuf;
-    }
-    return buf;
-}
-
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
 std::string trim(const std::string& s) {
@@ -161,6 +145,22 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
 }
 
 }  // namespace
+
+std::string formatNumber(double x) {
+    char buf[40];
+    if (std::isfinite(x) && x == std::floor(x) && std::abs(x) < 1e15) {
+        std::snprintf(buf, sizeof buf, "%.0f", x);
+        return buf;
+    }
+    std::snprintf(buf, sizeof buf, "%.17g", x);
+    // Shortest text that reads back to the same double.
+    for (int prec = 1; prec <= 17; ++prec) {
+        char shortBuf[40];
+        std::snprintf(shortBuf, sizeof shortBuf, "%.*g", prec, x);
+        if (std::strtod(shortBuf, nullptr) == x) return shortBuf;
+    }
+    return buf;
+}
 
 const std::vector<ParamSpec>& parameterTable() { return kTable; }
 

@@ -98,6 +98,9 @@ void applyAssignment(Parameters& p, const std::string& assignment);
 void copyParameter(Parameters& dst, const Parameters& src, const ParamSpec& spec);
 bool sameParameter(const Parameters& a, const Parameters& b, const ParamSpec& spec);
 
+// The shortest text that reads back to the same double (whole numbers without a point).
+std::string formatNumber(double x);
+
 // The value of one row as text that setParameter reads back exactly.
 std::string formatParameter(const Parameters& p, const ParamSpec& spec);
 

@@ -1,7 +1,6 @@
 #include "session.h"
 
 #include <cmath>
-#include <cstdio>
 
 namespace gyro {
 
@@ -13,16 +12,10 @@ const std::pair<ChangeKind, const char*> kKindNames[] = {
 
 std::string at(std::size_t i) { return "timeline[" + std::to_string(i) + "]"; }
 
-std::string fmtNumber(double v) {
-    char text[40];
-    std::snprintf(text, sizeof text, "%.10g", v);
-    return text;
-}
-
 void checkIntegrator(const IntegratorSettings& s, const std::string& where) {
     const auto positive = [&](double v, const char* name, const char* rule) {
         if (!(std::isfinite(v) && v > 0))
-            throw InputError(where + "." + name + ": " + fmtNumber(v) + " is not allowed: " + rule);
+            throw InputError(where + "." + name + ": " + formatNumber(v) + " is not allowed: " + rule);
     };
     positive(s.rtol, "rtol", "a positive number");
     positive(s.atol, "atol", "a positive number");
@@ -70,17 +63,17 @@ void checkSession(const Session& s) {
     }
     checkIntegrator(s.settings.integrator, "integrator");
     if (!(std::isfinite(s.settings.sampleInterval) && s.settings.sampleInterval > 0))
-        throw InputError("sample_dt: " + fmtNumber(s.settings.sampleInterval) +
+        throw InputError("sample_dt: " + formatNumber(s.settings.sampleInterval) +
                          " is not allowed: a positive number of seconds");
     if (!(std::isfinite(s.duration) && s.duration >= 0 && s.duration <= 1e6))
-        throw InputError("duration: " + fmtNumber(s.duration) + " is not allowed: a number of seconds in [0, 1e6]");
+        throw InputError("duration: " + formatNumber(s.duration) + " is not allowed: a number of seconds in [0, 1e6]");
     Parameters p = s.start;
     double previous = 0;
     for (std::size_t i = 0; i < s.timeline.size(); ++i) {
         const SessionChange& c = s.timeline[i];
         if (!(std::isfinite(c.t) && c.t >= previous && c.t <= 1e6))
-            throw InputError(at(i) + ".t: " + fmtNumber(c.t) + " is not allowed: changes come in time order, so at " +
-                             fmtNumber(previous) + " s or later (and at most 1e6 s)");
+            throw InputError(at(i) + ".t: " + formatNumber(c.t) + " is not allowed: changes come in time order, so at " +
+                             formatNumber(previous) + " s or later (and at most 1e6 s)");
         previous = c.t;
         if (c.kind == ChangeKind::Integrator) {
             checkIntegrator(c.integrator, at(i) + ".integrator");

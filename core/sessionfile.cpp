@@ -19,8 +19,6 @@ constexpr char kParameterSetFormat[] = "gyrosphere-parameter-set";
 
 std::string str(const QString& s) { return s.toStdString(); }
 
-std::string number(double v) { return QByteArray::number(v, 'g', QLocale::FloatingPointShortest).toStdString(); }
-
 const char* typeName(const QJsonValue& v) {
     switch (v.type()) {
     case QJsonValue::Null: return "null";
@@ -86,9 +84,9 @@ void checkFormat(const QJsonObject& o, const char* format, int supported, const 
         fail("format", "'" + found + "' is not a " + what + " (expected '" + format + "')");
     const double version = requireNumber(o, "version", "");
     if (version != std::floor(version) || version < 1)
-        fail("version", number(version) + " is not a format version (a whole number from 1)");
+        fail("version", formatNumber(version) + " is not a format version (a whole number from 1)");
     if (version > supported)
-        fail("version", "format version " + number(version) + " is newer than this gyrosphere reads (up to " +
+        fail("version", "format version " + formatNumber(version) + " is newer than this gyrosphere reads (up to " +
                             std::to_string(supported) + "); open it with a newer gyrosphere");
 }
 
@@ -118,7 +116,7 @@ std::string valueText(const ParamSpec& spec, const QJsonValue& v, const std::str
     switch (spec.kind) {
     case ParamKind::Scalar:
         if (!v.isDouble()) expected("a number");
-        return number(v.toDouble());
+        return formatNumber(v.toDouble());
     case ParamKind::Vector:
     case ParamKind::Diagonal: {
         if (!v.isArray() || v.toArray().size() != 3) expected("a list of 3 numbers");
@@ -127,7 +125,7 @@ std::string valueText(const ParamSpec& spec, const QJsonValue& v, const std::str
             const QJsonValue c = v.toArray().at(i);
             if (!c.isDouble()) fail(path + "[" + std::to_string(i) + "]", std::string("expected a number, found ") + typeName(c));
             if (i > 0) text += ',';
-            text += number(c.toDouble());
+            text += formatNumber(c.toDouble());
         }
         return text;
     }
@@ -283,7 +281,7 @@ Preset parameterSetFromJson(const QByteArray& bytes) {
     preset.lookFor = o.contains("look_for") ? requireString(o, "look_for", "") : "";
     preset.duration = o.contains("duration") ? requireNumber(o, "duration", "") : 10.0;
     if (!(preset.duration > 0 && preset.duration <= 1e6))
-        fail("duration", number(preset.duration) + " is not allowed: a number of seconds in (0, 1e6]");
+        fail("duration", formatNumber(preset.duration) + " is not allowed: a number of seconds in (0, 1e6]");
     for (const auto& [name, value] : readAssignments(require(o, "parameters", ""), "parameters"))
         preset.assignments.push_back(name + "=" + value);
     try {
