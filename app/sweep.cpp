@@ -91,7 +91,6 @@ RunHeadline HeadlineMeter::finish(const Simulation& sim) const {
         }
     }
     if (std::isfinite(slipStart)) h.slipTime += h.endTime - slipStart;
-    if (!sim.parameters().friction_sliding) h.slipTime = 0;  // frictionless: no stick to leave
     return h;
 }
 

@@ -232,8 +232,9 @@ void PlotPanel::showReference() {
     };
     fill(m_pathGhost, m_pathColumn);
     fill(m_axisGhost, m_axisColumn);
-    refresh(m_now);
-    for (QCustomPlot* plot : m_plots) plot->replot();
+    refresh(m_now);  // redraws every plot, ghosts included, unless frozen or empty
+    if (m_freeze->isChecked() || m_history.size() == 0)
+        for (QCustomPlot* plot : m_plots) plot->replot();
 }
 
 void PlotPanel::clearReference() {

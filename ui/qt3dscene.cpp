@@ -149,7 +149,6 @@ public:
         m_position->setCount(static_cast<uint>(m_points.size()));
         m_entity->setEnabled(m_visible && m_points.size() >= 2);
     }
-    std::size_t size() const { return m_points.size(); }
 
 private:
     Qt3DCore::QEntity* m_entity;
