@@ -157,6 +157,9 @@ void TestReplay::openedSessionReplaysInTheWindow() {
     s.duration = 1.5;
     s.timeline.push_back({0.5, ChangeKind::Parameters, {{"K1", "3"}}, {}});
     s.timeline.push_back({1.0, ChangeKind::Kick, {{"controller", "impulse"}, {"impulse_start", "1"}}, {}});
+    IntegratorSettings looser;
+    looser.rtol = 1e-8;
+    s.timeline.push_back({1.2, ChangeKind::Integrator, {}, looser});
     QTemporaryDir dir;
     const QString path = dir.filePath("demo.json");
     QString error;
@@ -166,7 +169,7 @@ void TestReplay::openedSessionReplaysInTheWindow() {
     MainWindow w(o);
     w.show();
     QVERIFY2(w.openSession(path, &error), qPrintable(error));
-    QTRY_COMPARE(w.worker()->scheduledChanges(), std::size_t(2));
+    QTRY_COMPARE(w.worker()->scheduledChanges(), std::size_t(3));
     w.setSpeedIndex(9);
     w.simulation()->post([wk = w.worker()] { wk->runUntil(1.5); });
     QTRY_VERIFY_WITH_TIMEOUT(w.lastSnapshot().t >= 1.5 - 1e-9 && !w.lastSnapshot().running, 30000);
@@ -174,9 +177,12 @@ void TestReplay::openedSessionReplaysInTheWindow() {
     QVERIFY(w.worker()->currentParameters().controller == ControllerKind::Impulse);
     QTRY_COMPARE(w.findChild<QDoubleSpinBox*>("param-K1")->value(), 3.0);  // the panel shows the live set
     const Session again = w.worker()->sessionRecord();
-    QCOMPARE(again.timeline.size(), std::size_t(2));
+    QCOMPARE(again.timeline.size(), std::size_t(3));
     QCOMPARE(again.timeline[0].t, 0.5);  // landed exactly on the scheduled times
     QCOMPARE(again.timeline[1].t, 1.0);
+    QCOMPARE(again.timeline[2].t, 1.2);
+    QCOMPARE(again.settings.integrator.rtol, 1e-10);  // the start's, the change in the timeline
+    QTRY_COMPARE(w.lastSnapshot().integrator.rtol, 1e-8);
     // And the window's run equals the headless replay of the file.
     QVERIFY(w.exportData(dir.filePath("w.csv"), true, &error));
     QProcess headless;
@@ -188,6 +194,13 @@ void TestReplay::openedSessionReplaysInTheWindow() {
     QCOMPARE(a.size(), b.size());
     for (std::size_t i = 0; i < a.size(); ++i)
         for (std::size_t k = 0; k < a[i].size(); ++k) QVERIFY(std::abs(a[i][k] - b[i][k]) <= 1e-9 * std::max(1.0, std::abs(a[i][k])));
+    // A reset starts the session again from its own start, integrator included.
+    const int generation = w.lastSnapshot().generation;
+    w.simulation()->post([wk = w.worker()] { wk->reset(); });
+    QTRY_VERIFY(w.lastSnapshot().generation != generation);
+    QCOMPARE(w.worker()->scheduledChanges(), std::size_t(3));
+    QCOMPARE(w.worker()->sessionRecord().settings.integrator.rtol, 1e-10);
+    QCOMPARE(w.lastSnapshot().integrator.rtol, 1e-10);
 }
 
 void TestReplay::badSessionLeavesTheWindowAlone() {

@@ -133,7 +133,7 @@ void SimulationWorker::applyScheduled(const SessionChange& c) {
         applyChange(*m_sim, c);
         m_session.timeline.push_back(c);
         m_session.timeline.back().t = m_sim->time();
-        if (c.kind == ChangeKind::Integrator) m_settings.integrator = c.integrator;
+        // m_settings stays the start's: after a reset the schedule applies the change again.
     } catch (const InputError& e) {
         m_message = tr("a change of the opened session at t = %1 s was refused: %2").arg(c.t).arg(e.what());
     }
@@ -244,6 +244,7 @@ void SimulationWorker::publish() {
         QMutexLocker lock(&m_stateMutex);
         s.sample = m_sim->sampleAt(m_displayTime);
         s.parameters = m_sim->parameters();
+        s.integrator = m_sim->settings().integrator;  // an opened session may have changed it
         s.status = m_sim->status();
         const auto& events = m_sim->events();
         if (m_eventsPublished > events.size()) m_eventsPublished = 0;
@@ -256,7 +257,6 @@ void SimulationWorker::publish() {
     s.newSamples = std::move(m_pendingSamples);
     m_pendingSamples.clear();
     s.resetParameters = m_resetParams;
-    s.integrator = m_settings.integrator;
     s.presetName = m_presetName;
     s.running = m_running;
     s.targetSpeed = m_speed;
