@@ -709,9 +709,14 @@ void MainWindow::fileError(const QString& what, const QString& error) {
     QMessageBox::warning(this, tr("gyrosphere"), QString("%1\n\n%2").arg(what, error));
 }
 
-bool MainWindow::saveSession(const QString& path, QString* error) {
+Session MainWindow::shownSession() const {
     Session session = worker()->sessionRecord();
-    session.duration = std::min(session.duration, m_last.t);  // what the window shows
+    session.duration = std::min(session.duration, m_last.t);  // up to what the window shows
+    return session;
+}
+
+bool MainWindow::saveSession(const QString& path, QString* error) {
+    const Session session = shownSession();
     return writeFileAtomically(path, sessionToJson(session, GYROSPHERE_VERSION), error);
 }
 
@@ -755,8 +760,7 @@ bool MainWindow::writeRows(const QString& csvPath, const std::deque<CsvRow>& row
 }
 
 bool MainWindow::exportData(const QString& csvPath, bool wholeRun, QString* error) {
-    Session session = worker()->sessionRecord();
-    session.duration = std::min(session.duration, m_last.t);
+    const Session session = shownSession();
     if (!wholeRun) {
         const double from = m_last.t - m_plots->windowSeconds();
         std::deque<CsvRow> rows;

@@ -98,6 +98,7 @@ private:
     void applyIntegrator();
     void postEdit(const Parameters& p);
     static Parameters shownParameters(const Snapshot& s);
+    Session shownSession() const;  // the run's session up to the simulated time shown
     friend class EditCommand;
     void postEditWithoutUndo(const Parameters& p);
     QString askPath(bool save, const QString& title, const QString& name, const QString& filter);
