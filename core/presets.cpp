@@ -3,24 +3,46 @@
 #include "sessionfile.h"
 
 #include <QDir>
+#include <QFileInfo>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace gyro {
 
-// The presets ship as parameter-set files (resources/presets), compiled in as Qt resources.
+namespace {
+
+// Reads every parameter-set file of a folder; a file with a preset's name replaces it, others
+// are added. A bad file is reported and passed over: it never takes the program down.
+void readPresetFolder(const QDir& dir, std::vector<Preset>& out) {
+    for (const QString& file : dir.entryList({"*.json"}, QDir::Files, QDir::Name)) {
+        try {
+            Preset preset = parameterSetFromJson(readFile(dir.filePath(file)));
+            auto same = std::find_if(out.begin(), out.end(), [&](const Preset& p) { return p.name == preset.name; });
+            if (same != out.end()) *same = std::move(preset);
+            else out.push_back(std::move(preset));
+        } catch (const InputError& e) {
+            std::fprintf(stderr, "gyrosphere: preset %s: %s\n", qPrintable(dir.filePath(file)), e.what());
+        }
+    }
+}
+
+}  // namespace
+
+QString installedPresetFolder() {
+    // The executable's own path, without needing an application object (headless runs have none).
+    const QFileInfo exe(QFileInfo(QStringLiteral("/proc/self/exe")).canonicalFilePath());
+    return QDir::cleanPath(exe.absolutePath() + QStringLiteral("/../share/gyrosphere/presets"));
+}
+
+// The presets ship as parameter-set files (resources/presets), compiled in as Qt resources; an
+// installed program also reads PREFIX/share/gyrosphere/presets, where a lab can add its own.
 const std::vector<Preset>& presets() {
     static const std::vector<Preset> list = [] {
         std::vector<Preset> out;
-        const QDir dir(":/presets");
-        for (const QString& file : dir.entryList({"*.json"}, QDir::Files, QDir::Name)) {
-            try {
-                out.push_back(parameterSetFromJson(readFile(dir.filePath(file))));
-            } catch (const InputError& e) {
-                // A shipped file is checked by the tests; never let one take the program down.
-                std::fprintf(stderr, "gyrosphere: preset %s: %s\n", qPrintable(file), e.what());
-            }
-        }
+        readPresetFolder(QDir(QStringLiteral(":/presets")), out);
+        const QDir installed(installedPresetFolder());
+        if (installed.exists()) readPresetFolder(installed, out);
         return out;
     }();
     return list;

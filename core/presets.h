@@ -4,6 +4,8 @@
 
 #include "parameters.h"
 
+#include <QString>
+
 #include <string>
 #include <vector>
 
@@ -17,7 +19,10 @@ struct Preset {
     std::vector<std::string> assignments;  // NAME=VALUE over the table's defaults
 };
 
+// The compiled-in presets, then those of installedPresetFolder() (same name: the file wins).
 const std::vector<Preset>& presets();
+// PREFIX/share/gyrosphere/presets beside the running executable's PREFIX/bin.
+QString installedPresetFolder();
 const Preset* findPreset(const std::string& name);
 Parameters presetParameters(const Preset& preset);
 

@@ -6,7 +6,10 @@ set -euo pipefail
 GYRO_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 GYRO_BUILD="${GYRO_BUILD:-$GYRO_ROOT/build}"
 GYRO_PACKAGES=(cmake g++ make python3 qt6-base-dev qt6-3d-dev qt6-svg-dev libqcustomplot-dev libeigen3-dev libboost-dev
-               xvfb xauth libgl1-mesa-dri)
+               xvfb xauth libgl1-mesa-dri
+               desktop-file-utils appstream dpkg-dev groff-base locales)
+# The locale test writes files under a locale with decimal commas.
+GYRO_TEST_LOCALE=de_DE
 
 gyro_missing_packages() {
     local pkg
@@ -32,6 +35,17 @@ gyro_install() {
     fi
 }
 
+gyro_locale() {
+    locale -a 2>/dev/null | grep -qi "^${GYRO_TEST_LOCALE}\.utf-\?8$" && return 0
+    if [ "$(id -u)" -eq 0 ]; then
+        echo "gyrosphere: generating the ${GYRO_TEST_LOCALE}.UTF-8 locale for the tests" >&2
+        localedef -i "$GYRO_TEST_LOCALE" -f UTF-8 "${GYRO_TEST_LOCALE}.UTF-8"
+    else
+        echo "gyrosphere: the tests need the ${GYRO_TEST_LOCALE}.UTF-8 locale; generate it with:" >&2
+        echo "  sudo localedef -i $GYRO_TEST_LOCALE -f UTF-8 ${GYRO_TEST_LOCALE}.UTF-8" >&2
+    fi
+}
+
 gyro_build() {
     if [ ! -f "$GYRO_BUILD/CMakeCache.txt" ]; then
         cmake -S "$GYRO_ROOT" -B "$GYRO_BUILD" -DCMAKE_BUILD_TYPE="${GYRO_BUILD_TYPE:-Release}" >&2
@@ -40,4 +54,5 @@ gyro_build() {
 }
 
 gyro_install
+gyro_locale
 gyro_build

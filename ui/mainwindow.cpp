@@ -1,5 +1,6 @@
 #include "mainwindow.h"
 
+#include "aboutdialog.h"
 #include "parameterpanel.h"
 
 #include "core/sessionfile.h"
@@ -314,6 +315,7 @@ void MainWindow::buildMenus() {
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     QAction* h = help->addAction(tr("Help"), this, &MainWindow::showHelp);
     h->setShortcut(Qt::Key_F1);
+    help->addAction(tr("About gyrosphere"), this, [this] { showAboutDialog(this); });
 }
 
 QWidget* MainWindow::buildControls() {

@@ -1,0 +1,110 @@
+#!/usr/bin/env python3
+"""Installs gyrosphere into a scratch prefix and checks it like a distribution would: the files
+in their places, desktop-file-validate and appstreamcli on them, the man page against --help,
+an installed run that finds its presets; then the Debian package: built by cpack, unpacked with
+dpkg -x, its dependencies computed from the binary, and a run from the unpacked tree.
+
+usage: install_check.py BUILD-DIR
+"""
+import os
+import re
+import shutil
+import struct
+import subprocess
+import sys
+import tempfile
+
+APP_ID = "org.gyrosphere.gyrosphere"
+failures = []
+
+
+def expect(ok, text):
+    print(("ok   " if ok else "FAIL ") + text)
+    if not ok:
+        failures.append(text)
+
+
+def run(args, **kw):
+    return subprocess.run(args, capture_output=True, text=True, timeout=300, **kw)
+
+
+def png_size(path):
+    with open(path, "rb") as f:
+        head = f.read(24)
+    if head[:8] != b"\x89PNG\r\n\x1a\n":
+        return None
+    return struct.unpack(">II", head[16:24])
+
+
+def check_tree(root, label):
+    exe = os.path.join(root, "bin", "gyrosphere")
+    share = os.path.join(root, "share")
+    desktop = os.path.join(share, "applications", APP_ID + ".desktop")
+    metainfo = os.path.join(share, "metainfo", APP_ID + ".metainfo.xml")
+    manpage = os.path.join(share, "man", "man1", "gyrosphere.1")
+    for path in (exe, desktop, metainfo, manpage, os.path.join(share, "icons", "hicolor", "scalable", "apps", APP_ID + ".svg")):
+        expect(os.path.isfile(path), f"{label}: {os.path.relpath(path, root)} installed")
+    for size in (64, 256):
+        png = os.path.join(share, "icons", "hicolor", f"{size}x{size}", "apps", APP_ID + ".png")
+        expect(os.path.isfile(png) and png_size(png) == (size, size), f"{label}: {size}x{size} PNG icon of {size} px")
+    presets = sorted(os.listdir(os.path.join(share, "gyrosphere", "presets")))
+    expect(presets == ["case1.json", "case2.json", "case3.json", "free.json"], f"{label}: presets installed as data ({presets})")
+
+    out = run(["desktop-file-validate", desktop])
+    expect(out.returncode == 0 and not (out.stdout + out.stderr).strip(),
+           f"{label}: desktop-file-validate reports nothing{(': ' + out.stdout + out.stderr) if (out.stdout + out.stderr).strip() else ''}")
+    out = run(["appstreamcli", "validate", "--no-net", "--pedantic", metainfo])
+    issues = [l for l in out.stdout.splitlines() if re.match(r"^[EWIP]:", l)]
+    expect(out.returncode == 0 and not issues, f"{label}: appstreamcli validate --no-net --pedantic reports nothing {issues}")
+
+    help_text = run([exe, "--help"]).stdout
+    page = open(manpage, encoding="utf-8").read().replace("\\-", "-")
+    options = sorted(set(re.findall(r"--[a-z][a-z-]+", help_text)))
+    missing = [o for o in options if o not in page]
+    expect(len(options) > 15 and not missing, f"{label}: the man page has all {len(options)} options of --help (missing {missing})")
+    codes = re.findall(r"(\d) [a-z]", help_text.split("exit codes:")[1]) if "exit codes:" in help_text else []
+    expect(codes and all(f"\\fB{c}\\fR" in open(manpage).read() for c in codes), f"{label}: the man page lists exit codes {codes}")
+    out = run(["groff", "-man", "-Tutf8", "-ww", "-z", manpage])
+    expect(out.returncode == 0 and not out.stderr.strip(), f"{label}: groff renders the man page without warnings {out.stderr.strip()}")
+
+    with tempfile.TemporaryDirectory() as work:
+        out = run([exe, "--headless", "--preset", "case1", "--duration", "1", "--csv", os.path.join(work, "c.csv")], cwd=work)
+        expect(out.returncode == 0 and "finished at t = 1 s" in out.stdout, f"{label}: installed --headless --preset case1 runs")
+        # A lab's own preset, dropped into the installed folder, is found by name.
+        case1 = open(os.path.join(share, "gyrosphere", "presets", "case1.json"), encoding="utf-8").read()
+        lab = re.sub(r'"name"\s*:\s*"case1"', '"name": "lab"', case1)
+        with open(os.path.join(share, "gyrosphere", "presets", "lab.json"), "w", encoding="utf-8") as f:
+            f.write(lab)
+        out = run([exe, "--headless", "--preset", "lab", "--duration", "0.5"], cwd=work)
+        expect(out.returncode == 0 and "gyrosphere lab:" in out.stdout, f"{label}: a preset added to share/gyrosphere/presets runs ({out.stderr.strip()})")
+        os.remove(os.path.join(share, "gyrosphere", "presets", "lab.json"))
+
+
+def main():
+    build = os.path.abspath(sys.argv[1])
+    with tempfile.TemporaryDirectory() as scratch:
+        prefix = os.path.join(scratch, "prefix")
+        out = run(["cmake", "--install", build, "--prefix", prefix])
+        expect(out.returncode == 0, "cmake --install --prefix " + (out.stderr.strip() or "ok"))
+        if out.returncode == 0:
+            check_tree(prefix, "install")
+
+        packages = os.path.join(scratch, "packages")
+        out = run(["cpack", "-G", "DEB", "-B", packages], cwd=build)
+        debs = [f for f in os.listdir(packages) if f.endswith(".deb")] if os.path.isdir(packages) else []
+        expect(out.returncode == 0 and len(debs) == 1, f"cpack -G DEB makes one package {debs} {out.stderr.strip()[-300:]}")
+        if len(debs) == 1:
+            deb = os.path.join(packages, debs[0])
+            depends = run(["dpkg-deb", "-f", deb, "Depends"]).stdout.strip()
+            expect("libqt6widgets6" in depends and "libqt63dcore6" in depends and "libqcustomplot" in depends,
+                   f"the package's dependencies come from the binary: {depends}")
+            root = os.path.join(scratch, "root")
+            out = run(["dpkg", "-x", deb, root])
+            expect(out.returncode == 0, "dpkg -x unpacks the package")
+            check_tree(os.path.join(root, "usr"), "package")
+    print(f"install check: {len(failures)} failed")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
