@@ -5,17 +5,29 @@
 
 #include <QApplication>
 #include <QGuiApplication>
+#include <QIcon>
 #include <QStatusBar>
 #include <QTimer>
 
+#include <clocale>
 #include <cstdio>
 
 namespace gyro::app {
 
+void keepNumbersInCLocale() {
+    // QApplication sets the C library's locale from the environment; under de_DE, printf would
+    // write 0,5 into the files and strtod stop at the point of 0.5. The widgets format numbers
+    // through QLocale, which still follows the user's locale.
+    std::setlocale(LC_NUMERIC, "C");
+}
+
 int runGui(int& argc, char** argv, const CommandLine& cl) {
     QApplication app(argc, argv);
+    keepNumbersInCLocale();
     QApplication::setApplicationName("gyrosphere");
     QApplication::setOrganizationName("gyrosphere");
+    QGuiApplication::setDesktopFileName(QStringLiteral("org.gyrosphere.gyrosphere"));
+    QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/gyrosphere.svg")));
     ui::WindowOptions options;
     options.presetName = cl.preset->name;
     options.parameters = cl.parameters;

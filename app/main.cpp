@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
     if (!cl.figuresDir.empty()) {
         if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
         figures = std::make_unique<QApplication>(argc, argv);
+        app::keepNumbersInCLocale();
     }
     try {
         return app::runHeadless(cl, std::cout, std::cerr);

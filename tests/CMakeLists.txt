@@ -51,3 +51,12 @@ target_compile_definitions(test_gui3d PRIVATE GYROSPHERE_EXE="$<TARGET_FILE:gyro
 add_dependencies(test_gui3d gyrosphere)
 add_test(NAME test_gui3d COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" $<TARGET_FILE:test_gui3d>)
 set_tests_properties(test_gui3d PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+
+# Numbers in files stay in the C locale under a locale that writes decimal commas.
+gyro_add_test(test_locale Qt6::Core)
+target_compile_definitions(test_locale PRIVATE GYROSPHERE_EXE="$<TARGET_FILE:gyrosphere>")
+add_dependencies(test_locale gyrosphere)
+
+# cmake --install and the Debian package, validated like a distribution would.
+add_test(NAME install COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/install_check.py ${CMAKE_BINARY_DIR})
+set_tests_properties(install PROPERTIES TIMEOUT 600)
