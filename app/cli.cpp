@@ -1,5 +1,6 @@
 #include "cli.h"
 
+#include "core/runsettings.h"
 #include "core/sessionfile.h"
 
 #include <algorithm>
@@ -11,27 +12,22 @@ namespace gyro::app {
 
 namespace {
 
-struct NumberRule {
-    double min, max;
-    bool minExclusive, maxExclusive;
-    const char* allowed;
-};
-
-double parseNumberOption(const std::string& option, const std::string& text, const NumberRule& rule) {
-    char* end = nullptr;
-    const double x = text.empty() ? NAN : std::strtod(text.c_str(), &end);
-    const bool isNumber = !text.empty() && end != nullptr && *end == '\0';
-    const bool low = rule.minExclusive ? x <= rule.min : x < rule.min;
-    const bool high = rule.maxExclusive ? x >= rule.max : x > rule.max;
-    if (!isNumber || !std::isfinite(x) || low || high)
-        throw InputError("option " + option + ": '" + text + "' is not allowed (allowed: " + rule.allowed + ")");
-    return x;
+// A whole number in [min, max], written in decimal digits only ("1.5", "0x10", "+2" are refused).
+long parseCount(const std::string& where, const std::string& text, long min, long max, const char* allowed) {
+    const bool digits = !text.empty() && text.size() <= 9 &&
+                        std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+    const long n = digits ? std::stol(text) : -1;
+    if (!digits || n < min || n > max) throw InputError(where + " '" + text + "' is not allowed (allowed: " + allowed + ")");
+    return n;
 }
 
-std::string stepperList() {
-    std::string s;
-    for (const auto& [kind, name] : stepperNames()) s += std::string(s.empty() ? "" : ", ") + name;
-    return s;
+double parseTimeOption(const std::string& option, const std::string& text, double max) {
+    double x = 0;
+    const NumberText read = parseDecimal(text, x);
+    if (read != NumberText::Number || x < 0 || x > max)
+        throw InputError("option " + option + ": '" + text + "' is not allowed (allowed: a time in s in [0, " +
+                         formatNumber(max) + "])");
+    return x;
 }
 
 std::string presetList() {
@@ -64,7 +60,12 @@ CommandLine::SweepAxis parseSweep(const std::string& text) {
         } catch (const InputError& e) {
             throw InputError(where + ": " + e.what());
         }
-        return std::strtod(t.c_str(), nullptr);
+        return std::visit(
+            [&](auto member) -> double {
+                if constexpr (std::is_same_v<std::remove_cvref_t<decltype(scratch.*member)>, double>) return scratch.*member;
+                return 0;
+            },
+            spec->field);
     };
     if (rest.find(':') != std::string::npos) {
         std::vector<std::string> parts;
@@ -72,25 +73,111 @@ CommandLine::SweepAxis parseSweep(const std::string& text) {
         for (std::string part; std::getline(ss, part, ':');) parts.push_back(part);
         if (parts.size() != 3) throw InputError(where + ": a range is FROM:TO:COUNT");
         const double from = number(parts[0]), to = number(parts[1]);
-        char* end = nullptr;
-        const long count = std::strtol(parts[2].c_str(), &end, 10);
-        if (end == parts[2].c_str() || *end != '\0' || count < 1 || count > 1000)
-            throw InputError(where + ": the count '" + parts[2] + "' is not allowed (a whole number from 1 to 1000)");
+        const long count = parseCount(where + ": the count", parts[2], 1, kMaxSweepRuns, "a whole number from 1 to 10000");
         for (long k = 0; k < count; ++k)
             axis.values.push_back(count == 1 ? from : from + (to - from) * static_cast<double>(k) / static_cast<double>(count - 1));
     } else {
         std::stringstream ss(rest);
-        for (std::string part; std::getline(ss, part, ',');) axis.values.push_back(number(part));
+        for (std::string part; std::getline(ss, part, ',');) {
+            axis.values.push_back(number(part));
+            if (axis.values.size() > static_cast<std::size_t>(kMaxSweepRuns))
+                throw InputError(where + ": more than " + std::to_string(kMaxSweepRuns) + " values");
+        }
         if (axis.values.empty()) throw InputError(where + ": no values");
     }
     return axis;
+}
+
+// What the program does with the options given; every option applies to some of these.
+enum Mode : unsigned { Window = 1, Run = 2, Replay = 4, Sweep = 8, Info = 16 };
+
+const char* modeName(unsigned mode) {
+    switch (mode) {
+    case Window: return "the window";
+    case Run: return "a headless run";
+    case Replay: return "a headless replay of a session (--session)";
+    case Sweep: return "a sweep (--sweep)";
+    default: return "--list-params and --version";
+    }
+}
+
+struct OptionRule {
+    const char* name;
+    unsigned modes;
+    bool takesValue;
+};
+
+const OptionRule kOptions[] = {
+    {"--headless", Run | Replay | Sweep | Info, false},
+    {"--help", Window | Run | Replay | Sweep | Info, false},
+    {"--version", Info, false},
+    {"--list-params", Info, false},
+    {"--preset", Window | Run | Sweep, true},
+    {"--params", Window | Run | Sweep, true},
+    {"--set", Window | Run | Sweep, true},
+    {"--duration", Run | Sweep, true},
+    {"--stepper", Window | Run | Sweep, true},
+    {"--rtol", Window | Run | Sweep, true},
+    {"--atol", Window | Run | Sweep, true},
+    {"--dt", Window | Run | Sweep, true},
+    {"--sample-dt", Window | Run | Sweep, true},
+    {"--csv", Run | Replay, true},
+    {"--summary", Run | Replay, true},
+    {"--figures", Run | Replay, true},
+    {"--run-for", Window, true},
+    {"--screenshot", Window, true},
+    {"--session", Window | Replay, true},
+    {"--sweep", Sweep, true},
+    {"--jobs", Sweep, true},
+    {"--out-dir", Sweep, true},
+};
+
+const OptionRule* findOption(const std::string& name) {
+    for (const auto& o : kOptions)
+        if (name == o.name || (name == "-h" && std::string(o.name) == "--help")) return &o;
+    return nullptr;
+}
+
+// Why an option does not apply in a mode, where a plain "does not apply" would leave the user guessing.
+std::string hint(const std::string& option, unsigned mode) {
+    if (option == "--jobs" || option == "--out-dir") return "it belongs to a sweep: add --sweep NAME=...";
+    if (option == "--run-for" || option == "--screenshot")
+        return "it belongs to the window: leave out --headless (a headless run's length is --duration)";
+    if (option == "--duration" && mode == Window) return "the window runs until paused: --run-for S runs it S seconds";
+    if ((option == "--csv" || option == "--summary" || option == "--figures") && mode == Window)
+        return "it belongs to --headless runs; the window exports from its File menu";
+    if ((option == "--csv" || option == "--summary" || option == "--figures") && mode == Sweep)
+        return "a sweep writes each run's CSV and session, and sweep.csv, into --out-dir";
+    if (mode == Replay) return "the session fixes the preset, parameters, integrator and duration";
+    if (option == "--sweep") return "a sweep needs --headless";
+    if (mode == Info) return "it takes no other option";
+    return "";
+}
+
+// Refuses every option given that does not apply to the mode, naming them all.
+void checkOptionsApply(const std::vector<std::string>& given, unsigned mode) {
+    std::vector<std::string> misplaced;
+    for (const auto& option : given)
+        if (!(findOption(option)->modes & mode) &&
+            std::find(misplaced.begin(), misplaced.end(), option) == misplaced.end())
+            misplaced.push_back(option);
+    if (misplaced.empty()) return;
+    std::string names, takes;
+    for (const auto& o : misplaced) names += (names.empty() ? "" : ", ") + o;
+    for (const auto& o : kOptions)
+        if ((o.modes & mode) && std::string(o.name) != "--help" && std::string(o.name) != "--headless")
+            takes += std::string(takes.empty() ? "" : ", ") + o.name;
+    const std::string why = hint(misplaced.front(), mode);
+    throw InputError((misplaced.size() == 1 ? "option " + names + " does not" : "options " + names + " do not") +
+                     " apply to " + modeName(mode) + (why.empty() ? "" : ": " + why) + " (options of " + modeName(mode) +
+                     ": " + takes + ")");
 }
 
 }  // namespace
 
 CommandLine parseCommandLine(const std::vector<std::string>& args) {
     CommandLine cl;
-    std::vector<std::string> setsRun;  // options a session fixes itself, as given
+    std::vector<std::string> given;  // every option, as named in the table
     for (std::size_t i = 0; i < args.size(); ++i) {
         std::string arg = args[i];
         std::string value;
@@ -103,39 +190,43 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
                 hasInlineValue = true;
             }
         }
+        const OptionRule* rule = findOption(arg);
+        if (rule == nullptr) throw InputError("unknown option '" + args[i] + "' (see --help)");
+        if (hasInlineValue && !rule->takesValue) throw InputError("option " + arg + " takes no value");
+        given.push_back(rule->name);
         const auto next = [&]() -> std::string {
             if (hasInlineValue) return value;
             if (i + 1 >= args.size()) throw InputError("option " + arg + " needs a value (see --help)");
             return args[++i];
         };
-        static const char* const fixedBySession[] = {"--preset", "--params", "--set",   "--duration", "--stepper",
-                                                     "--rtol",   "--atol",   "--dt",    "--sample-dt", "--sweep"};
-        for (const char* o : fixedBySession)
-            if (arg == o) setsRun.push_back(arg);
+        const auto setting = [&](const char* name) {
+            const std::string text = next();
+            try {
+                return parseRunSetting(*findRunSetting(name), text);
+            } catch (const InputError& e) {
+                throw InputError("option " + arg + ": " + e.what());
+            }
+        };
         if (arg == "--headless") cl.headless = true;
         else if (arg == "--help" || arg == "-h") cl.help = true;
         else if (arg == "--version") cl.version = true;
         else if (arg == "--list-params") cl.listParams = true;
         else if (arg == "--preset") cl.presetName = next();
-        else if (arg == "--duration")
-            cl.duration = parseNumberOption("--duration", next(), {0, 1e6, true, false, "a time in s, 0 < duration <= 1e6"});
+        else if (arg == "--duration") cl.duration = setting("duration");
         else if (arg == "--set") cl.assignments.push_back(next());
         else if (arg == "--stepper") {
             const std::string name = next();
-            if (!parseStepper(name, cl.settings.integrator.stepper))
-                throw InputError("option --stepper: '" + name + "' is not a stepper (allowed: " + stepperList() + ")");
-        } else if (arg == "--rtol")
-            cl.settings.integrator.rtol = parseNumberOption("--rtol", next(), {0, 1, true, true, "0 < rtol < 1"});
-        else if (arg == "--atol")
-            cl.settings.integrator.atol = parseNumberOption("--atol", next(), {0, 1, true, false, "0 < atol <= 1"});
-        else if (arg == "--dt")
-            cl.settings.integrator.dt = parseNumberOption("--dt", next(), {0, 1, true, false, "a step in s, 0 < dt <= 1"});
-        else if (arg == "--sample-dt")
-            cl.settings.sampleInterval =
-                parseNumberOption("--sample-dt", next(), {1e-6, 100, false, false, "a time in s, 1e-6 <= sample-dt <= 100"});
+            try {
+                cl.settings.integrator.stepper = parseStepperSetting(name);
+            } catch (const InputError& e) {
+                throw InputError("option --stepper: " + std::string(e.what()));
+            }
+        } else if (arg == "--rtol") cl.settings.integrator.rtol = setting("rtol");
+        else if (arg == "--atol") cl.settings.integrator.atol = setting("atol");
+        else if (arg == "--dt") cl.settings.integrator.dt = setting("dt");
+        else if (arg == "--sample-dt") cl.settings.sampleInterval = setting("sample_dt");
         else if (arg == "--csv") cl.csvPath = next();
-        else if (arg == "--run-for")
-            cl.runFor = parseNumberOption("--run-for", next(), {0, 1e6, false, false, "a time in s, 0 <= run-for <= 1e6"});
+        else if (arg == "--run-for") cl.runFor = parseTimeOption("--run-for", next(), 1e6);
         else if (arg == "--screenshot") cl.screenshotPath = next();
         else if (arg == "--summary") cl.summaryPath = next();
         else if (arg == "--params") cl.paramsPath = next();
@@ -143,16 +234,30 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
         else if (arg == "--figures") cl.figuresDir = next();
         else if (arg == "--sweep") cl.sweepTexts.push_back(next());
         else if (arg == "--jobs")
-            cl.jobs = static_cast<int>(parseNumberOption("--jobs", next(), {1, 256, false, false, "a whole number of parallel runs, 1 to 256"}));
+            cl.jobs = static_cast<int>(parseCount("option --jobs:", next(), 1, 256, "a whole number of parallel runs, 1 to 256"));
         else if (arg == "--out-dir") cl.outDir = next();
-        else
-            throw InputError("unknown option '" + args[i] + "' (see --help)");
     }
-    cl.runGiven = !setsRun.empty() || !cl.sessionPath.empty();
+    if (cl.help) return cl;
+    const unsigned mode = cl.listParams || cl.version ? Info
+                          : !cl.headless             ? Window
+                          : !cl.sessionPath.empty()  ? Replay
+                          : !cl.sweepTexts.empty()   ? Sweep
+                                                     : Run;
+    checkOptionsApply(given, mode);
+    if (mode == Info) return cl;
+    static const char* const choosesRun[] = {"--preset", "--params", "--set", "--duration", "--stepper",
+                                             "--rtol", "--atol", "--dt", "--sample-dt", "--session"};
+    cl.runGiven = std::any_of(given.begin(), given.end(), [](const std::string& o) {
+        return std::find_if(std::begin(choosesRun), std::end(choosesRun), [&](const char* c) { return o == c; }) !=
+               std::end(choosesRun);
+    });
+    const auto wasGiven = [&](const char* o) { return std::find(given.begin(), given.end(), o) != given.end(); };
     if (!cl.sessionPath.empty()) {
-        if (!setsRun.empty())
-            throw InputError("option --session: the session fixes the preset, parameters, integrator and duration, so " +
-                             setsRun.front() + " cannot be given with it");
+        if (wasGiven("--preset") || wasGiven("--params") || wasGiven("--set") || wasGiven("--duration") ||
+            wasGiven("--stepper") || wasGiven("--rtol") || wasGiven("--atol") || wasGiven("--dt") ||
+            wasGiven("--sample-dt"))
+            throw InputError("option --session: the session fixes the preset, parameters, integrator and duration, so "
+                             "--preset, --params, --set, --duration and the integrator options cannot be given with it");
         const QString path = QString::fromStdString(cl.sessionPath);
         try {
             cl.session = sessionFromJson(readFile(path));
@@ -172,7 +277,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
         return cl;
     }
     if (!cl.paramsPath.empty()) {
-        if (std::find(setsRun.begin(), setsRun.end(), "--preset") != setsRun.end())
+        if (wasGiven("--preset"))
             throw InputError("option --params: give a preset or a parameter-set file, not both (--preset was given too)");
         try {
             cl.loadedSet = std::make_shared<Preset>(parameterSetFromJson(readFile(QString::fromStdString(cl.paramsPath))));
@@ -190,17 +295,37 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
     for (const auto& a : cl.assignments) applyAssignment(cl.parameters, a);
     validate(cl.parameters);
     cl.runDuration = cl.duration.value_or(cl.preset->duration);
+    if (mode != Window) {
+        try {
+            validate(cl.settings, cl.runDuration);
+        } catch (const InputError& e) {
+            throw InputError(std::string("run settings: ") + e.what());
+        }
+    }
+    // The number of runs first: a sweep past the cap is refused before anything is allocated.
+    std::vector<std::pair<std::string, std::size_t>> counts;
+    double runs = 1;
     for (const auto& text : cl.sweepTexts) {
         cl.sweep.push_back(parseSweep(text));
         for (const auto& other : cl.sweep)
             if (&other != &cl.sweep.back() && other.name == cl.sweep.back().name)
                 throw InputError("option --sweep '" + text + "': " + other.name + " is swept twice");
+        runs *= static_cast<double>(cl.sweep.back().values.size());
+        if (runs > kMaxSweepRuns) {
+            std::string product;
+            double total = 1;
+            for (const auto& t : cl.sweepTexts) {
+                const auto axis = parseSweep(t);
+                total *= static_cast<double>(axis.values.size());
+                product += (product.empty() ? "" : " x ") + std::to_string(axis.values.size());
+            }
+            throw InputError("option --sweep: " + product + " values make " + formatNumber(total) +
+                             " runs; a sweep runs at most " + std::to_string(kMaxSweepRuns) +
+                             " (use fewer values per axis, or split it into several sweeps over parts of a range, "
+                             "each with its own --out-dir)");
+        }
     }
     if (!cl.sweep.empty() && cl.outDir.empty()) throw InputError("option --sweep needs --out-dir DIR for the runs' files");
-    if (cl.sweep.empty() && (!cl.outDir.empty() || cl.jobs != 0))
-        throw InputError(std::string("option ") + (cl.outDir.empty() ? "--jobs" : "--out-dir") + " belongs to a sweep: add --sweep");
-    if ((!cl.sweep.empty() || !cl.figuresDir.empty()) && !cl.headless)
-        throw InputError(std::string("option ") + (cl.sweep.empty() ? "--figures" : "--sweep") + " needs --headless");
     return cl;
 }
 
@@ -221,7 +346,7 @@ std::string helpText() {
          "  --preset NAME      " << presetList() << " (default case2)\n"
          "  --duration S       simulated time in s (default: the preset's: 10 s, 70 s for case3)\n"
          "  --set NAME=VALUE   change one parameter; vectors and diagonals as x,y,z; repeatable\n"
-         "  --stepper NAME     " << stepperList() << " (default dopri5)\n"
+         "  --stepper NAME     " << allowedText(*findRunSetting("stepper")) << " (default dopri5)\n"
          "  --rtol X, --atol X tolerances of the adaptive steppers (default 1e-10, 1e-12)\n"
          "  --dt S             rk4's fixed step; the adaptive steppers' first trial step (default 1e-3)\n"
          "  --sample-dt S      sample interval of the exports (default 0.01)\n"
@@ -258,6 +383,18 @@ std::string parameterListText() {
         o << line;
         o << std::string(73, ' ') << spec.description << "\n";
     }
+    o << "\nrun settings (session files: \"integrator\": {stepper, rtol, atol, dt}, \"sample_dt\", \"duration\")\n";
+    std::snprintf(line, sizeof line, "%-18s %-12s %-10s %-22s %-8s %s\n", "name", "option", "unit", "default", "",
+                  "allowed / description");
+    o << line;
+    for (const auto& spec : runSettingTable()) {
+        std::snprintf(line, sizeof line, "%-18s %-12s %-10s %-22s %-8s %s\n", spec.name, spec.option, spec.unit,
+                      spec.defaultValue, "", allowedText(spec).c_str());
+        o << line;
+        o << std::string(73, ' ') << spec.description << "\n";
+    }
+    o << "a run holds at most " << formatNumber(kMaxSamplesPerRun) << " samples (duration / sample_dt); a sweep at most "
+      << kMaxSweepRuns << " runs\n";
     return o.str();
 }
 

@@ -13,6 +13,10 @@
 
 namespace gyro::app {
 
+// Most runs one sweep may have (the product of its axes' value counts); counted before any run
+// is planned, so that a sweep past it is refused at once.
+constexpr long kMaxSweepRuns = 10000;
+
 struct CommandLine {
     bool headless = false;
     bool help = false;

@@ -1,6 +1,7 @@
 #include "parameters.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -37,18 +38,22 @@ const std::vector<ParamSpec> kTable = {
     {"mu_k", "mu'", "", ParamKind::Scalar, "0.3", 0, 10, false,
      "kinetic friction coefficient of the contact (at most mu)", Applies::Live, &P::mu_k, "friction", 0, 1.5},
     {"mu_r", "mu_r", "m", ParamKind::Scalar, "3.0e-4", 0, 1, false,
-     "rolling friction: torque (mu_r/|r0_dot|) r0_dot x [0,0,lambda_Phi] on the shell", Applies::Live, &P::mu_r, "friction", 0, 0.002},
+     "rolling friction: torque (mu_r/|r0_dot|) r0_dot x [0,0,lambda_Phi] on the shell; a large mu_r needs a larger "
+     "v_eps (see v_eps)", Applies::Live, &P::mu_r, "friction", 0, 0.002},
     {"mu_z", "mu_z", "m s", ParamKind::Scalar, "3.0e-4", 0, 1, false,
      "spin friction: torque -mu_z lambda_Phi (vertical shell rate) about the vertical", Applies::Live, &P::mu_z, "friction", 0, 0.002},
     {"mu_i", "mu_i", "kg m^2/s", ParamKind::Scalar, "0.2", 0, 100, false,
      "internal drive friction: torque -mu_i omega_21 on the gyro case, opposite on the shell", Applies::Live, &P::mu_i, "friction", 0, 1},
-    {"v_eps", "v_eps", "m/s", ParamKind::Scalar, "1e-4", 0, 1, true,
-     "regularisation of the rolling friction at rest: |r0_dot| is taken as sqrt(|r0_dot|^2 + v_eps^2)",
+    {"v_eps", "v_eps", "m/s", ParamKind::Scalar, "1e-4", 1e-6, 1, false,
+     "regularisation of the rolling friction at rest: |r0_dot| is taken as sqrt(|r0_dot|^2 + v_eps^2). Near rest the "
+     "law damps on a time scale of about 0.017 v_eps/mu_r s; below about 2e-5 s (v_eps under about 1e-3 mu_r per s, "
+     "so 1e-3 m/s at mu_r = 1) explicit steppers cannot follow it and the run stops as too stiff",
      Applies::Live, &P::v_eps, "friction", 1e-05, 0.01},
     {"controller", "", "", ParamKind::Choice, "feedback", 0, 2, false,
      "motor controller: none, impulse (controller 1) or feedback (controller 2)", Applies::Live, &P::controller, "controller", 0, 2},
     {"K1", "K1", "N m s/rad", ParamKind::Scalar, "1.0", 0, 1000, false,
-     "controller 2 gain on the shell's angular velocity error", Applies::Live, &P::K1, "controller", 0, 5},
+     "controller 2 gain on the shell's angular velocity error; gains act on a time scale of about 0.02/K s, and "
+     "near 1000 that is too fast for the steppers (the run stops with that reason)", Applies::Live, &P::K1, "controller", 0, 5},
     {"K2", "K2", "N m s/rad", ParamKind::Scalar, "1.0", 0, 1000, false,
      "controller 2 gain damping the nutation of the inner subsystem", Applies::Live, &P::K2, "controller", 0, 5},
     {"theta_dot0", "theta_dot(0)", "rad/s", ParamKind::Scalar, "100", -1e4, 1e4, false,
@@ -95,16 +100,11 @@ std::string rangeText(const ParamSpec& spec) {
 }
 
 double parseComponent(const ParamSpec& spec, const std::string& text, const std::string& whole) {
-    const std::string t = trim(text);
-    char* end = nullptr;
-    errno = 0;
-    const double x = t.empty() ? 0.0 : std::strtod(t.c_str(), &end);
-    if (t.empty() || end == nullptr || *end != '\0')
-        throw InputError("parameter " + std::string(spec.name) + ": " + quoted(whole) +
-                         " is not a number (allowed: " + allowedText(spec) + ")");
-    if (!std::isfinite(x))
-        throw InputError("parameter " + std::string(spec.name) + ": " + quoted(whole) +
-                         " is not finite (allowed: " + allowedText(spec) + ")");
+    double x = 0;
+    const NumberText read = parseDecimal(trim(text), x);
+    if (read != NumberText::Number)
+        throw InputError("parameter " + std::string(spec.name) + ": " + numberTextProblem(whole, read) +
+                         " (allowed: " + allowedText(spec) + ")");
     const bool low = spec.minExclusive ? x <= spec.min : x < spec.min;
     if (low || x > spec.max)
         throw InputError("parameter " + std::string(spec.name) + " = " + whole + " is out of range (allowed: " +
@@ -145,6 +145,47 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
 }
 
 }  // namespace
+
+NumberText parseDecimal(const std::string& text, double& out) {
+    std::string lower;
+    for (char c : text) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const std::size_t signEnd = !lower.empty() && (lower[0] == '+' || lower[0] == '-') ? 1 : 0;
+    const std::string body = lower.substr(signEnd);
+    if (body == "nan" || body == "inf" || body == "infinity") return NumberText::NotFinite;
+    // The grammar by hand: strtod alone also takes hexadecimal, leading spaces and "nan(...)".
+    std::size_t i = signEnd, digits = 0;
+    while (i < lower.size() && std::isdigit(static_cast<unsigned char>(lower[i]))) ++i, ++digits;
+    if (i < lower.size() && lower[i] == '.') {
+        ++i;
+        while (i < lower.size() && std::isdigit(static_cast<unsigned char>(lower[i]))) ++i, ++digits;
+    }
+    if (digits == 0) return NumberText::NotANumber;
+    if (i < lower.size() && lower[i] == 'e') {
+        ++i;
+        if (i < lower.size() && (lower[i] == '+' || lower[i] == '-')) ++i;
+        std::size_t exponentDigits = 0;
+        while (i < lower.size() && std::isdigit(static_cast<unsigned char>(lower[i]))) ++i, ++exponentDigits;
+        if (exponentDigits == 0) return NumberText::NotANumber;
+    }
+    if (i != lower.size()) return NumberText::NotANumber;
+    errno = 0;
+    const double x = std::strtod(text.c_str(), nullptr);
+    // ERANGE: overflow to infinity, or underflow to a subnormal or zero that differs from the text.
+    if (errno == ERANGE || !std::isfinite(x)) return NumberText::BeyondDouble;
+    out = x;
+    return NumberText::Number;
+}
+
+std::string numberTextProblem(const std::string& text, NumberText why) {
+    const std::string q = quoted(text);
+    switch (why) {
+    case NumberText::Number: return q + " is a number";
+    case NumberText::NotANumber: return q + " is not a number";
+    case NumberText::NotFinite: return q + " is not finite";
+    case NumberText::BeyondDouble: return q + " is beyond what a double holds (magnitudes from 2.2e-308 to 1.8e308, or 0)";
+    }
+    return q;
+}
 
 std::string formatNumber(double x) {
     char buf[40];

@@ -98,6 +98,14 @@ void applyAssignment(Parameters& p, const std::string& assignment);
 void copyParameter(Parameters& dst, const Parameters& src, const ParamSpec& spec);
 bool sameParameter(const Parameters& a, const Parameters& b, const ParamSpec& spec);
 
+// Reads a decimal number as a person writes one: [+-]digits[.digits][(e|E)[+-]digits] (a point
+// with digits on at least one side), nothing before or after it. Hexadecimal, "inf", "nan" and
+// values a double cannot hold (beyond 1.8e308 or below 2.2e-308 in magnitude) are refused.
+enum class NumberText { Number, NotANumber, NotFinite, BeyondDouble };
+NumberText parseDecimal(const std::string& text, double& out);
+// The problem a refused text has, in words: "'0x10' is not a decimal number", ...
+std::string numberTextProblem(const std::string& text, NumberText why);
+
 // The shortest text that reads back to the same double (whole numbers without a point).
 std::string formatNumber(double x);
 

@@ -1,5 +1,7 @@
 #include "session.h"
 
+#include "runsettings.h"
+
 #include <cmath>
 
 namespace gyro {
@@ -12,14 +14,14 @@ const std::pair<ChangeKind, const char*> kKindNames[] = {
 
 std::string at(std::size_t i) { return "timeline[" + std::to_string(i) + "]"; }
 
+// The run-settings table's rules, with the place in the file named.
 void checkIntegrator(const IntegratorSettings& s, const std::string& where) {
-    const auto positive = [&](double v, const char* name, const char* rule) {
-        if (!(std::isfinite(v) && v > 0))
-            throw InputError(where + "." + name + ": " + formatNumber(v) + " is not allowed: " + rule);
-    };
-    positive(s.rtol, "rtol", "a positive number");
-    positive(s.atol, "atol", "a positive number");
-    positive(s.dt, "dt", "a positive number of seconds");
+    try {
+        validate(s);
+    } catch (const InputError& e) {
+        const std::string text = e.what();
+        throw InputError(where + "." + text.substr(0, text.find(' ')) + ": " + text);
+    }
 }
 
 }  // namespace
@@ -62,11 +64,12 @@ void checkSession(const Session& s) {
         throw InputError(std::string("parameters: ") + e.what());
     }
     checkIntegrator(s.settings.integrator, "integrator");
-    if (!(std::isfinite(s.settings.sampleInterval) && s.settings.sampleInterval > 0))
-        throw InputError("sample_dt: " + formatNumber(s.settings.sampleInterval) +
-                         " is not allowed: a positive number of seconds");
-    if (!(std::isfinite(s.duration) && s.duration >= 0 && s.duration <= 1e6))
-        throw InputError("duration: " + formatNumber(s.duration) + " is not allowed: a number of seconds in [0, 1e6]");
+    try {
+        validate(s.settings, s.duration);
+    } catch (const InputError& e) {
+        const std::string text = e.what();
+        throw InputError(text.substr(0, text.find(' ')) + ": " + text);
+    }
     Parameters p = s.start;
     double previous = 0;
     for (std::size_t i = 0; i < s.timeline.size(); ++i) {

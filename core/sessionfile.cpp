@@ -1,5 +1,7 @@
 #include "sessionfile.h"
 
+#include "runsettings.h"
+
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -182,11 +184,10 @@ IntegratorSettings readIntegrator(const QJsonValue& value, const std::string& pa
     if (!value.isObject()) fail(path, std::string("expected an object, found ") + typeName(value));
     const QJsonObject o = value.toObject();
     IntegratorSettings s;
-    const std::string name = requireString(o, "stepper", path);
-    if (!parseStepper(name, s.stepper)) {
-        std::string names;
-        for (const auto& [kind, n] : stepperNames()) names += std::string(names.empty() ? "" : ", ") + n;
-        fail(path + ".stepper", "'" + name + "' is not a stepper (allowed: " + names + ")");
+    try {
+        s.stepper = parseStepperSetting(requireString(o, "stepper", path));
+    } catch (const InputError& e) {
+        fail(path + ".stepper", e.what());
     }
     s.rtol = requireNumber(o, "rtol", path);
     s.atol = requireNumber(o, "atol", path);
@@ -280,8 +281,11 @@ Preset parameterSetFromJson(const QByteArray& bytes) {
     preset.title = o.contains("title") ? requireString(o, "title", "") : preset.name;
     preset.lookFor = o.contains("look_for") ? requireString(o, "look_for", "") : "";
     preset.duration = o.contains("duration") ? requireNumber(o, "duration", "") : 10.0;
-    if (!(preset.duration > 0 && preset.duration <= 1e6))
-        fail("duration", formatNumber(preset.duration) + " is not allowed: a number of seconds in (0, 1e6]");
+    try {
+        checkRunSetting(*findRunSetting("duration"), preset.duration);
+    } catch (const InputError& e) {
+        fail("duration", e.what());
+    }
     for (const auto& [name, value] : readAssignments(require(o, "parameters", ""), "parameters"))
         preset.assignments.push_back(name + "=" + value);
     try {

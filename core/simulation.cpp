@@ -12,10 +12,18 @@ constexpr double kEventTimeTolerance = 1e-12;  // s: bracket width at which an e
 constexpr int kMaxEventsAtOneInstant = 50;     // more switches than this within 1e-9 s: chattering
 constexpr double kNormDriftLimit = 1e-9;       // |p|, |q| drift that triggers a correction
 // A run whose steps average below kMinMeanStep over kStiffWindow steps is stopped: the
-// equations have become too stiff for explicit steppers (a tiny v_eps with a large mu_r, say),
-// and going on would hang the program for hours.
+// equations have become too stiff or too fast for explicit steppers (a tiny v_eps with a large
+// mu_r, gains of 1000, a rotor at 1e4 rad/s under a tight rtol), and going on would take many
+// minutes or hours. The window spans restarts (events, drift corrections, segment boundaries):
+// a run that restarts every few steps is judged too. At the limit a run takes 2e4 steps per
+// simulated second; a hard case's dopri5 step costs 30-40 us here, so under a second of wall
+// time per simulated second. rk4's smallest step (1e-4 s, the run-settings table) is above it.
 constexpr long kStiffWindow = 20000;
-constexpr double kMinMeanStep = 1e-7;  // s                 // contact switch, lift-off, slip speed floor
+constexpr double kMinMeanStep = 5e-5;  // s
+// Rates and speeds beyond which the run has left any physical meaning (a rotor at 1e5 rad/s
+// turns at a million rpm): the run stops there instead of integrating ever faster motion.
+constexpr double kMaxAngularRate = 1e5;  // rad/s, any body
+constexpr double kMaxSpeed = 1e4;        // m/s, the shell's centre
 // s: the longest extrapolation from the slip-speed floor to |Psi| = 0 (see eventValues).
 constexpr double kMaxStickExtrapolation = 1e-6;
 
@@ -86,6 +94,8 @@ void Simulation::reset() {
     m_nextSample = 0;
     m_pendingSamples.clear();
     m_eventsAtOneInstant = 0;
+    m_windowSteps = 0;
+    m_windowStart = 0;
     const State x0 = Model::initialState(m_params);
     updateControllerContext(0.0);
     chooseContactMode(x0, 0.0, true);
@@ -93,7 +103,12 @@ void Simulation::reset() {
     ContactSolution c;
     State dxdt;
     Model::derivative(x0, dxdt, m_context, &c);
-    if (!(c.normalForce > 0))
+    if (!std::isfinite(c.normalForce) || !finite(dxdt))
+        stop(RunStatus::IntegratorFailure,
+             "the model is not defined at this input: at t = 0 s the contact forces and accelerations come out "
+             "non-finite (a regularisation or coefficient at the edge of what a double holds)",
+             0.0);
+    else if (!(c.normalForce > 0))
         stop(RunStatus::LiftOff,
              fmt("lift-off at t = 0 s: the normal force would be %.6g N; the model needs the shell on the floor",
                  c.normalForce),
@@ -156,8 +171,6 @@ void Simulation::project(State& x) const {
 }
 
 void Simulation::restart(State x, double t) {
-    m_windowSteps = m_stepper->steps();
-    m_windowStart = t;
     updateControllerContext(t);
     // A step in the controller input can make the stick force inadmissible at once.
     if (m_context.mode == ContactMode::Stick) chooseContactMode(x, t, true);
@@ -240,6 +253,12 @@ bool Simulation::handleEvents(const SampleSink& sink) {
     const Rhs rhs{&m_context, &m_evaluations};
     double g1[kEventCount], g[kEventCount];
     eventValues(m_stepper->state(), g1);
+    if (!std::all_of(g1, g1 + kEventCount, [](double g) { return std::isfinite(g); })) {
+        // A non-finite force is no lift-off and no switch: the model has failed at this state.
+        stop(RunStatus::IntegratorFailure,
+             fmt("the model is not defined at t = %.9f s: the contact forces come out non-finite", t1), t1);
+        return true;
+    }
     double tEvent = INFINITY;
     int which = -1;
     State x;
@@ -327,6 +346,60 @@ bool Simulation::handleEvents(const SampleSink& sink) {
     return true;
 }
 
+std::string Simulation::tooStiffReason(double meanStep) const {
+    const auto& integ = m_settings.integrator;
+    std::string why = "too stiff or too fast for " + std::string(stepperName(integ.stepper)) +
+                      fmt(" at t = %.9f s: its steps average %.2g s over the last 20000 (a run may take at most 2e4 "
+                          "steps per simulated second)",
+                          time(), meanStep);
+    // The rolling friction law (mu_r/|v|_eps) v x lambda_Phi acts near rest like a damper of
+    // rate mu_r lambda_Phi / (|v|_eps r m_eff): with a large mu_r over a tiny v_eps it is the cause.
+    const Parameters& p = m_params;
+    const double massTotal = p.m1 + p.m2 + p.m3;
+    const double rolling = massTotal + p.J1.x() / (p.r * p.r);  // kg, the shell's rolling mass
+    const State& x = m_stepper->state();
+    const double speed = std::hypot(vec3At(x, idx::v).norm(), p.v_eps);  // m/s, the law's regularised |r0_dot|
+    const double rate = p.mu_r * massTotal * p.g / (speed * p.r * rolling);  // 1/s
+    if (p.friction_rolling && rate * meanStep > 0.1)
+        return why + fmt("; the rolling friction acts on a time scale of %.2g s here (mu_r = %g m, v_eps = %g m/s "
+                         "near rest), too stiff for an explicit stepper: raise v_eps or lower mu_r",
+                         1.0 / rate, p.mu_r, p.v_eps);
+    // Controller 2's gains drive the inner subsystem at a rate of about K / (J2x + J3x).
+    const double gain = std::max(p.K1, p.K2) / (p.J2.x() + p.J3.x());  // 1/s
+    if (p.controller == ControllerKind::Feedback && gain * meanStep > 0.1)
+        return why + fmt("; the feedback gains (K1 = %g, K2 = %g N m s/rad) act on a time scale of %.2g s, too fast "
+                         "to follow: lower them",
+                         p.K1, p.K2, 1.0 / gain);
+    const double fastest = std::max({vec3At(x, idx::w1).norm(), vec3At(x, idx::w2).norm(), std::abs(x[idx::thd])});
+    if (integ.stepper == StepperKind::Rk4) return why;
+    return why + fmt("; the fastest body turns at %.3g rad/s: loosen rtol (%g) and atol (%g), or lower the torques "
+                     "and rates that drive it",
+                     fastest, integ.rtol, integ.atol);
+}
+
+std::string Simulation::beyondPhysicalMeaning(const State& x) const {
+    const Vec3 w1 = vec3At(x, idx::w1), w2 = vec3At(x, idx::w2);
+    const double rotor = std::abs(x[idx::thd]);
+    const double rate = std::max({w1.norm(), w2.norm(), rotor});
+    const double speed = vec3At(x, idx::v).norm();
+    if (!(rate > kMaxAngularRate || speed > kMaxSpeed)) return {};
+    const auto& integ = m_settings.integrator;
+    const double nutation = nutationPeriodEstimate(m_params);  // s
+    if (integ.stepper == StepperKind::Rk4 && integ.dt > 0.1 * nutation)
+        return fmt("the run diverged at t = %.9f s (speeds beyond any physical meaning): rk4's fixed step dt = %g s is "
+                   "too coarse here; keep it below a tenth of the nutation period, about %.2g s",
+                   time(), integ.dt, nutation);
+    const char* body = rate == w1.norm() ? "the shell turns" : rate == w2.norm() ? "the gyro case turns" : "the rotor spins";
+    if (speed > kMaxSpeed)
+        return fmt("speeds beyond any physical meaning at t = %.9f s: the centre moves at %.3g m/s (the model stops "
+                   "at 1e4 m/s); the torques or initial rates given drive the robot far past what it can take",
+                   time(), speed);
+    return fmt("speeds beyond any physical meaning at t = %.9f s: ", time()) + body +
+           fmt(" at %.3g rad/s (the model stops at 1e5 rad/s, about a million rpm); the torques or initial rates "
+               "given drive the robot far past what it can take",
+               rate);
+}
+
 RunStatus Simulation::advanceTo(double tEnd, const SampleSink& sink, bool stopExactly) {
     return advance(tEnd, sink, stopExactly ? Stop::Exactly : Stop::AtStepEnd, INFINITY);
 }
@@ -353,19 +426,18 @@ RunStatus Simulation::advance(double tEnd, const SampleSink& sink, Stop mode, do
                  fmt("integrator failure at t = %.9f s: ", time()) + e.what(), time());
             return m_status;
         }
-        if (m_stepper->steps() - m_windowSteps >= kStiffWindow) {
-            const double mean = (time() - m_windowStart) / static_cast<double>(m_stepper->steps() - m_windowSteps);
+        if (++m_windowSteps >= kStiffWindow) {
+            const double mean = (time() - m_windowStart) / static_cast<double>(m_windowSteps);
             if (mean < kMinMeanStep) {
-                stop(RunStatus::IntegratorFailure,
-                     fmt("integrator failure at t = %.9f s: the mean step over the last 20000 steps is %.2g s; the "
-                         "equations are too stiff here for explicit steppers (for example a large mu_r with a tiny "
-                         "v_eps)",
-                         time(), mean),
-                     time());
+                stop(RunStatus::IntegratorFailure, tooStiffReason(mean), time());
                 return m_status;
             }
-            m_windowSteps = m_stepper->steps();
+            m_windowSteps = 0;
             m_windowStart = time();
+        }
+        if (const std::string beyond = beyondPhysicalMeaning(m_stepper->state()); !beyond.empty()) {
+            stop(RunStatus::IntegratorFailure, beyond, time());
+            return m_status;
         }
         if (!finite(m_stepper->state())) {
             stop(RunStatus::IntegratorFailure,
@@ -400,6 +472,8 @@ void Simulation::holdPendingSamples() {
 
 void Simulation::setIntegratorSettings(const IntegratorSettings& settings) {
     holdPendingSamples();
+    m_windowSteps = 0;  // a new stepper is judged on its own steps
+    m_windowStart = time();
     const State x = m_stepper->state();
     const double t = time();
     m_settings.integrator = settings;

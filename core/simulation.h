@@ -128,8 +128,12 @@ private:
     double m_stopTime = 0;
     std::vector<Event> m_events;
     int m_eventsAtOneInstant = 0;
-    long m_windowSteps = 0;     // stiffness guard: steps and time at the window's start
+    // Stiffness guard: steps taken since the window's start, and its simulated time.
+    long m_windowSteps = 0;
     double m_windowStart = 0;
+    std::string tooStiffReason(double meanStep) const;
+    // Empty while every rate and speed of x has a physical meaning, else why it has none.
+    std::string beyondPhysicalMeaning(const State& x) const;
 };
 
 // Sample from a bare state (used for the first sample and by sampleAt).

@@ -10,6 +10,7 @@
 #include <QTemporaryDir>
 
 #include "core/parameters.h"
+#include "core/runsettings.h"
 
 class TestCli : public QObject {
     Q_OBJECT
@@ -21,7 +22,12 @@ private slots:
     void filesOnTheCommandLineAreChecked();
     void liftOffStopsWithExit3AndKeepsData();
     void csvAndSummary();
-    void tooStiffStopsInsteadOfHanging();
+    void unboundedRunsStop_data();
+    void unboundedRunsStop();
+    void optionsOutsideTheWindowAreRefused_data();
+    void optionsOutsideTheWindowAreRefused();
+    void runSettingRefusalsSayWhatTheWindowSays_data();
+    void runSettingRefusalsSayWhatTheWindowSays();
     void listsEveryParameter();
 
 private:
@@ -29,10 +35,10 @@ private:
         int code;
         QString out, err;
     };
-    Result run(const QStringList& args) {
+    Result run(const QStringList& args, int timeoutMs = 60000) {
         QProcess p;
         p.start(GYROSPHERE_EXE, args);
-        if (!p.waitForFinished(60000)) {
+        if (!p.waitForFinished(timeoutMs)) {
             p.kill();
             return {-1, "", "timed out"};
         }
@@ -55,8 +61,8 @@ void TestCli::refusesBadInput_data() {
     row("offset-outside-shell", {"--set", "R3=0,0.2,0"}, {"R3", "inside the shell", "r = 0.15 m"});
     row("kinetic-above-static", {"--set", "mu_k=0.9"}, {"mu_k = 0.9", "mu = 0.8"});
     row("not-an-assignment", {"--set", "mu"}, {"NAME=VALUE"});
-    row("negative-duration", {"--duration", "-1"}, {"--duration", "'-1'", "0 < duration"});
-    row("zero-rtol", {"--rtol", "0"}, {"--rtol", "0 < rtol < 1"});
+    row("negative-duration", {"--duration", "-1"}, {"option --duration: duration = -1 is out of range", "[0, 1000000]"});
+    row("zero-rtol", {"--rtol", "0"}, {"option --rtol: rtol = 0 is out of range", "[1e-14, 0.001]"});
     row("text-atol", {"--atol", "small"}, {"--atol", "'small'"});
     row("bad-stepper", {"--stepper", "euler"}, {"--stepper", "'euler'", "dopri5, rkck54, rkf78, bulirsch_stoer, rk4"});
     row("bad-preset", {"--preset", "case9"}, {"--preset", "'case9'", "case1, case2, case3, free"});
@@ -75,9 +81,61 @@ void TestCli::refusesBadInput_data() {
     row("sweep-out-dir-through-a-file", {"--sweep", "K1=1,2", "--out-dir", "/proc/self/status/runs"},
         {"--out-dir", "cannot make the folder '/proc/self/status/runs'"});
     row("jobs-zero", {"--jobs", "0"}, {"--jobs", "'0'", "1 to 256"});
-    row("jobs-without-sweep", {"--jobs", "2"}, {"--jobs belongs to a sweep"});
-    row("session-with-preset", {"--session", "x.json"}, {"--session", "--preset cannot be given with it"});
+    row("jobs-without-sweep", {"--jobs", "2"}, {"option --jobs does not apply to a headless run", "belongs to a sweep"});
+    row("session-with-preset", {"--session", "x.json"},
+        {"options --preset, --duration do not apply to a headless replay of a session", "the session fixes"});
     row("params-with-preset", {"--params", "x.json"}, {"--params", "not both"});
+    // Issue 9, defect 1: the run-settings table's ranges.
+    row("rk4-step-of-5-s", {"--stepper", "rk4", "--dt", "5"}, {"option --dt: dt = 5 is out of range (allowed: a time in s in [0.0001, 0.02])"});
+    row("rtol-1e300", {"--rtol", "1e300"}, {"option --rtol: rtol = 1e+300 is out of range"});
+    row("atol-2", {"--atol", "2"}, {"option --atol: atol = 2 is out of range (allowed: a number in [1e-16, 0.001])"});
+    row("sample-dt-1e-300", {"--sample-dt", "1e-300"}, {"option --sample-dt: sample_dt = 1e-300 is out of range"});
+    row("more-samples-than-a-run-holds", {"--sample-dt", "0.0001", "--duration", "10000"},
+        {"run settings: sample_dt = 0.0001 over duration = 10000 s makes 100000000 samples; a run holds at most 10000000"});
+    // Issue 9, defects 3 and 4: v_eps below what any stepper integrates (and, at 1e-300, below
+    // what its square holds: the forces came out NaN and were reported as lift-off).
+    row("v_eps-1e-12-case2", {"--set", "mu_r=1", "--set", "v_eps=1e-12"},
+        {"parameter v_eps = 1e-12 is out of range (allowed: a number in [1e-06, 1])"});
+    row("v_eps-1e-12-case3", {"--preset", "case3", "--set", "mu_r=1", "--set", "v_eps=1e-12"}, {"parameter v_eps = 1e-12 is out of range"});
+    row("v_eps-1e-300-free", {"--preset", "free", "--set", "w10_0=-100,100,-100", "--set", "theta_dot0=10000", "--set", "mu_r=1",
+                              "--set", "v_eps=1e-300"},
+        {"parameter v_eps = 1e-300 is out of range"});
+    row("v_eps-1e-300-not-lift-off", {"--set", "mu_r=1", "--set", "v_eps=1e-300"}, {"parameter v_eps = 1e-300 is out of range"});
+    // Issue 9, defect 5: sweeps counted before anything is allocated, options held to their mode,
+    // numbers read strictly.
+    row("sweep-of-a-million-runs", {"--sweep", "K1=0:1:1000", "--sweep", "K2=0:1:1000", "--out-dir", out},
+        {"option --sweep: 1000 x 1000 values make 1000000 runs; a sweep runs at most 10000", "use fewer values"});
+    row("csv-with-sweep", {"--sweep", "K1=1,2", "--out-dir", out, "--csv", "x.csv"},
+        {"option --csv does not apply to a sweep", "into --out-dir"});
+    row("summary-and-figures-with-sweep", {"--sweep", "K1=1,2", "--out-dir", out, "--summary", "s.json", "--figures", "f"},
+        {"options --summary, --figures do not apply to a sweep"});
+    row("jobs-and-out-dir-with-session", {"--session", "x.json", "--jobs", "2", "--out-dir", out},
+        {"options --preset, --duration, --jobs, --out-dir do not apply to a headless replay of a session"});
+    row("out-dir-without-sweep", {"--out-dir", out}, {"option --out-dir does not apply to a headless run", "add --sweep"});
+    row("run-for-headless", {"--run-for", "2"}, {"option --run-for does not apply to a headless run", "belongs to the window"});
+    row("screenshot-headless", {"--screenshot", "x.png"}, {"option --screenshot does not apply to a headless run"});
+    row("list-params-with-csv", {"--list-params", "--csv", "x.csv"},
+        {"options --preset, --duration, --csv do not apply to --list-params and --version"});
+    row("flag-with-a-value", {"--headless=yes"}, {"option --headless takes no value"});
+    row("jobs-fraction", {"--sweep", "K1=1,2", "--out-dir", out, "--jobs", "1.5"},
+        {"option --jobs: '1.5' is not allowed (allowed: a whole number of parallel runs, 1 to 256)"});
+    row("jobs-hex", {"--jobs", "0x2"}, {"option --jobs: '0x2' is not allowed"});
+    row("hex-number", {"--set", "K1=0x10"}, {"parameter K1: '0x10' is not a number"});
+    row("hex-component", {"--set", "R2=0,0x1,0"}, {"parameter R2: '0,0x1,0' is not a number"});
+    row("trailing-garbage", {"--set", "K1=1.5x"}, {"parameter K1: '1.5x' is not a number"});
+    row("exponent-without-digits", {"--set", "K1=1e"}, {"parameter K1: '1e' is not a number"});
+    row("lone-point", {"--set", "K1=."}, {"parameter K1: '.' is not a number"});
+    row("inf-text", {"--set", "K1=-infinity"}, {"parameter K1: '-infinity' is not finite"});
+    row("beyond-a-double", {"--set", "K1=1e400"}, {"parameter K1: '1e400' is beyond what a double holds"});
+    row("below-a-double", {"--set", "mu_r=1e-400"}, {"parameter mu_r: '1e-400' is beyond what a double holds"});
+    row("switch-as-number", {"--set", "friction_spin=2"}, {"parameter friction_spin: '2' is not a switch value"});
+    row("empty-list-component", {"--set", "w_d=1,,0"}, {"parameter w_d: '1,,0' is not a number"});
+    row("hex-dt", {"--dt", "0x1p-10"}, {"option --dt: dt: '0x1p-10' is not a number"});
+    row("hex-duration", {"--duration", "0x10"}, {"option --duration: duration: '0x10' is not a number"});
+    row("hex-run-for", {"--run-for", "0x10"}, {"option --run-for: '0x10' is not allowed"});
+    row("sweep-hex-value", {"--sweep", "K1=0x10,1", "--out-dir", out}, {"option --sweep 'K1=0x10,1'", "'0x10' is not a number"});
+    row("sweep-count-fraction", {"--sweep", "K1=0:1:2.5", "--out-dir", out}, {"the count '2.5' is not allowed"});
+    row("sweep-count-plus", {"--sweep", "K1=0:1:+3", "--out-dir", out}, {"the count '+3' is not allowed"});
     row("figures-where-no-folder-can-be", {"--figures", "/proc/gyrosphere-figures"}, {"--figures", "cannot make the folder"});
 }
 
@@ -106,7 +164,10 @@ void TestCli::filesOnTheCommandLineAreChecked() {
 void TestCli::refusesBadInput() {
     QFETCH(QStringList, args);
     QFETCH(QStringList, mustSay);
+    QElapsedTimer clock;
+    clock.start();
     const Result r = run(QStringList{"--headless", "--preset", "case2", "--duration", "0.2"} + args);
+    QVERIFY2(clock.elapsed() < 10000, "a refusal comes at once, before any run or allocation");
     QCOMPARE(r.code, 2);
     for (const QString& s : mustSay) QVERIFY2(r.err.contains(s), qPrintable(r.err));
     QVERIFY(r.out.isEmpty());  // refused before any run
@@ -138,15 +199,90 @@ void TestCli::liftOffStopsWithExit3AndKeepsData() {
     QVERIFY(o["final_state"].toObject()["t"].toDouble() > 0.0166);
 }
 
-void TestCli::tooStiffStopsInsteadOfHanging() {
-    // Allowed values, absurd together: rolling friction 1 m regularised over 1e-6 m/s has a
-    // time scale of ~1e-8 s. The run must stop with the reason, not take hours.
+void TestCli::unboundedRunsStop_data() {
+    // Issue 9, defect 3: allowed values, absurd together. Each run must end with exit 3 and a
+    // reason a user can act on, within seconds, not after minutes or hours (the first three
+    // took over 60 s each before the guard spanned restarts; the gains and the fast rotor over
+    // 100 s).
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QStringList>("reason");
+    const auto row = [](const char* name, QStringList args, QStringList reason) { QTest::newRow(name) << args << reason; };
+    row("impulse-of-1000-N-m-for-1e6-s", {"--preset", "case1", "--set", "impulse=1000,1000,1000", "--set", "impulse_t=1000000"},
+        {"too stiff or too fast for dopri5", "a run may take at most 2e4 steps per simulated second", "the fastest body turns at"});
+    row("rolling-friction-mu_r-1-v_eps-1e-6-case2", {"--preset", "case2", "--set", "mu_r=1", "--set", "v_eps=1e-6"},
+        {"too stiff", "the rolling friction acts on a time scale of", "raise v_eps or lower mu_r"});
+    row("rolling-friction-mu_r-1-v_eps-1e-6-case3", {"--preset", "case3", "--set", "mu_r=1", "--set", "v_eps=1e-6"},
+        {"too stiff", "the rolling friction acts on a time scale of"});
+    row("free-fast-rotor-and-rolling-friction", {"--preset", "free", "--set", "w10_0=-100,100,-100", "--set",
+                                                 "theta_dot0=10000", "--set", "mu_r=1", "--set", "v_eps=1e-6"},
+        {"too stiff or too fast for dopri5"});
+    row("feedback-gains-of-1000", {"--preset", "case3", "--set", "K1=1000", "--set", "K2=1000"},
+        {"too stiff or too fast", "the feedback gains (K1 = 1000, K2 = 1000 N m s/rad)", "lower them"});
+    row("rotor-at-1e4-rad-s-under-rtol-1e-14", {"--preset", "case2", "--set", "theta_dot0=10000", "--rtol", "1e-14", "--atol", "1e-16"},
+        {"too stiff or too fast for dopri5", "loosen rtol (1e-14)"});
+    row("rk4-too-coarse-for-a-fast-rotor", {"--preset", "case1", "--set", "theta_dot0=10000", "--stepper", "rk4", "--dt", "0.02"},
+        {"the run diverged at t = ", "rk4's fixed step dt = 0.02 s is too coarse here", "about 0.0025 s"});
+}
+
+void TestCli::unboundedRunsStop() {
+    QFETCH(QStringList, args);
+    QFETCH(QStringList, reason);
     QElapsedTimer clock;
     clock.start();
-    const Result r = run({"--headless", "--preset", "case2", "--duration", "2", "--set", "mu_r=1", "--set", "v_eps=1e-6"});
+    const Result r = run(QStringList{"--headless"} + args, 30000);
+    qInfo("ended after %.1f s wall time", clock.elapsed() / 1000.0);
+    QVERIFY2(r.code != -1, "the run did not end within 30 s");
     QCOMPARE(r.code, 3);
-    QVERIFY2(r.err.contains("too stiff"), qPrintable(r.err));
-    QVERIFY(clock.elapsed() < 20000);
+    QVERIFY2(r.err.contains("the run stopped early"), qPrintable(r.err));
+    for (const QString& s : reason) QVERIFY2(r.err.contains(s), qPrintable(r.err));
+    QVERIFY2(!r.err.contains("lift-off"), qPrintable(r.err));
+}
+
+void TestCli::optionsOutsideTheWindowAreRefused_data() {
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("mustSay");
+    QTest::newRow("csv") << QStringList{"--csv", "x.csv"} << "option --csv does not apply to the window: it belongs to --headless runs";
+    QTest::newRow("duration") << QStringList{"--duration", "5"} << "option --duration does not apply to the window: the window runs until paused";
+    QTest::newRow("sweep") << QStringList{"--sweep", "K1=1,2", "--out-dir", "d"} << "options --sweep, --out-dir do not apply to the window";
+    QTest::newRow("jobs") << QStringList{"--jobs", "2"} << "option --jobs does not apply to the window";
+    QTest::newRow("figures-and-summary") << QStringList{"--figures", "d", "--summary", "s.json"}
+                                         << "options --figures, --summary do not apply to the window";
+}
+
+void TestCli::optionsOutsideTheWindowAreRefused() {
+    QFETCH(QStringList, args);
+    QFETCH(QString, mustSay);
+    const Result r = run(args, 30000);
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains(mustSay), qPrintable(r.err));
+}
+
+void TestCli::runSettingRefusalsSayWhatTheWindowSays_data() {
+    // The window's integrator panel shows "Integrator not changed: " + the same function's text
+    // (test_gui's integratorRefusalSaysWhatTheCommandLineSays).
+    QTest::addColumn<QString>("setting");
+    QTest::addColumn<QString>("text");
+    QTest::newRow("dt-5") << "dt" << "5";
+    QTest::newRow("rtol-1e300") << "rtol" << "1e300";
+    QTest::newRow("atol-2") << "atol" << "2";
+    QTest::newRow("dt-hex") << "dt" << "0x10";
+    QTest::newRow("sample_dt-1e-300") << "sample_dt" << "1e-300";
+}
+
+void TestCli::runSettingRefusalsSayWhatTheWindowSays() {
+    QFETCH(QString, setting);
+    QFETCH(QString, text);
+    const gyro::RunSettingSpec& spec = *gyro::findRunSetting(setting.toStdString());
+    QString expected;
+    try {
+        gyro::parseRunSetting(spec, text.toStdString());
+    } catch (const gyro::InputError& e) {
+        expected = e.what();
+    }
+    QVERIFY(!expected.isEmpty());
+    const Result r = run({"--headless", "--preset", "case2", "--duration", "0.2", spec.option, text});
+    QCOMPARE(r.code, 2);
+    QCOMPARE(r.err.trimmed(), "gyrosphere: error: option " + QString(spec.option) + ": " + expected);
 }
 
 void TestCli::csvAndSummary() {

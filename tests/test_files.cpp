@@ -170,12 +170,35 @@ void TestFiles::malformedSessionIsRefused_data() {
     QTest::newRow("unphysical set") << paramWith("mu_k", 0.9) << "parameters: ";
     QTest::newRow("unknown stepper")
         << with([](QJsonObject& o) { o["integrator"] = QJsonObject{{"stepper", "euler"}, {"rtol", 1e-8}, {"atol", 1e-10}, {"dt", 1e-3}}; })
-        << "integrator.stepper: 'euler' is not a stepper";
+        << "integrator.stepper: stepper 'euler' is not known (allowed: dopri5, rkck54, rkf78, bulirsch_stoer, rk4)";
     QTest::newRow("negative tolerance")
         << with([](QJsonObject& o) { o["integrator"] = QJsonObject{{"stepper", "dopri5"}, {"rtol", -1}, {"atol", 1e-10}, {"dt", 1e-3}}; })
-        << "integrator.rtol: -1 is not allowed";
-    QTest::newRow("zero sample interval") << with([](QJsonObject& o) { o["sample_dt"] = 0; }) << "sample_dt: 0 is not allowed";
-    QTest::newRow("negative duration") << with([](QJsonObject& o) { o["duration"] = -1; }) << "duration: -1 is not allowed";
+        << "integrator.rtol: rtol = -1 is out of range";
+    QTest::newRow("zero sample interval") << with([](QJsonObject& o) { o["sample_dt"] = 0; }) << "sample_dt: sample_dt = 0 is out of range (allowed: a time in s in [0.0001, 100])";
+    QTest::newRow("negative duration") << with([](QJsonObject& o) { o["duration"] = -1; }) << "duration: duration = -1 is out of range";
+    // Issue 9, defect 1: the run settings of a file are held to the command line's table.
+    const auto integratorWith = [&](const char* stepper, double rtol, double atol, double dt) {
+        return with([&](QJsonObject& o) {
+            o["integrator"] = QJsonObject{{"stepper", stepper}, {"rtol", rtol}, {"atol", atol}, {"dt", dt}};
+        });
+    };
+    QTest::newRow("sample interval of 1e-300 s") << with([](QJsonObject& o) { o["sample_dt"] = 1e-300; })
+                                                 << "sample_dt: sample_dt = 1e-300 is out of range";
+    QTest::newRow("rk4 step of 5 s") << integratorWith("rk4", 1e-10, 1e-12, 5)
+                                     << "integrator.dt: dt = 5 is out of range (allowed: a time in s in [0.0001, 0.02])";
+    QTest::newRow("atol 2") << integratorWith("dopri5", 1e-10, 2, 1e-3)
+                            << "integrator.atol: atol = 2 is out of range (allowed: a number in [1e-16, 0.001])";
+    QTest::newRow("rtol 1e300") << integratorWith("dopri5", 1e300, 1e-12, 1e-3)
+                                << "integrator.rtol: rtol = 1e+300 is out of range (allowed: a number in [1e-14, 0.001])";
+    QTest::newRow("timeline integrator atol 2")
+        << timelineWith(4, "integrator", QJsonObject{{"stepper", "rk4"}, {"rtol", 1e-10}, {"atol", 2}, {"dt", 1e-3}})
+        << "timeline[4].integrator.atol: atol = 2 is out of range";
+    QTest::newRow("more samples than a run holds")
+        << with([](QJsonObject& o) {
+               o["sample_dt"] = 1e-3;
+               o["duration"] = 1e6;
+           })
+        << "sample_dt: sample_dt = 0.001 over duration = 1000000 s makes 1000000000 samples; a run holds at most 10000000";
     QTest::newRow("timeline not a list") << with([](QJsonObject& o) { o["timeline"] = 3; }) << "timeline: expected a list";
     QTest::newRow("change out of order") << timelineWith(1, "t", 0.01) << "timeline[1].t: 0.01 is not allowed";
     QTest::newRow("change at negative time") << timelineWith(0, "t", -0.5) << "timeline[0].t: -0.5 is not allowed";
@@ -217,7 +240,16 @@ void TestFiles::malformedParameterSetIsRefused_data() {
     QTest::newRow("a session, not a set") << json(validSessionJson()) << "format: 'gyrosphere-session' is not a gyrosphere parameter set";
     QTest::newRow("no name") << with([](QJsonObject& o) { o.remove("name"); }) << "name: missing";
     QTest::newRow("empty name") << with([](QJsonObject& o) { o["name"] = ""; }) << "name: must not be empty";
-    QTest::newRow("zero duration") << with([](QJsonObject& o) { o["duration"] = 0; }) << "duration: 0 is not allowed";
+    QTest::newRow("negative duration") << with([](QJsonObject& o) { o["duration"] = -1; })
+                                       << "duration: duration = -1 is out of range (allowed: a time in s in [0, 1000000])";
+    // Issue 9, defect 3: a v_eps whose square a double cannot hold made the forces NaN.
+    QTest::newRow("v_eps beyond what the law can take")
+        << with([](QJsonObject& o) {
+               QJsonObject p = o["parameters"].toObject();
+               p["v_eps"] = 1e-300;
+               o["parameters"] = p;
+           })
+        << "parameters.v_eps: parameter v_eps = 1e-300 is out of range (allowed: a number in [1e-06, 1])";
     QTest::newRow("offset outside the shell")
         << with([](QJsonObject& o) {
                QJsonObject p = o["parameters"].toObject();

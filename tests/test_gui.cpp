@@ -2,6 +2,7 @@
 // running simulation, the transport does what it says, presets reset, plots fill, closing
 // while running stops the simulation thread cleanly; undo and redo, plot pictures, exports
 // (refused, and beyond what memory keeps), parameter sets and the remembered settings.
+#include "core/runsettings.h"
 #include "core/sessionfile.h"
 #include "ui/mainwindow.h"
 #include "ui/parameterpanel.h"
@@ -10,7 +11,10 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QGroupBox>
 #include <QLabel>
+#include <QLineEdit>
+#include <QStatusBar>
 #include <QPushButton>
 #include <QSettings>
 #include <QSlider>
@@ -54,6 +58,7 @@ private slots:
     void parameterSetSavesAndLoads();
     void settingsRememberTheLastParameters();
     void wholeRunBeyondMemoryIsReplayedForExport();
+    void integratorRefusalSaysWhatTheCommandLineSays();
 };
 
 void TestGui::buildsWithFallbackView() {
@@ -404,6 +409,44 @@ void TestGui::wholeRunBeyondMemoryIsReplayedForExport() {
         writeCsvRow(kept, w.exportRows()[i]);
         QCOMPARE(lines[static_cast<int>(401 - 150 + 1 + i)] + "\n", QByteArray::fromStdString(kept.str()));
     }
+}
+
+void TestGui::integratorRefusalSaysWhatTheCommandLineSays() {
+    // Typed into the integrator panel, a value is held to the run-settings table: the refusal is
+    // word for word what --rtol, --atol and --dt print (test_cli checks those against the same
+    // function), and the run keeps the settings it had.
+    MainWindow w(options("case1"));
+    w.show();
+    QTRY_VERIFY(w.framesHandled() > 0);
+    const IntegratorSettings inUse = w.lastSnapshot().integrator;
+    for (auto* box : w.findChildren<QGroupBox*>())
+        if (box->title().startsWith("Integrator")) box->setChecked(true);  // the panel opens as a user opens it
+    QVERIFY(w.findChild<QComboBox*>("dt")->isVisible());
+    const std::pair<const char*, const char*> refused[] = {{"dt", "5"}, {"rtol", "1e300"}, {"atol", "2"}, {"dt", "0x10"}};
+    for (const auto& [setting, text] : refused) {
+        auto* combo = w.findChild<QComboBox*>(setting);
+        QVERIFY(combo != nullptr && combo->isEditable());
+        const int items = combo->count();
+        combo->lineEdit()->setText(text);
+        QTest::keyClick(combo->lineEdit(), Qt::Key_Return);
+        std::string expected;
+        try {
+            parseRunSetting(*findRunSetting(setting), text);
+        } catch (const InputError& e) {
+            expected = e.what();
+        }
+        QVERIFY2(expected.find(setting) == 0, expected.c_str());
+        QCOMPARE(w.statusBar()->currentMessage(), "Integrator not changed: " + QString::fromStdString(expected));
+        QCOMPARE(combo->count(), items);  // the refused text is not kept as a choice
+    }
+    QCOMPARE(w.findChild<QComboBox*>("dt")->currentData().toDouble(), inUse.dt);
+    QCOMPARE(w.findChild<QComboBox*>("rtol")->currentData().toDouble(), inUse.rtol);
+    // An allowed value typed the same way reaches the simulation.
+    auto* dt = w.findChild<QComboBox*>("dt");
+    dt->lineEdit()->setText("0.0025");
+    QTest::keyClick(dt->lineEdit(), Qt::Key_Return);
+    QTRY_COMPARE(w.lastSnapshot().integrator.dt, 0.0025);
+    QCOMPARE(w.lastSnapshot().integrator.rtol, inUse.rtol);
 }
 
 QTEST_MAIN(TestGui)

@@ -18,6 +18,8 @@ private slots:
     void presetsAreValid();
     void rules_data();
     void rules();
+    void decimalsAreRead_data();
+    void decimalsAreRead();
     void suggestsCloseNames();
 };
 
@@ -85,6 +87,21 @@ void TestParameters::rules_data() {
     QTest::newRow("bad-switch") << "friction_spin=maybe" << "friction_spin" << "on or off";
     QTest::newRow("bad-controller") << "controller=pid" << "controller" << "none, impulse or feedback";
     QTest::newRow("zero-v_eps") << "v_eps=0" << "v_eps" << "out of range";
+    // Issue 9: v_eps below what explicit steppers integrate (1e-12) and below what its square
+    // holds (1e-300, which made the forces NaN).
+    QTest::newRow("v_eps-1e-12") << "v_eps=1e-12" << "v_eps" << "out of range (allowed: a number in [1e-06, 1])";
+    QTest::newRow("v_eps-1e-300") << "v_eps=1e-300" << "v_eps" << "out of range";
+    // Issue 9, defect 5: numbers are read as decimals, whole.
+    QTest::newRow("hex") << "K1=0x10" << "K1" << "'0x10' is not a number";
+    QTest::newRow("hex-float") << "K1=0x1p3" << "K1" << "'0x1p3' is not a number";
+    QTest::newRow("trailing-text") << "K1=2abc" << "K1" << "'2abc' is not a number";
+    QTest::newRow("two-points") << "K1=1.2.3" << "K1" << "'1.2.3' is not a number";
+    QTest::newRow("double-sign") << "K1=+-1" << "K1" << "'+-1' is not a number";
+    QTest::newRow("nan-with-payload") << "K1=nan(1)" << "K1" << "'nan(1)' is not a number";
+    QTest::newRow("overflow") << "K1=1e999" << "K1" << "beyond what a double holds";
+    QTest::newRow("subnormal") << "mu_r=1e-320" << "mu_r" << "beyond what a double holds";
+    QTest::newRow("hex-in-a-list") << "w_d=0,0x1,0" << "w_d" << "is not a number";
+    QTest::newRow("switch-as-fraction") << "friction_spin=0.5" << "friction_spin" << "on or off";
     QTest::newRow("no-equals") << "mu" << "mu" << "NAME=VALUE";
 }
 
@@ -105,6 +122,27 @@ void TestParameters::rules() {
                  qPrintable(msg));
         QVERIFY2(msg.contains(rule), qPrintable(msg));
     }
+}
+
+void TestParameters::decimalsAreRead_data() {
+    QTest::addColumn<QString>("text");
+    QTest::addColumn<double>("value");
+    QTest::newRow("integer") << "16" << 16.0;
+    QTest::newRow("leading-plus") << "+2.5" << 2.5;
+    QTest::newRow("negative") << "-0.5" << -0.5;
+    QTest::newRow("point-first") << ".25" << 0.25;
+    QTest::newRow("point-last") << "3." << 3.0;
+    QTest::newRow("exponent") << "1e-4" << 1e-4;
+    QTest::newRow("capital-exponent") << "2.5E+3" << 2500.0;
+    QTest::newRow("zero-exponent-underflow") << "0e-500" << 0.0;
+}
+
+void TestParameters::decimalsAreRead() {
+    QFETCH(QString, text);
+    QFETCH(double, value);
+    double x = -1;
+    QCOMPARE(int(parseDecimal(text.toStdString(), x)), int(NumberText::Number));
+    QCOMPARE(x, value);
 }
 
 void TestParameters::suggestsCloseNames() {

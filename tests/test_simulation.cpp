@@ -15,7 +15,34 @@ private slots:
     void parameterChangeIsLoggedAndApplied();
     void samplesSurviveRestarts();
     void samplesHeldAcrossAChangeKeepTheOldSet();
+    void nonFiniteForcesAreAFailureNotLiftOff();
+    void stiffnessGuardSeesAcrossRestarts();
 };
+
+void TestSimulation::nonFiniteForcesAreAFailureNotLiftOff() {
+    // Issue 9, defect 4. v_eps = 1e-300 squares to 0: at rest the rolling law divides 0 by 0 and
+    // the normal force comes out NaN. The table refuses such a v_eps; a set that bypasses it
+    // must still not be reported as the robot leaving the floor.
+    Parameters p = presetWith("case2", {"mu_r=1"});
+    p.v_eps = 1e-300;
+    Simulation sim(p, SimulationSettings{});
+    QVERIFY(sim.status() == RunStatus::IntegratorFailure);
+    QVERIFY2(sim.stopReason().find("the model is not defined at this input") != std::string::npos, sim.stopReason().c_str());
+    QVERIFY(sim.stopReason().find("lift-off") == std::string::npos);
+    QCOMPARE(sim.events().back().kind, EventKind::Failure);
+}
+
+void TestSimulation::stiffnessGuardSeesAcrossRestarts() {
+    // Issue 9, defect 3. Rolling friction mu_r = 1 m over v_eps = 1e-6 m/s damps on a time scale
+    // of ~1.7e-8 s; the stick/slip switches and drift corrections it causes restart the stepper
+    // again and again, which used to reset the guard's window so that it never judged. The run
+    // must stop, as too stiff, within the first few windows of 20000 steps.
+    const Run run = simulate(presetWith("case2", {"mu_r=1", "v_eps=1e-6"}), 2.0);
+    QVERIFY(run.status == RunStatus::IntegratorFailure);
+    QVERIFY2(run.stopReason.find("too stiff") != std::string::npos, run.stopReason.c_str());
+    QVERIFY2(run.stopReason.find("rolling friction") != std::string::npos, run.stopReason.c_str());
+    QVERIFY(run.steps <= 3 * 20000);
+}
 
 void TestSimulation::framePacedRunIsTheSameRun() {
     // A GUI advances frame by frame (here 1/60 s of simulated time) without clipping steps at

@@ -2,6 +2,7 @@
 
 #include "parameterpanel.h"
 
+#include "core/runsettings.h"
 #include "core/sessionfile.h"
 
 #include <QAction>
@@ -408,17 +409,24 @@ QWidget* MainWindow::buildIntegratorPanel() {
     m_rtol = new QComboBox;
     m_rtol->setObjectName("rtol");
     m_atol = new QComboBox;
+    m_atol->setObjectName("atol");
     for (double v : kTolerances) m_rtol->addItem(QString::number(v, 'g', 2), v);
     for (double v : kTolerances) m_atol->addItem(QString::number(v * 1e-2, 'g', 2), v * 1e-2);
     m_rtol->setCurrentIndex(3);
     m_atol->setCurrentIndex(4);
     m_dt = new QComboBox;
-    for (double v : kSteps) m_dt->addItem(QString::number(v, 'g', 2) + " s", v);
+    m_dt->setObjectName("dt");
+    for (double v : kSteps) m_dt->addItem(QString::number(v, 'g', 2), v);
     m_dt->setCurrentIndex(3);
+    // A value may also be typed (Enter applies it); the run-settings table checks it.
+    for (QComboBox* combo : {m_rtol, m_atol, m_dt}) {
+        combo->setEditable(true);
+        combo->setInsertPolicy(QComboBox::InsertAtBottom);
+    }
     f->addRow(tr("Stepper"), m_stepper);
     f->addRow(tr("rtol"), m_rtol);
     f->addRow(tr("atol"), m_atol);
-    f->addRow(tr("rk4 step / first step"), m_dt);
+    f->addRow(tr("rk4 step / first step (s)"), m_dt);
     m_integratorRates = new QLabel;
     f->addRow(m_integratorRates);
     auto* note = new QLabel(tr("Watch the energy plot: rk4 with a coarse step drifts, dopri5 holds it."));
@@ -447,11 +455,31 @@ void MainWindow::postEditWithoutUndo(const Parameters& p) {
 }
 
 void MainWindow::applyIntegrator() {
+    // A typed value becomes an item without data: it is read and checked by the run-settings
+    // table, the very words --rtol, --atol, --dt and the files give for it.
+    const auto value = [](QComboBox* combo, const char* setting) {
+        const QVariant known = combo->currentData();
+        if (known.isValid()) return known.toDouble();
+        const double v = parseRunSetting(*findRunSetting(setting), combo->currentText().trimmed().toStdString());
+        combo->setItemData(combo->currentIndex(), v);
+        return v;
+    };
     IntegratorSettings s;
     s.stepper = static_cast<StepperKind>(m_stepper->currentData().toInt());
-    s.rtol = m_rtol->currentData().toDouble();
-    s.atol = m_atol->currentData().toDouble();
-    s.dt = m_dt->currentData().toDouble();
+    try {
+        s.rtol = value(m_rtol, "rtol");
+        s.atol = value(m_atol, "atol");
+        s.dt = value(m_dt, "dt");
+    } catch (const InputError& e) {
+        statusBar()->showMessage(tr("Integrator not changed: %1").arg(e.what()), 15000);
+        // Back to the settings in use; the refused text leaves the list.
+        const IntegratorSettings& in = m_last.integrator;
+        for (auto [combo, v] : {std::pair{m_rtol, in.rtol}, std::pair{m_atol, in.atol}, std::pair{m_dt, in.dt}}) {
+            if (!combo->currentData().isValid()) combo->removeItem(combo->currentIndex());
+            combo->setCurrentIndex(combo->findData(v));
+        }
+        return;
+    }
     m_thread->post([w = worker(), s] { w->setIntegrator(s); });
 }
 
