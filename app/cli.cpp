@@ -361,7 +361,10 @@ std::string helpText() {
          "                     a --sweep); each run's CSV and session, and sweep.csv, go to --out-dir\n"
          "  --jobs N           parallel runs of a sweep (default: one per core)\n"
          "  --out-dir DIR      the folder of a sweep's files (made if missing)\n"
-         "  --list-params      the parameter table (name, symbol, unit, default, range, when it applies)\n\n"
+         "  --list-params      the parameter table (name, symbol, unit, default, range, when it applies)\n"
+         "                     and the run-settings table (stepper, rtol, atol, dt, sample_dt, duration)\n"
+         "an option that does not apply to the mode (window, headless run, replay, sweep) is refused;\n"
+         "a sweep has at most " << kMaxSweepRuns << " runs\n\n"
          "presets:\n";
     for (const auto& p : presets()) o << "  " << p.name << "  " << p.title << ": " << p.lookFor << "\n";
     o << "\nexit codes: 0 success; 2 bad input (the message names the option or parameter);\n"

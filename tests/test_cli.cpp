@@ -40,6 +40,7 @@ private:
         p.start(GYROSPHERE_EXE, args);
         if (!p.waitForFinished(timeoutMs)) {
             p.kill();
+            p.waitForFinished(5000);
             return {-1, "", "timed out"};
         }
         return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),

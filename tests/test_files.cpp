@@ -242,7 +242,7 @@ void TestFiles::malformedParameterSetIsRefused_data() {
     QTest::newRow("empty name") << with([](QJsonObject& o) { o["name"] = ""; }) << "name: must not be empty";
     QTest::newRow("negative duration") << with([](QJsonObject& o) { o["duration"] = -1; })
                                        << "duration: duration = -1 is out of range (allowed: a time in s in [0, 1000000])";
-    // Issue 9, defect 3: a v_eps whose square a double cannot hold made the forces NaN.
+    // Issue 9, defect 4: a v_eps whose square a double cannot hold made the forces NaN.
     QTest::newRow("v_eps beyond what the law can take")
         << with([](QJsonObject& o) {
                QJsonObject p = o["parameters"].toObject();

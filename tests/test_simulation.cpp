@@ -33,15 +33,18 @@ void TestSimulation::nonFiniteForcesAreAFailureNotLiftOff() {
 }
 
 void TestSimulation::stiffnessGuardSeesAcrossRestarts() {
-    // Issue 9, defect 3. Rolling friction mu_r = 1 m over v_eps = 1e-6 m/s damps on a time scale
-    // of ~1.7e-8 s; the stick/slip switches and drift corrections it causes restart the stepper
-    // again and again, which used to reset the guard's window so that it never judged. The run
-    // must stop, as too stiff, within the first few windows of 20000 steps.
-    const Run run = simulate(presetWith("case2", {"mu_r=1", "v_eps=1e-6"}), 2.0);
+    // Issue 9, defect 3. Rolling friction mu_r = 1 m over v_eps = 1e-12 m/s damps on a time
+    // scale of ~1.7e-14 s; the stick/slip switches and drift corrections it causes restart the
+    // stepper every few steps, which used to reset the guard's window so that it never judged
+    // (the run went on for hours). The table now refuses such a v_eps; the guard must hold on
+    // its own for a set that bypasses the table, stopping within its first window of 20000 steps.
+    Parameters p = presetWith("case2", {"mu_r=1"});
+    p.v_eps = 1e-12;
+    const Run run = simulate(p, 2.0);
     QVERIFY(run.status == RunStatus::IntegratorFailure);
     QVERIFY2(run.stopReason.find("too stiff") != std::string::npos, run.stopReason.c_str());
     QVERIFY2(run.stopReason.find("rolling friction") != std::string::npos, run.stopReason.c_str());
-    QVERIFY(run.steps <= 3 * 20000);
+    QVERIFY(run.steps <= 20000);
 }
 
 void TestSimulation::framePacedRunIsTheSameRun() {
