@@ -46,8 +46,8 @@ const std::vector<ParamSpec> kTable = {
      "internal drive friction: torque -mu_i omega_21 on the gyro case, opposite on the shell", Applies::Live, &P::mu_i, "friction", 0, 1},
     {"v_eps", "v_eps", "m/s", ParamKind::Scalar, "1e-4", 1e-6, 1, false,
      "regularisation of the rolling friction at rest: |r0_dot| is taken as sqrt(|r0_dot|^2 + v_eps^2). Near rest the "
-     "law damps on a time scale of about 0.017 v_eps/mu_r s; below about 2e-5 s (v_eps under about 1e-3 mu_r per s, "
-     "so 1e-3 m/s at mu_r = 1) explicit steppers cannot follow it and the run stops as too stiff",
+     "law damps on a time scale of about 0.017 v_eps/mu_r s; below about 1e-6 s (v_eps under about 6e-5 mu_r per s, "
+     "so 6e-5 m/s at mu_r = 1) explicit steppers cannot follow it and the run stops as too stiff",
      Applies::Live, &P::v_eps, "friction", 1e-05, 0.01},
     {"controller", "", "", ParamKind::Choice, "feedback", 0, 2, false,
      "motor controller: none, impulse (controller 1) or feedback (controller 2)", Applies::Live, &P::controller, "controller", 0, 2},

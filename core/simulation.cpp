@@ -15,11 +15,12 @@ constexpr double kNormDriftLimit = 1e-9;       // |p|, |q| drift that triggers a
 // equations have become too stiff or too fast for explicit steppers (a tiny v_eps with a large
 // mu_r, gains of 1000, a rotor at 1e4 rad/s under a tight rtol), and going on would take many
 // minutes or hours. The window spans restarts (events, drift corrections, segment boundaries):
-// a run that restarts every few steps is judged too. At the limit a run takes 2e4 steps per
-// simulated second; a hard case's dopri5 step costs 30-40 us here, so under a second of wall
-// time per simulated second. rk4's smallest step (1e-4 s, the run-settings table) is above it.
+// a run that restarts every few steps is judged too. At the limit a run takes 5e4 steps per
+// simulated second; a hard case's dopri5 step costs 30-40 us here, so up to 2 s of wall time per
+// simulated second (case1 with a 100 N m impulse averages 7.7e-5 s and runs; with 300 N m,
+// 1.6e-5 s and stops). rk4's smallest step (1e-4 s, the run-settings table) is above it.
 constexpr long kStiffWindow = 20000;
-constexpr double kMinMeanStep = 5e-5;  // s
+constexpr double kMinMeanStep = 2e-5;  // s
 // Rates and speeds beyond which the run has left any physical meaning (a rotor at 1e5 rad/s
 // turns at a million rpm): the run stops there instead of integrating ever faster motion.
 constexpr double kMaxAngularRate = 1e5;  // rad/s, any body
@@ -349,9 +350,9 @@ bool Simulation::handleEvents(const SampleSink& sink) {
 std::string Simulation::tooStiffReason(double meanStep) const {
     const auto& integ = m_settings.integrator;
     std::string why = "too stiff or too fast for " + std::string(stepperName(integ.stepper)) +
-                      fmt(" at t = %.9f s: its steps average %.2g s over the last 20000 (a run may take at most 2e4 "
-                          "steps per simulated second)",
-                          time(), meanStep);
+                      fmt(" at t = %.9f s: its steps average %.2g s over the last %g", time(), meanStep,
+                          static_cast<double>(kStiffWindow)) +
+                      fmt(" (a run may take at most %g steps per simulated second)", 1.0 / kMinMeanStep);
     // The rolling friction law (mu_r/|v|_eps) v x lambda_Phi acts near rest like a damper of
     // rate mu_r lambda_Phi / (|v|_eps r m_eff): with a large mu_r over a tiny v_eps it is the cause.
     const Parameters& p = m_params;
@@ -392,12 +393,12 @@ std::string Simulation::beyondPhysicalMeaning(const State& x) const {
     const char* body = rate == w1.norm() ? "the shell turns" : rate == w2.norm() ? "the gyro case turns" : "the rotor spins";
     if (speed > kMaxSpeed)
         return fmt("speeds beyond any physical meaning at t = %.9f s: the centre moves at %.3g m/s (the model stops "
-                   "at 1e4 m/s); the torques or initial rates given drive the robot far past what it can take",
-                   time(), speed);
+                   "at %g m/s); the torques or initial rates given drive the robot far past what it can take",
+                   time(), speed, kMaxSpeed);
     return fmt("speeds beyond any physical meaning at t = %.9f s: ", time()) + body +
-           fmt(" at %.3g rad/s (the model stops at 1e5 rad/s, about a million rpm); the torques or initial rates "
+           fmt(" at %.3g rad/s (the model stops at %g rad/s, about a million rpm); the torques or initial rates "
                "given drive the robot far past what it can take",
-               rate);
+               rate, kMaxAngularRate);
 }
 
 RunStatus Simulation::advanceTo(double tEnd, const SampleSink& sink, bool stopExactly) {

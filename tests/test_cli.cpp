@@ -209,7 +209,7 @@ void TestCli::unboundedRunsStop_data() {
     QTest::addColumn<QStringList>("reason");
     const auto row = [](const char* name, QStringList args, QStringList reason) { QTest::newRow(name) << args << reason; };
     row("impulse-of-1000-N-m-for-1e6-s", {"--preset", "case1", "--set", "impulse=1000,1000,1000", "--set", "impulse_t=1000000"},
-        {"too stiff or too fast for dopri5", "a run may take at most 2e4 steps per simulated second", "the fastest body turns at"});
+        {"too stiff or too fast for dopri5", "a run may take at most 50000 steps per simulated second", "the fastest body turns at"});
     row("rolling-friction-mu_r-1-v_eps-1e-6-case2", {"--preset", "case2", "--set", "mu_r=1", "--set", "v_eps=1e-6"},
         {"too stiff", "the rolling friction acts on a time scale of", "raise v_eps or lower mu_r"});
     row("rolling-friction-mu_r-1-v_eps-1e-6-case3", {"--preset", "case3", "--set", "mu_r=1", "--set", "v_eps=1e-6"},
