@@ -57,14 +57,16 @@ const std::vector<ParamSpec> kTable = {
     {"K2", "K2", "N m s/rad", ParamKind::Scalar, "1.0", 0, 1000, false,
      "controller 2 gain damping the nutation of the inner subsystem", Applies::Live, &P::K2, "controller", 0, 5},
     {"theta_dot0", "theta_dot(0)", "rad/s", ParamKind::Scalar, "100", -1e4, 1e4, false,
-     "initial rotor rate relative to the gyro case", Applies::AtReset, &P::theta_dot0, "bodies", -300, 300},
+     "initial rotor rate relative to the gyro case; the nutation period is about 25/|theta_dot0| s, so near 1e4 "
+     "rad/s a tight rtol (1e-14) needs more steps than a run may take and it stops as too fast", Applies::AtReset, &P::theta_dot0, "bodies", -300, 300},
     {"w_d", "omega_10d", "rad/s", ParamKind::Vector, "0,1.0,0", -100, 100, false,
      "desired shell angular velocity of controller 2 for t < t_d, inertial a^(0); [0,w,0] rolls along +x at r w",
      Applies::Live, &P::w_d, "controller", -3, 3},
     {"t_d", "t_d", "s", ParamKind::Scalar, "5", 0, kBig, false,
      "time at which controller 2's desired velocity steps to zero", Applies::Live, &P::t_d, "controller", 0, 60},
     {"impulse", "tau2", "N m", ParamKind::Vector, "0,1.0,0", -1000, 1000, false,
-     "motor torque of controller 1 while the impulse lasts, case frame a^(2)", Applies::Live, &P::impulse, "controller", -3, 3},
+     "motor torque of controller 1 while the impulse lasts, case frame a^(2); over the default 0.08 s, 100 N m "
+     "still runs, 300 N m spins the bodies faster than the steppers follow and the run stops", Applies::Live, &P::impulse, "controller", -3, 3},
     {"impulse_t", "", "s", ParamKind::Scalar, "0.08", 0, kBig, false, "duration of controller 1's impulse",
      Applies::Live, &P::impulse_t, "controller", 0, 1},
     {"impulse_start", "", "s", ParamKind::Scalar, "0", 0, kBig, false, "start time of controller 1's impulse",
