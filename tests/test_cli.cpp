@@ -319,6 +319,13 @@ void TestCli::listsEveryParameter() {
     for (const auto& spec : gyro::parameterTable())
         QVERIFY2(r.out.contains(QRegularExpression(QString("^") + spec.name + " ", QRegularExpression::MultilineOption)),
                  spec.name);
+    // The run settings too, each with its option and allowed range.
+    for (const auto& spec : gyro::runSettingTable()) {
+        const QString line = QString("^") + spec.name + " +" + QRegularExpression::escape(spec.option) + " .*" +
+                             QRegularExpression::escape(QString::fromStdString(gyro::allowedText(spec))) + "$";
+        QVERIFY2(r.out.contains(QRegularExpression(line, QRegularExpression::MultilineOption)), spec.name);
+    }
+    QVERIFY(r.out.contains("a sweep at most 10000 runs"));
     const Result h = run({"--help"});
     QCOMPARE(h.code, 0);
     QVERIFY(h.out.contains("--headless") && h.out.contains("exit codes"));
