@@ -91,8 +91,12 @@ def main():
             page.append(".fi")
         elif heading in ("options", "presets"):
             page.append(".SH " + heading.upper())
-            for term, text in items(body):
+            entries = [line for line in body if line.startswith(" ")]
+            notes = [line for line in body if not line.startswith(" ")]  # plain text after the entries
+            for term, text in items(entries):
                 page += [".TP", "\\fB" + roff(term) + "\\fR", roff(text)]
+            if notes:
+                page += [".PP", roff(" ".join(notes))]
         elif heading == "exit codes":
             page.append(".SH EXIT STATUS")
             text = " ".join(line.strip() for line in body)
