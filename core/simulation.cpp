@@ -15,7 +15,7 @@ constexpr double kNormDriftLimit = 1e-9;       // |p|, |q| drift that triggers a
 // equations have become too stiff for explicit steppers (a tiny v_eps with a large mu_r, say),
 // and going on would hang the program for hours.
 constexpr long kStiffWindow = 20000;
-constexpr double kMinMeanStep = 1e-7;  // s                 // contact switch, lift-off, slip speed floor
+constexpr double kMinMeanStep = 1e-7;  // s
 // s: the longest extrapolation from the slip-speed floor to |Psi| = 0 (see eventValues).
 constexpr double kMaxStickExtrapolation = 1e-6;
 
@@ -69,7 +69,7 @@ Sample makeSample(double t, const State& x, const SegmentContext& ctx) {
 Simulation::Simulation(const Parameters& params, const SimulationSettings& settings)
     : m_params(params), m_settings(settings) {
     m_context.params = &m_params;
-    m_stepper = makeStepper(m_settings.integrator);
+    m_stepper = makeStepper(m_settings.integrator, m_settings.sampleInterval);
     reset();
 }
 
@@ -79,7 +79,7 @@ double Simulation::time() const { return m_stepper->time(); }
 double Simulation::previousStepTime() const { return m_stepper->previousTime(); }
 
 void Simulation::reset() {
-    m_stepper = makeStepper(m_settings.integrator);
+    m_stepper = makeStepper(m_settings.integrator, m_settings.sampleInterval);
     m_status = RunStatus::Running;
     m_stopReason.clear();
     m_events.clear();
@@ -276,7 +276,7 @@ bool Simulation::handleEvents(const SampleSink& sink) {
         return false;
     }
 
-    emitSamples(tEvent, sink);
+    holdPendingSamples(tEvent);  // the restart at the event forgets this step
     m_stepper->stateAt(rhs, tEvent, x);
     ContactSolution c;
     State dxdt;
@@ -293,6 +293,7 @@ bool Simulation::handleEvents(const SampleSink& sink) {
         which = 0;
     }
     if (which == 1) {
+        emitSamples(tEvent, sink);  // the run ends here: every sample up to the end goes out
         stop(RunStatus::LiftOff,
              fmt("lift-off at t = %.9f s: the normal force fell to zero (the robot would leave the floor, which "
                  "the model does not cover)",
@@ -301,6 +302,7 @@ bool Simulation::handleEvents(const SampleSink& sink) {
         return true;
     }
     if (++m_eventsAtOneInstant > kMaxEventsAtOneInstant) {
+        emitSamples(tEvent, sink);
         stop(RunStatus::IntegratorFailure,
              fmt("stick/slip chattering at t = %.9f s: more than 50 switches without progress", tEvent), tEvent);
         return true;
@@ -381,29 +383,32 @@ RunStatus Simulation::advance(double tEnd, const SampleSink& sink, Stop mode, do
         const State& x = m_stepper->state();
         const double drift = std::max(std::abs(quatAt(x, idx::p).norm() - 1), std::abs(quatAt(x, idx::q).norm() - 1));
         const bool atBoundary = time() >= boundary - timeSlack(boundary);
-        if (atBoundary)
-            restart(x, boundary);  // a discontinuity (or the exact end): the stepper restarts here
-        else if (drift > kNormDriftLimit)
-            restart(x, time());
+        if (atBoundary || drift > kNormDriftLimit) {
+            // A restart forgets the step; the samples inside it past tEnd are taken first.
+            holdPendingSamples(time());
+            restart(x, atBoundary ? boundary : time());  // at a discontinuity, or to correct the drift
+        }
     }
+    emitSamples(std::min(time(), tEnd), sink);
     return RunStatus::Finished;
 }
 
-void Simulation::holdPendingSamples() {
-    // A restart forgets the last step; samples inside it that were not yet emitted are kept.
+void Simulation::holdPendingSamples(double upTo) {
+    // A restart forgets the last step; samples inside it up to the restart, not yet emitted, are
+    // taken from it now, with the state, set and contact mode they belong to.
     const double h = m_settings.sampleInterval;
-    while (static_cast<double>(m_nextSample) * h <= time() + timeSlack(time())) {
+    while (static_cast<double>(m_nextSample) * h <= upTo + timeSlack(upTo)) {
         m_pendingSamples.push_back(sampleAt(static_cast<double>(m_nextSample) * h));
         ++m_nextSample;
     }
 }
 
 void Simulation::setIntegratorSettings(const IntegratorSettings& settings) {
-    holdPendingSamples();
+    holdPendingSamples(time());
     const State x = m_stepper->state();
     const double t = time();
     m_settings.integrator = settings;
-    m_stepper = makeStepper(settings);
+    m_stepper = makeStepper(settings, m_settings.sampleInterval);
     char detail[160];
     std::snprintf(detail, sizeof detail, "integrator: %s, rtol %g, atol %g, dt %g", stepperName(settings.stepper),
                   settings.rtol, settings.atol, settings.dt);
@@ -429,7 +434,7 @@ bool Simulation::setParameters(const Parameters& p, std::string* error) {
     if (changes.empty()) return true;
     const double t = time();
     // The samples inside the last step belong to the old set: their forces and torques too.
-    holdPendingSamples();
+    holdPendingSamples(t);
     m_params = next;
     m_events.push_back({t, EventKind::ParameterChange, changes});
     State x = m_stepper->state();

@@ -112,7 +112,7 @@ private:
     bool handleEvents(const SampleSink& sink);
     void stop(RunStatus status, const std::string& reason, double t);
     void project(State& x) const;
-    void holdPendingSamples();
+    void holdPendingSamples(double upTo);
 
     Parameters m_params;
     SimulationSettings m_settings;

@@ -8,6 +8,7 @@
 #include <boost/numeric/odeint.hpp>
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace gyro {
 
@@ -42,6 +43,16 @@ bool parseStepper(const std::string& name, StepperKind& out) {
 
 namespace {
 
+constexpr int kMaxShrinks = 30;  // a trial step ending non-finite is shortened tenfold at most this often
+
+bool allFinite(const State& x) {
+    return std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); });
+}
+
+[[noreturn]] void noFiniteStep(double t) {
+    throw std::runtime_error("no step from t = " + std::to_string(t) + " s stays finite, however short");
+}
+
 // Steppers with their own dense output: dopri5 and Bulirsch-Stoer.
 template <class Dense>
 class DenseDriver final : public StepperDriver {
@@ -53,17 +64,13 @@ public:
     }
     void step(const Rhs& rhs, double tMax, double tLand) override {
         const double t = m_dense.current_time();
+        m_start = m_dense.current_state();
         // Clip the trial step so that the step ends on tMax at the latest.
-        if (t + m_dense.current_time_step() > tMax) m_dense.initialize(m_dense.current_state(), t, tMax - t);
-        if (std::isfinite(tLand)) {
-            m_start = m_dense.current_state();
-            m_dense.do_step(rhs);
-            if (m_dense.current_time() > tLand) {
-                m_dense.initialize(m_start, t, tLand - t);
-                m_dense.do_step(rhs);
-            }
-        } else {
-            m_dense.do_step(rhs);
+        if (t + m_dense.current_time_step() > tMax) m_dense.initialize(m_start, t, tMax - t);
+        finiteStep(rhs, t);
+        if (m_dense.current_time() > tLand) {
+            m_dense.initialize(m_start, t, tLand - t);
+            finiteStep(rhs, t);
         }
         // A clipped step says little about the step size the dynamics allow: keep the larger.
         m_trialStep = std::max(m_dense.current_time_step(), m_trialStep * 0.5);
@@ -80,6 +87,15 @@ public:
     const State& state() const override { return m_dense.current_state(); }
 
 private:
+    void finiteStep(const Rhs& rhs, double t) {
+        m_dense.do_step(rhs);
+        for (int shrink = 0; !allFinite(m_dense.current_state()); ++shrink) {
+            if (shrink == kMaxShrinks) noFiniteStep(t);
+            m_dense.initialize(m_start, t, 0.1 * (m_dense.current_time() - t));
+            m_dense.do_step(rhs);
+        }
+    }
+
     Dense m_dense;
     double m_trialStep;
     State m_start{};
@@ -102,13 +118,12 @@ public:
         if constexpr (Controlled) {
             double dt = std::min(m_stepSize, tMax - m_t);
             const double requested = dt;
-            odeint::failed_step_checker failures;
-            while (m_stepper.try_step(rhs, m_x, m_t, dt) == odeint::fail) failures();
+            finiteStep(rhs, dt);
             if (m_t > tLand) {
                 m_x = m_previous;
                 m_t = m_tPrevious;
                 dt = tLand - m_t;
-                while (m_stepper.try_step(rhs, m_x, m_t, dt) == odeint::fail) failures();
+                finiteStep(rhs, dt);
                 if (m_t > tLand) m_t = tLand;  // rounding of t + dt
             }
             // try_step proposes the next step; a clipped step's proposal is kept only if larger.
@@ -138,6 +153,19 @@ public:
     const State& state() const override { return m_x; }
 
 private:
+    // One accepted step from (m_previous, m_tPrevious) with trial dt (dt becomes the proposal).
+    void finiteStep(const Rhs& rhs, double& dt) requires Controlled {
+        odeint::failed_step_checker failures;
+        for (int shrink = 0;; ++shrink) {
+            while (m_stepper.try_step(rhs, m_x, m_t, dt) == odeint::fail) failures();
+            if (allFinite(m_x)) return;
+            if (shrink == kMaxShrinks) noFiniteStep(m_tPrevious);
+            dt = 0.1 * (m_t - m_tPrevious);
+            m_x = m_previous;
+            m_t = m_tPrevious;
+        }
+    }
+
     Stepper m_stepper;
     double m_stepSize;
     State m_x{}, m_previous{};
@@ -146,23 +174,24 @@ private:
 
 }  // namespace
 
-std::unique_ptr<StepperDriver> makeStepper(const IntegratorSettings& s) {
+std::unique_ptr<StepperDriver> makeStepper(const IntegratorSettings& s, double maxStep) {
+    const double first = std::min(s.dt, maxStep);
     switch (s.stepper) {
     case StepperKind::Dopri5: {
-        auto dense = odeint::make_dense_output(s.atol, s.rtol, odeint::runge_kutta_dopri5<State>());
-        return std::make_unique<DenseDriver<decltype(dense)>>(dense, s.dt);
+        auto dense = odeint::make_dense_output(s.atol, s.rtol, maxStep, odeint::runge_kutta_dopri5<State>());
+        return std::make_unique<DenseDriver<decltype(dense)>>(dense, first);
     }
     case StepperKind::BulirschStoer: {
-        odeint::bulirsch_stoer_dense_out<State> dense(s.atol, s.rtol);
-        return std::make_unique<DenseDriver<decltype(dense)>>(dense, s.dt);
+        odeint::bulirsch_stoer_dense_out<State> dense(s.atol, s.rtol, 1.0, 1.0, maxStep);
+        return std::make_unique<DenseDriver<decltype(dense)>>(dense, first);
     }
     case StepperKind::Rkck54: {
-        auto controlled = odeint::make_controlled(s.atol, s.rtol, odeint::runge_kutta_cash_karp54<State>());
-        return std::make_unique<ResteppingDriver<decltype(controlled), true>>(controlled, s.dt);
+        auto controlled = odeint::make_controlled(s.atol, s.rtol, maxStep, odeint::runge_kutta_cash_karp54<State>());
+        return std::make_unique<ResteppingDriver<decltype(controlled), true>>(controlled, first);
     }
     case StepperKind::Rkf78: {
-        auto controlled = odeint::make_controlled(s.atol, s.rtol, odeint::runge_kutta_fehlberg78<State>());
-        return std::make_unique<ResteppingDriver<decltype(controlled), true>>(controlled, s.dt);
+        auto controlled = odeint::make_controlled(s.atol, s.rtol, maxStep, odeint::runge_kutta_fehlberg78<State>());
+        return std::make_unique<ResteppingDriver<decltype(controlled), true>>(controlled, first);
     }
     case StepperKind::Rk4:
         return std::make_unique<ResteppingDriver<odeint::runge_kutta4<State>, false>>(odeint::runge_kutta4<State>(),

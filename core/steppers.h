@@ -55,6 +55,10 @@ protected:
     long m_steps = 0;
 };
 
-std::unique_ptr<StepperDriver> makeStepper(const IntegratorSettings& settings);
+// No step of an adaptive stepper is longer than maxStep (s): at rest the error estimate is zero
+// and the steps would otherwise grow without bound, so that a change made in the window would
+// wait for a step of many seconds to end. A trial step that ends non-finite is taken again from
+// its start, ten times shorter (odeint itself accepts it: its error test NaN > 1 is false).
+std::unique_ptr<StepperDriver> makeStepper(const IntegratorSettings& settings, double maxStep);
 
 }  // namespace gyro

@@ -2,6 +2,9 @@
 // integrator changes are logged boundaries; samples stay at exact multiples through them.
 #include "support.h"
 
+#include "core/export.h"
+#include "core/session.h"
+
 #include <QtTest>
 
 using namespace gyro;
@@ -15,6 +18,10 @@ private slots:
     void parameterChangeIsLoggedAndApplied();
     void samplesSurviveRestarts();
     void samplesHeldAcrossAChangeKeepTheOldSet();
+    void driveFromRestAfterARest_data();
+    void driveFromRestAfterARest();
+    void inadmissibleStickAtARestartSlips();
+    void samplesInsideAStepEndingAtABoundaryKeepTheirSet();
 };
 
 void TestSimulation::framePacedRunIsTheSameRun() {
@@ -101,6 +108,103 @@ void TestSimulation::samplesHeldAcrossAChangeKeepTheOldSet() {
     QCOMPARE(fromChanged.contact.motorTorque, fromPlain.contact.motorTorque);  // K1 = 1 still
     QCOMPARE(fromChanged.contact.frictionForce, fromPlain.contact.frictionForce);
     QCOMPARE(fromChanged.contact.normalForce, fromPlain.contact.normalForce);
+}
+
+void TestSimulation::driveFromRestAfterARest_data() {
+    QTest::addColumn<double>("changeAt");
+    QTest::newRow("after 0.2 s at rest") << 0.2;
+    QTest::newRow("after 5 s at rest") << 5.0;
+    QTest::newRow("after 30 s at rest") << 30.0;
+}
+
+void TestSimulation::driveFromRestAfterARest() {
+    // Free play at rest: the error estimate is zero, so the adaptive steps grow. The set-point
+    // change of the manual drive (omega_10d = [0, 1.5, 0] rad/s, K1 = 1) must then drive the
+    // shell along +x towards r w = 0.225 m/s, as it does from t = 0.
+    QFETCH(double, changeAt);
+    Session session;
+    session.presetName = "free";
+    session.start = presetWith("free");
+    session.duration = changeAt + 2.0;
+    session.timeline.push_back({changeAt, ChangeKind::ManualDrive, {{"w_d", "0,1.5,0"}, {"t_d", "1e6"}}, {}});
+    std::vector<Sample> samples;
+    const auto sim = replaySession(session, [&](const Sample& s) { samples.push_back(s); });
+    QVERIFY2(sim->status() == RunStatus::Running || sim->status() == RunStatus::Finished, sim->stopReason().c_str());
+    QCOMPARE(samples.back().t, session.duration);
+    for (const Sample& s : samples)
+        for (double v : s.x) QVERIFY(std::isfinite(v));
+    // The drive torque (about 1.5 N m at the start) needs a stick force of about 8.8 N, far
+    // inside the cone mu lambda_Phi = 37.7 N: the contact sticks throughout.
+    for (const Event& e : sim->events()) QVERIFY2(e.kind == EventKind::ParameterChange, e.detail.c_str());
+    const double vx = samples.back().x[idx::v];
+    QVERIFY2(vx > 0.1 && vx < 0.3, qPrintable(QString("v_x = %1 m/s").arg(vx)));
+}
+
+void TestSimulation::inadmissibleStickAtARestartSlips() {
+    // At rest (Psi = 0) a change that puts the stick force outside the cone: the contact slips
+    // from that instant with the kinetic force along the stick force that could not be held
+    // (MODEL.md section 4), the slip velocity opposite it, and re-sticks once Psi = 0 again.
+    Session session;
+    session.presetName = "free";
+    session.start = presetWith("free");
+    session.duration = 3.0;
+    // K1 = 50 asks a torque of 75 N m at once; mu = 0.05 holds at most 2.4 N.
+    session.timeline.push_back({0.5, ChangeKind::Parameters, {{"w_d", "0,1.5,0"}, {"t_d", "0.6"}, {"K1", "50"},
+                                                              {"mu", "0.05"}, {"mu_k", "0.03"}}, {}});
+    std::vector<Sample> samples;
+    const auto sim = replaySession(session, [&](const Sample& s) { samples.push_back(s); });
+    QVERIFY2(sim->status() == RunStatus::Running || sim->status() == RunStatus::Finished, sim->stopReason().c_str());
+    const auto& events = sim->events();
+    QVERIFY(events.size() >= 3);
+    QVERIFY(events[0].kind == EventKind::ParameterChange);
+    QVERIFY(events[1].kind == EventKind::StickToSlip);
+    QCOMPARE(events[1].t, 0.5);
+    bool restuck = false;
+    for (const Event& e : events) restuck = restuck || e.kind == EventKind::SlipToStick;
+    QVERIFY(restuck);
+    // Just after the change: slipping, the slip velocity against the friction force.
+    const Sample& after = samples[51];  // t = 0.51 s
+    QCOMPARE(after.t, 0.51);
+    QVERIFY(after.slipping);
+    QVERIFY(after.slipVelocity.norm() > 0);
+    QVERIFY(after.slipVelocity.dot(after.contact.frictionForce) < 0);
+    for (const Sample& s : samples)
+        for (double v : s.x) QVERIFY(std::isfinite(v));
+}
+
+void TestSimulation::samplesInsideAStepEndingAtABoundaryKeepTheirSet() {
+    // Case 1 waiting at rest for its impulse at 5 s, paced in frames of 8x (1/30 s each): the
+    // step that ends on the boundary at 5 s lies past the shown time, and a kick made at the
+    // end of that step must leave the samples before it as the replay has them: at rest, with
+    // no motor torque and no friction force. Every column equal, to the bit.
+    Parameters p = presetWith("case1");
+    p.impulse_start = 5.0;
+    Simulation sim(p, SimulationSettings{});
+    std::vector<Sample> shown;
+    const auto sink = [&](const Sample& s) { shown.push_back(s); };
+    Session session{"case1", p, SimulationSettings{}, 0, {}};
+    double t = 0;
+    for (; t < 4.0; t += 1.0 / 30.0) {
+        sim.advanceTo(t, sink, false);
+        if (t > 3.09 && session.timeline.empty()) {
+            Parameters kicked = sim.parameters();
+            kicked.impulse_start = sim.time();
+            session.timeline.push_back({sim.time(), ChangeKind::Kick, liveDifferences(sim.parameters(), kicked), {}});
+            QVERIFY(sim.setParameters(kicked));
+        }
+    }
+    session.duration = t - 1.0 / 30.0;
+    std::vector<Sample> replayed;
+    replaySession(session, [&](const Sample& s) { replayed.push_back(s); });
+    QCOMPARE(shown.size(), replayed.size());
+    for (std::size_t i = 0; i < shown.size(); ++i) {
+        const CsvRow a = csvRow(shown[i]), b = csvRow(replayed[i]);
+        for (std::size_t k = 0; k < a.size(); ++k)
+            QVERIFY2(a[k] == b[k], qPrintable(QString("t = %1 s, column %2: %3 against %4").arg(shown[i].t).arg(k).arg(a[k]).arg(b[k])));
+    }
+    const double kickAt = session.timeline.front().t;
+    for (const Sample& s : shown)
+        if (s.t < kickAt) QCOMPARE(s.contact.motorTorque.norm(), 0.0);
 }
 
 QTEST_APPLESS_MAIN(TestSimulation)
