@@ -21,6 +21,10 @@ int runGui(int& argc, char** argv, const CommandLine& cl) {
     options.parameters = cl.parameters;
     options.settings = cl.settings;
     options.session = cl.session;
+    if (cl.loadedSet) {
+        options.runLength = cl.loadedSet->duration;
+        options.runTitle = cl.loadedSet->title;
+    }
     // Scripted pictures are made from the command line alone; a plain start remembers.
     options.useSettings = cl.screenshotPath.empty();
     QString restoreNote;

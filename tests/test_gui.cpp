@@ -32,6 +32,18 @@ WindowOptions options(const char* preset) {
     return o;
 }
 
+// Picks "manual drive" as a user would; the drive keys go to the active window only.
+bool chooseManualDrive(MainWindow& w) {
+    if (!QTest::qWaitForWindowActive(&w)) return false;
+    auto* controller = w.findChild<QComboBox*>("controller");
+    controller->setCurrentIndex(3);
+    emit controller->activated(3);
+    QElapsedTimer clock;
+    clock.start();
+    while (w.worker()->currentParameters().t_d != 1e6 && clock.elapsed() < 5000) QTest::qWait(5);
+    return w.worker()->currentParameters().t_d == 1e6;
+}
+
 }  // namespace
 
 class TestGui : public QObject {
@@ -54,6 +66,11 @@ private slots:
     void parameterSetSavesAndLoads();
     void settingsRememberTheLastParameters();
     void wholeRunBeyondMemoryIsReplayedForExport();
+    void heldDriveKeyIsOneChange();
+    void kickIsNotPartOfTheReset();
+    void resetKeepsTheUndoHistory();
+    void openedSessionClearsThePlots();
+    void runPausesAtItsEnd();
 };
 
 void TestGui::buildsWithFallbackView() {
@@ -207,11 +224,7 @@ void TestGui::thousandsOfChangesWhileRunning() {
 void TestGui::manualDriveFollowsTheKeys() {
     MainWindow w(options("free"));
     w.show();
-    QVERIFY(QTest::qWaitForWindowActive(&w));
-    auto* controller = w.findChild<QComboBox*>("controller");
-    controller->setCurrentIndex(3);
-    emit controller->activated(3);  // as a user's choice of "manual drive"
-    QTRY_COMPARE(w.worker()->currentParameters().t_d, 1e6);
+    QVERIFY(chooseManualDrive(w));
     // Up rolls the sphere along +x: the desired shell rate is +y (MODEL.md section 5).
     QTest::keyPress(&w, Qt::Key_Up);
     QTRY_COMPARE(w.worker()->currentParameters().w_d, Vec3(0, 1.5, 0));
@@ -404,6 +417,137 @@ void TestGui::wholeRunBeyondMemoryIsReplayedForExport() {
         writeCsvRow(kept, w.exportRows()[i]);
         QCOMPARE(lines[static_cast<int>(401 - 150 + 1 + i)] + "\n", QByteArray::fromStdString(kept.str()));
     }
+}
+
+void TestGui::heldDriveKeyIsOneChange() {
+    // X autorepeat, without a window manager, sends a release and a press about 30 times a
+    // second while a key is held, none marked as autorepeat: the held key is still one change
+    // at the press and one at the release in the run's timeline.
+    MainWindow w(options("free"));
+    w.show();
+    QVERIFY(chooseManualDrive(w));
+    w.play();
+    QTest::keyPress(&w, Qt::Key_Up);
+    for (int i = 0; i < 20; ++i) {
+        QTest::qWait(33);
+        QTest::keyRelease(&w, Qt::Key_Up);
+        QTest::keyPress(&w, Qt::Key_Up);
+        QCOMPARE(w.worker()->currentParameters().w_d.y(), 1.5);
+    }
+    QTest::keyRelease(&w, Qt::Key_Up);
+    QTRY_COMPARE(w.worker()->currentParameters().w_d.y(), 0.0);
+    int drives = 0;
+    for (const auto& c : w.worker()->sessionRecord().timeline) drives += c.kind == ChangeKind::ManualDrive;
+    QCOMPARE(drives, 2);
+}
+
+void TestGui::kickIsNotPartOfTheReset() {
+    // Case 1: a kick at t > 0 is an event of that run; Reset starts the preset again, with
+    // its own impulse at t = 0 (0.098 m/s along -x right after it, MODEL.md section 7).
+    MainWindow w(options("case1"));
+    w.show();
+    w.play();
+    QTRY_VERIFY(w.lastSnapshot().t > 0.5);
+    w.findChild<QPushButton*>("kick")->click();
+    QTRY_VERIFY(w.worker()->currentParameters().impulse_start > 0.5);
+    const int generation = w.lastSnapshot().generation;
+    w.findChild<QPushButton*>("reset")->click();
+    QTRY_VERIFY(w.lastSnapshot().generation != generation);
+    QCOMPARE(w.worker()->currentParameters().impulse_start, 0.0);
+    QCOMPARE(w.lastSnapshot().resetParameters.impulse_start, 0.0);
+    w.play();
+    QTRY_VERIFY(w.lastSnapshot().t > 0.2);
+    QVERIFY2(w.lastSnapshot().sample.x[idx::v] < -0.09, qPrintable(QString::number(w.lastSnapshot().sample.x[idx::v])));
+    // A slider edit is the user's set: it stays after a reset.
+    w.findChild<QDoubleSpinBox*>("param-mu_i")->setValue(0.5);
+    QTRY_COMPARE(w.worker()->currentParameters().mu_i, 0.5);
+    const int again = w.lastSnapshot().generation;
+    w.findChild<QPushButton*>("reset")->click();
+    QTRY_VERIFY(w.lastSnapshot().generation != again);
+    QCOMPARE(w.worker()->currentParameters().mu_i, 0.5);
+    QCOMPARE(w.worker()->currentParameters().impulse_start, 0.0);
+}
+
+void TestGui::resetKeepsTheUndoHistory() {
+    MainWindow w(options("case2"));
+    w.show();
+    QTRY_VERIFY(w.framesHandled() > 2);
+    auto* spin = w.findChild<QDoubleSpinBox*>("param-K1");
+    spin->setValue(2.0);
+    QTRY_COMPARE(w.worker()->currentParameters().K1, 2.0);
+    QCOMPARE(w.undoStack()->count(), 1);
+    const int generation = w.lastSnapshot().generation;
+    w.findChild<QPushButton*>("reset")->click();
+    QTRY_VERIFY(w.lastSnapshot().generation != generation);
+    QTest::qWait(100);
+    QCOMPARE(w.undoStack()->count(), 1);
+    QVERIFY(w.undoStack()->canUndo());
+    w.undoStack()->undo();
+    QTRY_COMPARE(w.worker()->currentParameters().K1, 1.0);
+    w.undoStack()->redo();
+    QTRY_COMPARE(w.worker()->currentParameters().K1, 2.0);
+    // Another preset is another run: its history starts empty.
+    w.selectPreset("case1");
+    QTRY_COMPARE(w.lastSnapshot().presetName, std::string("case1"));
+    QTRY_COMPARE(w.undoStack()->count(), 0);
+}
+
+void TestGui::openedSessionClearsThePlots() {
+    MainWindow w(options("case2"));
+    w.show();
+    w.setSpeedIndex(9);
+    w.play();
+    QTRY_VERIFY(w.lastSnapshot().t > 1.0);
+    QTemporaryDir dir;
+    Session s;
+    s.presetName = "case1";
+    s.start = presetParameters(*findPreset("case1"));
+    s.duration = 2.0;
+    const QString path = dir.filePath("s.json");
+    QString error;
+    QVERIFY(writeFileAtomically(path, sessionToJson(s, "test"), &error));
+    const int generation = w.lastSnapshot().generation;
+    QVERIFY2(w.openSession(path, &error), qPrintable(error));
+    QTRY_VERIFY(w.lastSnapshot().generation != generation);
+    QTest::qWait(200);
+    QCOMPARE(w.lastSnapshot().t, 0.0);
+    QVERIFY(!w.lastSnapshot().running);
+    // Opened paused: no curve of the previous run is left on any plot.
+    const auto plots = w.plots()->findChildren<QCustomPlot*>();
+    QVERIFY(plots.size() >= 8);
+    for (QCustomPlot* plot : plots) {
+        for (int g = 0; g < plot->graphCount(); ++g) QCOMPARE(plot->graph(g)->dataCount(), 0);
+        for (int i = 0; i < plot->plottableCount(); ++i)
+            if (auto* curve = qobject_cast<QCPCurve*>(plot->plottable(i))) QCOMPARE(curve->dataCount(), 0);
+    }
+}
+
+void TestGui::runPausesAtItsEnd() {
+    // Case 1 runs 10 s: the run pauses there and says so; Play goes on; Reset pauses there again.
+    MainWindow w(options("case1"));
+    w.show();
+    w.setSpeedIndex(0);
+    auto labels = w.findChildren<QLabel*>();
+    const auto status = [&] {
+        QString all;
+        for (QLabel* l : labels) all += l->text() + "\n";
+        return all;
+    };
+    QTRY_VERIFY2(status().contains("paused (speed 1/16x)"), qPrintable(status()));
+    w.setSpeedIndex(9);
+    w.play();
+    QTRY_VERIFY_WITH_TIMEOUT(!w.lastSnapshot().running && w.lastSnapshot().t > 0, 30000);
+    QCOMPARE(w.lastSnapshot().t, 10.0);
+    QTRY_VERIFY2(status().contains("end of Case 1 (10 s): Play continues"), qPrintable(status()));
+    w.play();
+    QTRY_VERIFY(w.lastSnapshot().t > 10.5);
+    QVERIFY(w.lastSnapshot().running);
+    const int generation = w.lastSnapshot().generation;
+    w.findChild<QPushButton*>("reset")->click();
+    QTRY_VERIFY(w.lastSnapshot().generation != generation);
+    w.play();
+    QTRY_VERIFY_WITH_TIMEOUT(!w.lastSnapshot().running && w.lastSnapshot().t > 0, 30000);
+    QCOMPARE(w.lastSnapshot().t, 10.0);
 }
 
 QTEST_MAIN(TestGui)

@@ -1,6 +1,7 @@
 // A run made in the window (offscreen), driven through a scripted session of every kind of
 // change, saved and exported, then replayed by the headless runner: the two trajectories must
 // agree to 1e-9 in every column. Also: an opened session replays its changes in the window.
+#include "core/export.h"
 #include "core/sessionfile.h"
 #include "ui/mainwindow.h"
 
@@ -61,6 +62,8 @@ private slots:
     void windowRunReplaysHeadlessExactly();
     void openedSessionReplaysInTheWindow();
     void badSessionLeavesTheWindowAlone();
+    void exportEqualsReplay_data();
+    void exportEqualsReplay();
 };
 
 void TestReplay::windowRunReplaysHeadlessExactly() {
@@ -225,6 +228,101 @@ void TestReplay::badSessionLeavesTheWindowAlone() {
     QCOMPARE(w.lastSnapshot().generation, generation);  // no reset: the run goes on
     QCOMPARE(w.lastSnapshot().presetName, std::string("case2"));
     QVERIFY(w.lastSnapshot().running);
+}
+
+void TestReplay::exportEqualsReplay_data() {
+    QTest::addColumn<int>("speedIndex");
+    QTest::addColumn<QString>("kind");
+    QTest::addColumn<QString>("preset");
+    QTest::addColumn<double>("changeAt");  // s, simulated; the run is shown to twice that
+    const struct {
+        int index;
+        const char* name;
+        double changeAt;
+    } speeds[] = {{0, "1/16x", 0.05}, {4, "1x", 0.3}, {7, "8x", 1.5}, {8, "16x", 2.5}, {9, "as fast as possible", 3.0}};
+    // Free play sits at rest (the longest steps); Case 1 rolls and nutates.
+    const struct {
+        const char* preset;
+        const char* name;
+    } starts[] = {{"free", "from rest"}, {"case1", "in motion"}};
+    for (const auto& speed : speeds)
+        for (const char* kind : {"parameters", "controller", "kick", "manual-drive", "integrator"})
+            for (const auto& start : starts)
+                QTest::newRow(qPrintable(QString("%1 %2 %3").arg(speed.name, kind, start.name)))
+                    << speed.index << QString(kind) << QString(start.preset) << speed.changeAt;
+}
+
+void TestReplay::exportEqualsReplay() {
+    // The window runs ahead of the shown time by up to one step and takes its samples from
+    // steps it may restart later; every change kind, at every speed, from rest and in motion:
+    // its export is the replay of its own session, with a difference of 0 in every cell.
+    QFETCH(int, speedIndex);
+    QFETCH(QString, kind);
+    QFETCH(QString, preset);
+    QFETCH(double, changeAt);
+    WindowOptions o;
+    o.presetName = preset.toStdString();
+    o.parameters = presetParameters(*findPreset(o.presetName));
+    MainWindow w(o);
+    w.show();
+    w.setSpeedIndex(speedIndex);
+    auto* controller = w.findChild<QComboBox*>("controller");
+    if (kind == "manual-drive") {
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        controller->setCurrentIndex(3);
+        emit controller->activated(3);
+        QTRY_COMPARE(w.worker()->currentParameters().t_d, 1e6);
+    }
+    w.play();
+    QVERIFY(waitForTime(w, changeAt));
+    if (kind == "parameters") {
+        w.findChild<QSlider*>("slider-K1")->setValue(500);  // K1 = 2.5
+        QTRY_COMPARE(w.worker()->currentParameters().K1, 2.5);
+    } else if (kind == "controller") {
+        const int index = preset == "free" ? 1 : 2;  // to the impulse from the feedback, or back
+        controller->setCurrentIndex(index);
+        emit controller->activated(index);
+        QTRY_VERIFY(static_cast<int>(w.worker()->currentParameters().controller) == index);
+    } else if (kind == "kick") {
+        w.findChild<QPushButton*>("kick")->click();
+        QTRY_VERIFY(w.worker()->currentParameters().impulse_start > 0);
+    } else if (kind == "manual-drive") {
+        QTest::keyPress(w.plots(), Qt::Key_Up);
+        QTRY_COMPARE(w.worker()->currentParameters().w_d.y(), 1.5);
+    } else {
+        auto* rtol = w.findChild<QComboBox*>("rtol");
+        rtol->setCurrentIndex(2);  // 1e-8
+        emit rtol->activated(2);
+        QTRY_COMPARE(w.worker()->sessionRecord().timeline.empty(), false);
+    }
+    QVERIFY(waitForTime(w, 2 * changeAt));
+    if (kind == "manual-drive") {
+        QTest::keyRelease(w.plots(), Qt::Key_Up);
+        QTRY_COMPARE(w.worker()->currentParameters().w_d.y(), 0.0);
+    }
+    pauseAndSettle(w);
+    QVERIFY(w.lastSnapshot().status == RunStatus::Running);
+
+    QTemporaryDir dir;
+    const QString path = dir.filePath("run.session.json");
+    QString error;
+    QVERIFY2(w.saveSession(path, &error), qPrintable(error));
+    const Session saved = sessionFromJson(readFile(path));
+    QVERIFY(!saved.timeline.empty());
+    std::vector<CsvRow> replayed;
+    replaySession(saved, [&](const Sample& s) { replayed.push_back(csvRow(s)); });
+    const auto& exported = w.exportRows();
+    QCOMPARE(exported.size(), replayed.size());
+    QVERIFY(exported.size() >= static_cast<std::size_t>(2 * changeAt / 0.01));
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < exported.size(); ++i)
+        for (std::size_t k = 0; k < exported[i].size(); ++k)
+            if (exported[i][k] != replayed[i][k]) {
+                if (differing++ == 0)
+                    qWarning("first difference at t = %.2f s, column %s: %.17g against %.17g", exported[i][0],
+                             csvColumns()[k].name, exported[i][k], replayed[i][k]);
+            }
+    QCOMPARE(differing, std::size_t(0));
 }
 
 QTEST_MAIN(TestReplay)

@@ -129,6 +129,10 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
     if (options.session) {
         const Session session = *options.session;
         m_thread->post([w = worker(), session] { w->openSession(session); });
+    } else if (options.runLength > 0) {
+        const double length = options.runLength;
+        const QString title = QString::fromStdString(options.runTitle);
+        m_thread->post([w = worker(), length, title] { w->setRunLength(length, title); });
     }
     connect(worker(), &SimulationWorker::parameterRejected, this,
             [this](const QString& why) { statusBar()->showMessage(why, 8000); });
@@ -472,8 +476,9 @@ void MainWindow::startSet(const Preset& set) {
     SimulationSettings settings;
     settings.integrator = m_last.integrator;
     settings.sampleInterval = m_last.sampleInterval;
-    const Session session{set.name, presetParameters(set), settings, 0, {}};
-    m_thread->post([w = worker(), session] { w->openSession(session); });
+    const Session session{set.name, presetParameters(set), settings, set.duration, {}};
+    const QString title = QString::fromStdString(set.title);
+    m_thread->post([w = worker(), session, title] { w->openSession(session, title); });
 }
 
 const Preset* MainWindow::presetNamed(const std::string& name) const {
@@ -542,7 +547,8 @@ void MainWindow::frame() {
         m_generation = s.generation;
         m_plots->clear();
         m_exportRows.clear();
-        m_undo->clear();
+        if (s.origin != m_origin) m_undo->clear();  // a reset keeps the undo history; another run does not
+        m_origin = s.origin;
         m_haveEditBase = false;
         m_banner->hide();
         // The integrator in use (an opened session brings its own) shows in the panel.
@@ -603,9 +609,13 @@ void MainWindow::updateStatus(const Snapshot& s) {
     if (s.editsApplied >= m_editsPosted && m_controller->currentIndex() != controllerIndex)
         m_controller->setCurrentIndex(controllerIndex);
     m_statusTime->setText(tr("t = %1 s").arg(s.t, 0, 'f', 2));
-    const QString target = s.targetSpeed > 0 ? number(s.targetSpeed, 3) + "x" : tr("max");
-    m_statusSpeed->setText(s.running ? tr("speed: target %1, actual %2x").arg(target, number(s.actualSpeed, 3))
-                                     : tr("paused (speed %1)").arg(target));
+    QString target = tr("as fast as possible");
+    for (const auto& choice : kSpeeds)
+        if (choice.factor == s.targetSpeed && choice.factor > 0) target = choice.label;
+    if (!s.endNote.isEmpty() && s.endNote != m_last.endNote) statusBar()->showMessage(s.endNote, 15000);
+    m_statusSpeed->setText(s.running            ? tr("speed %1 (actual %2x)").arg(target, number(s.actualSpeed, 2))
+                           : s.endNote.isEmpty() ? tr("paused (speed %1)").arg(target)
+                                                 : s.endNote);
     m_statusContact->setText(tr("%1, normal force %2 N")
                                  .arg(s.sample.slipping ? tr("<b style='color:#c00'>SLIP</b>") : tr("stick"))
                                  .arg(s.sample.contact.normalForce, 0, 'f', 2));
@@ -631,17 +641,37 @@ void MainWindow::updateManualDrive() {
     m_thread->post([w = worker(), wx, wy] { w->setManualDrive(wx, wy); });
 }
 
+void MainWindow::driveKey(int key, bool pressed) {
+    // X autorepeat sends a release and a press for a held key about 30 times a second, and
+    // without a window manager isAutoRepeat() does not tell them from real ones. A release
+    // counts only if no press of the key follows within kReleaseSettleMs: one change when a
+    // key goes down, one when it comes up.
+    constexpr int kReleaseSettleMs = 60;
+    if (pressed) {
+        const bool repeat = m_driveReleases.erase(key) > 0;
+        if (repeat || !m_driveKeys.insert(key).second) return;
+        updateManualDrive();
+        return;
+    }
+    if (m_driveKeys.count(key) == 0) return;
+    const long token = ++m_driveReleaseToken;
+    m_driveReleases[key] = token;
+    QTimer::singleShot(kReleaseSettleMs, this, [this, key, token] {
+        const auto it = m_driveReleases.find(key);
+        if (it == m_driveReleases.end() || it->second != token) return;  // pressed again: autorepeat
+        m_driveReleases.erase(it);
+        m_driveKeys.erase(key);
+        updateManualDrive();
+    });
+}
+
 bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
     if ((event->type() == QEvent::KeyPress || event->type() == QEvent::KeyRelease) && isActiveWindow()) {
         auto* key = static_cast<QKeyEvent*>(event);
         QWidget* focus = QApplication::focusWidget();
         const bool typing = focus && (focus->inherits("QAbstractSpinBox") || focus->inherits("QLineEdit"));
         if (!typing && isDriveKey(key->key()) && m_controller->currentIndex() == 3) {
-            if (!key->isAutoRepeat()) {
-                if (event->type() == QEvent::KeyPress) m_driveKeys.insert(key->key());
-                else m_driveKeys.erase(key->key());
-                updateManualDrive();
-            }
+            if (!key->isAutoRepeat()) driveKey(key->key(), event->type() == QEvent::KeyPress);
             return true;
         }
     }

@@ -11,6 +11,7 @@
 #include <QMainWindow>
 
 #include <deque>
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
@@ -36,6 +37,8 @@ struct WindowOptions {
     bool useSettings = false;  // remember layout, folder and parameters in QSettings (the program; not tests)
     std::optional<Session> session;  // open this session at start
     std::size_t exportRows = 60000;  // samples kept for export (600 s at 0.01 s); older ones are replayed
+    double runLength = 0;            // s: a parameter-set file's run length (a preset's is known); 0: none
+    std::string runTitle;            // its title, for the end note
 };
 
 class MainWindow : public QMainWindow {
@@ -95,6 +98,7 @@ private:
     void updateStatus(const Snapshot& s);
     void showHelp();
     void updateManualDrive();
+    void driveKey(int key, bool pressed);
     void applyIntegrator();
     void postEdit(const Parameters& p);
     static Parameters shownParameters(const Snapshot& s);
@@ -121,6 +125,9 @@ private:
     std::deque<double> m_frameWork;
     SceneOptions m_sceneOptions;
     std::set<int> m_driveKeys;
+    std::map<int, long> m_driveReleases;  // drive keys released, waiting to see if autorepeat presses them again
+    long m_driveReleaseToken = 0;
+    int m_origin = -1;  // Snapshot::origin of the run shown
     long m_editsPosted = 0;
     std::vector<Sample> m_sceneSamples;  // samples the 3D view has not seen yet
     int m_sceneGeneration = -1;  // parameter edits sent to the simulation

@@ -282,6 +282,13 @@ void PlotPanel::setWindowSeconds(double s) { m_window->setValue(s); }
 void PlotPanel::clear() {
     m_history.clear();
     m_now = 0;
+    // Empty at once: a run that starts paused (an opened session) has no sample to draw yet.
+    // The pinned reference's ghosts stay.
+    for (std::size_t k = 0; k < timePlotSpecs().size(); ++k)
+        for (int g = 0; g < static_cast<int>(m_liveGraphs[k]); ++g) m_plots[k]->graph(g)->data()->clear();
+    m_pathCurve->data()->clear();
+    m_axisCurve->data()->clear();
+    for (QCustomPlot* plot : m_plots) plot->replot();
 }
 
 void PlotPanel::append(const std::vector<Sample>& samples, const Parameters& params) {

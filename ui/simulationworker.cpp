@@ -7,9 +7,20 @@
 
 namespace gyro::ui {
 
+namespace {
+
+// "Case 2" from "Case 2: velocity feedback, ideal robot".
+QString shortTitle(const std::string& title) { return QString::fromStdString(title).section(':', 0, 0).trimmed(); }
+
+}  // namespace
+
 SimulationWorker::SimulationWorker(const Parameters& params, const std::string& presetName,
                                    const SimulationSettings& settings)
     : m_resetParams(params), m_presetName(presetName), m_settings(settings) {
+    if (const Preset* preset = findPreset(presetName)) {
+        m_runLength = preset->duration;
+        m_runTitle = shortTitle(preset->title);
+    }
     rebuild();
 }
 
@@ -30,6 +41,8 @@ void SimulationWorker::rebuild() {
     m_message = m_sim->status() == RunStatus::Running ? QString() : QString::fromStdString(m_sim->stopReason());
     m_session = Session{m_presetName, m_resetParams, m_settings, 0, {}};
     m_schedule.assign(m_opened.begin(), m_opened.end());
+    m_endReached = false;
+    m_pausedAtEnd = false;
     ++m_generation;
 }
 
@@ -56,6 +69,8 @@ void SimulationWorker::stop() {
 
 void SimulationWorker::play() {
     if (m_sim->status() != RunStatus::Running) return;
+    if (m_displayTime >= m_runLength) m_endReached = true;  // Play continues past the end
+    m_pausedAtEnd = false;
     m_running = true;
     anchorClocks();
     publish();
@@ -89,16 +104,30 @@ void SimulationWorker::setPreset(const QString& name) {
     m_resetParams = presetParameters(*preset);
     m_presetName = preset->name;
     m_opened.clear();
+    m_runLength = preset->duration;
+    m_runTitle = shortTitle(preset->title);
+    ++m_origin;
     reset();
 }
 
-void SimulationWorker::openSession(const Session& session) {
+void SimulationWorker::openSession(const Session& session, const QString& title) {
     m_running = false;
     m_resetParams = session.start;
     m_presetName = session.presetName;
     m_settings = session.settings;
     m_opened = session.timeline;
+    m_runLength = session.duration > 0 ? session.duration : INFINITY;
+    m_runTitle = title.isEmpty() ? tr("the session") : title;
+    ++m_origin;
     reset();
+}
+
+void SimulationWorker::setRunLength(double seconds, const QString& title) {
+    m_runLength = seconds > 0 ? seconds : INFINITY;
+    m_runTitle = title;
+    m_endReached = m_displayTime >= m_runLength;
+    m_pausedAtEnd = false;
+    publish();
 }
 
 void SimulationWorker::change(const Parameters& p, ChangeKind kind) {
@@ -108,9 +137,14 @@ void SimulationWorker::change(const Parameters& p, ChangeKind kind) {
         emit parameterRejected(QString::fromStdString(e.what()));
         return;
     }
-    m_resetParams = p;
     {
         QMutexLocker lock(&m_stateMutex);
+        // A reset starts from the preset, set or session with the user's edits (their live rows
+        // and every at-reset row); a kick or the drive keys are events of this run only.
+        if (kind == ChangeKind::Parameters || kind == ChangeKind::Controller)
+            for (const auto& spec : parameterTable())
+                if (spec.applies != Applies::Live || !sameParameter(m_sim->parameters(), p, spec))
+                    copyParameter(m_resetParams, p, spec);
         auto assignments = liveDifferences(m_sim->parameters(), p);
         if (m_sim->setParameters(p) && !assignments.empty() && m_sim->status() == RunStatus::Running)
             m_session.timeline.push_back(SessionChange{m_sim->time(), kind, std::move(assignments), {}});
@@ -173,6 +207,7 @@ void SimulationWorker::setManualDrive(double wx, double wy) {
 
 void SimulationWorker::runUntil(double t) {
     m_stopAt = t;
+    m_endReached = true;  // an explicit target goes past the run's own end
     play();
 }
 
@@ -217,6 +252,7 @@ void SimulationWorker::tick() {
             target = INFINITY;
         }
         target = std::min(target, m_stopAt);
+        if (!m_endReached) target = std::min(target, m_runLength);
         // Small chunks so that the wall-time budget is checked often.
         const double chunk = m_speed > 0 ? std::max(m_settings.sampleInterval, kFrameSeconds * m_speed / 4) : 0.02;
         while (m_running && m_displayTime < target && (m_wall.nsecsElapsed() * 1e-9 - now) < budget)
@@ -224,6 +260,10 @@ void SimulationWorker::tick() {
         if (m_displayTime >= m_stopAt) {
             m_running = false;
             m_stopAt = INFINITY;
+        }
+        if (!m_endReached && m_displayTime >= m_runLength) {
+            m_running = false;
+            m_endReached = m_pausedAtEnd = true;
         }
     }
     m_rateWindow.emplace_back(now, m_displayTime);
@@ -272,6 +312,10 @@ void SimulationWorker::publish() {
     s.message = m_message;
     s.hDriftRelative = m_hDrift;
     s.editsApplied = m_editsApplied;
+    s.origin = m_origin;
+    s.runLength = m_runLength;
+    if (m_pausedAtEnd && !m_running && s.status == RunStatus::Running)
+        s.endNote = tr("end of %1 (%2 s): Play continues").arg(m_runTitle, QString::fromStdString(formatNumber(m_runLength)));
 
     QMutexLocker lock(&m_mailboxMutex);
     if (m_mailboxFresh && m_mailbox.generation == s.generation) {

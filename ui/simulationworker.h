@@ -43,6 +43,9 @@ struct Snapshot {
     double hDriftRelative = 0;         // |H - H(0)| / |H(0)|, max so far
     double sampleInterval = 0.01;
     long editsApplied = 0;             // GUI edits taken so far (see SimulationWorker::applyEdit)
+    int origin = 0;                    // bumps when another preset, parameter set or session starts (not on reset)
+    double runLength = INFINITY;       // s: the run pauses here once (the preset's, set's or session's duration)
+    QString endNote;                   // while paused at runLength: "end of Case 2 (10 s): Play continues"
 };
 
 class SimulationWorker : public QObject {
@@ -90,7 +93,11 @@ public slots:
     void runUntil(double t);              // plays, then pauses exactly at simulated time t
     // Starts the session's run (paused): its preset, start set and integrator; its timeline is
     // applied as the run passes each change's time, again after every reset.
-    void openSession(const gyro::Session& session);
+    // title names the run in the end note ("Case 2"); empty: "the session". A session of
+    // duration 0 has no end of its own.
+    void openSession(const gyro::Session& session, const QString& title = {});
+    // Where the run pauses once (again after every reset), and what the note calls it.
+    void setRunLength(double seconds, const QString& title);
 
 signals:
     void parameterRejected(const QString& reason);
@@ -115,6 +122,11 @@ private:
     double m_wallAnchor = 0, m_simAnchor = 0;
     double m_displayTime = 0;
     double m_stopAt = INFINITY;
+    double m_runLength = INFINITY;  // s, see Snapshot::runLength
+    QString m_runTitle;
+    bool m_endReached = false;      // passed m_runLength since the last reset: Play goes on
+    bool m_pausedAtEnd = false;     // paused there, showing the end note
+    int m_origin = 0;
     std::atomic<bool> m_running{false};
     double m_speed = 1;
     int m_generation = 0;
