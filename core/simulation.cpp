@@ -18,6 +18,10 @@ constexpr long kStiffWindow = 20000;
 constexpr double kMinMeanStep = 1e-7;  // s
 // s: the longest extrapolation from the slip-speed floor to |Psi| = 0 (see eventValues).
 constexpr double kMaxStickExtrapolation = 1e-6;
+// s: inside a step the event functions are looked at this often (a sign change that comes and
+// goes between two looks is not seen), in at most kMaxScans pieces a step.
+constexpr double kEventScan = 1e-3;
+constexpr int kMaxScans = 16;
 
 double timeSlack(double t) { return 1e-12 * std::max(1.0, std::abs(t)); }
 
@@ -90,14 +94,6 @@ void Simulation::reset() {
     updateControllerContext(0.0);
     chooseContactMode(x0, 0.0, true);
     restart(x0, 0.0);
-    ContactSolution c;
-    State dxdt;
-    Model::derivative(x0, dxdt, m_context, &c);
-    if (!(c.normalForce > 0))
-        stop(RunStatus::LiftOff,
-             fmt("lift-off at t = 0 s: the normal force would be %.6g N; the model needs the shell on the floor",
-                 c.normalForce),
-             0.0);
 }
 
 void Simulation::updateControllerContext(double t) {
@@ -165,6 +161,13 @@ void Simulation::restart(State x, double t) {
     m_stepper->start(x, t);
     m_firstStepOfSegment = true;
     eventValues(x, m_eventStart);
+    // A set that needs a pull from the floor at once (an offset mass centre, a strong motor
+    // torque) lifts off here: the lift-off event only sees lambda_Phi cross zero inside a step.
+    if (m_eventStart[1] >= 0 && m_status == RunStatus::Running)
+        stop(RunStatus::LiftOff,
+             fmt("lift-off at t = %.9f s: the normal force would be %.6g N; the model needs the shell on the floor", t,
+                 -m_eventStart[1]),
+             t);
 }
 
 double Simulation::slipSpeedFloor(const State& x) const {
@@ -243,11 +246,26 @@ bool Simulation::handleEvents(const SampleSink& sink) {
     double tEvent = INFINITY;
     int which = -1;
     State x;
+    // The event functions inside the step too, every kEventScan at most: a long step (Bulirsch-
+    // Stoer's, say) can carry the stick force out of the cone and back in between its ends.
+    const int scans = std::clamp(static_cast<int>(std::ceil((t1 - t0) / kEventScan)), 1, kMaxScans);
+    double scanned[kMaxScans + 1][kEventCount];
+    double scanTime[kMaxScans + 1];
+    for (int k = 1; k < scans; ++k) {
+        scanTime[k] = t0 + (t1 - t0) * k / scans;
+        m_stepper->stateAt(rhs, scanTime[k], x);
+        eventValues(x, scanned[k]);
+    }
+    scanTime[scans] = t1;
+    std::copy(g1, g1 + kEventCount, scanned[scans]);
     for (int i = 0; i < kEventCount; ++i) {
         // Right after a stick->slip switch Psi = 0: the slip event starts from "before".
         const bool before = m_eventStart[i] < 0 || (i == 0 && m_firstStepOfSegment && m_context.mode == ContactMode::Slip);
-        if (!before || g1[i] < 0) continue;
-        double lo = t0, hi = t1;  // g(lo) < 0 <= g(hi)
+        if (!before) continue;
+        int k = 1;
+        while (k <= scans && scanned[k][i] < 0) ++k;
+        if (k > scans) continue;
+        double lo = k == 1 ? t0 : scanTime[k - 1], hi = scanTime[k];  // g(lo) < 0 <= g(hi)
         while (hi - lo > kEventTimeTolerance) {
             const double mid = 0.5 * (lo + hi);
             if (mid <= lo || mid >= hi) break;
@@ -342,7 +360,10 @@ RunStatus Simulation::advanceNoCrossing(double tEnd, double landAt, const Sample
 }
 
 RunStatus Simulation::advance(double tEnd, const SampleSink& sink, Stop mode, double land) {
-    if (m_status != RunStatus::Running) return m_status;
+    if (m_status != RunStatus::Running) {
+        emitSamples(m_stopTime, sink);  // a stop at a change or restart: the samples up to it
+        return m_status;
+    }
     emitSamples(std::min(time(), tEnd), sink);
     const Rhs rhs{&m_context, &m_evaluations};
     const double limit = mode == Stop::Exactly ? tEnd : INFINITY;
@@ -387,6 +408,10 @@ RunStatus Simulation::advance(double tEnd, const SampleSink& sink, Stop mode, do
             // A restart forgets the step; the samples inside it past tEnd are taken first.
             holdPendingSamples(time());
             restart(x, atBoundary ? boundary : time());  // at a discontinuity, or to correct the drift
+            if (m_status != RunStatus::Running) {
+                emitSamples(m_stopTime, sink);
+                return m_status;
+            }
         }
     }
     emitSamples(std::min(time(), tEnd), sink);

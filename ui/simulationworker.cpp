@@ -146,9 +146,11 @@ void SimulationWorker::change(const Parameters& p, ChangeKind kind) {
                 if (spec.applies != Applies::Live || !sameParameter(m_sim->parameters(), p, spec))
                     copyParameter(m_resetParams, p, spec);
         auto assignments = liveDifferences(m_sim->parameters(), p);
-        if (m_sim->setParameters(p) && !assignments.empty() && m_sim->status() == RunStatus::Running)
+        const bool running = m_sim->status() == RunStatus::Running;
+        if (m_sim->setParameters(p) && !assignments.empty() && running)  // logged even if it stops the run
             m_session.timeline.push_back(SessionChange{m_sim->time(), kind, std::move(assignments), {}});
     }
+    if (m_sim->status() != RunStatus::Running) advanceDisplayTo(m_displayTime);  // says why it stopped
     publish();
 }
 
@@ -213,7 +215,6 @@ void SimulationWorker::runUntil(double t) {
 
 void SimulationWorker::advanceDisplayTo(double t) {
     QMutexLocker lock(&m_stateMutex);
-    if (m_sim->status() != RunStatus::Running) return;
     const auto sink = [&](const Sample& s) {
         m_hDrift = std::max(m_hDrift, m_h0 > 0 ? (s.diagnostics.angularMomentum - m_H0).norm() / m_h0 : 0.0);
         m_pendingSamples.push_back(s);
