@@ -22,6 +22,7 @@ private slots:
     void driveFromRestAfterARest();
     void inadmissibleStickAtARestartSlips();
     void samplesInsideAStepEndingAtABoundaryKeepTheirSet();
+    void changeNeedingAPullFromTheFloorStopsAtOnce();
 };
 
 void TestSimulation::framePacedRunIsTheSameRun() {
@@ -205,6 +206,28 @@ void TestSimulation::samplesInsideAStepEndingAtABoundaryKeepTheirSet() {
     const double kickAt = session.timeline.front().t;
     for (const Sample& s : shown)
         if (s.t < kickAt) QCOMPARE(s.contact.motorTorque.norm(), 0.0);
+}
+
+void TestSimulation::changeNeedingAPullFromTheFloorStopsAtOnce() {
+    // The case's mass centre 0.1 m off the axis along x, weight 4.8 N (g = 1 m/s^2): a kick of
+    // 20 N m about y swings it up at once, and the floor would have to pull (lambda_Phi = -108 N
+    // by the model's own solution). The run stops there with lift-off; before, it ran on with a
+    // negative normal force until that happened to cross zero again.
+    Session session;
+    session.presetName = "free";
+    session.start = presetWith("free", {"g=1", "R2=0.1,0,0", "controller=none"});
+    session.duration = 1.0;
+    session.timeline.push_back({0.5, ChangeKind::Kick, {{"controller", "impulse"}, {"impulse_start", "0.5"}, {"impulse", "0,20,0"}}, {}});
+    std::vector<Sample> samples;
+    const auto sim = replaySession(session, [&](const Sample& s) { samples.push_back(s); });
+    QVERIFY(sim->status() == RunStatus::LiftOff);
+    QCOMPARE(sim->endTime(), 0.5);
+    QVERIFY2(QString::fromStdString(sim->stopReason()).contains("the normal force would be -108"), sim->stopReason().c_str());
+    QVERIFY(!samples.empty());
+    for (const Sample& s : samples) {
+        QVERIFY(s.t <= 0.5);
+        if (s.t < 0.5) QVERIFY(s.contact.normalForce > 0);
+    }
 }
 
 QTEST_APPLESS_MAIN(TestSimulation)
