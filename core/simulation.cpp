@@ -27,6 +27,10 @@ constexpr double kMaxAngularRate = 1e5;  // rad/s, any body
 constexpr double kMaxSpeed = 1e4;        // m/s, the shell's centre
 // s: the longest extrapolation from the slip-speed floor to |Psi| = 0 (see eventValues).
 constexpr double kMaxStickExtrapolation = 1e-6;
+// s: inside a step the event functions are looked at this often (a sign change that comes and
+// goes between two looks is not seen), in at most kMaxScans pieces a step.
+constexpr double kEventScan = 1e-3;
+constexpr int kMaxScans = 16;
 
 double timeSlack(double t) { return 1e-12 * std::max(1.0, std::abs(t)); }
 
@@ -78,7 +82,7 @@ Sample makeSample(double t, const State& x, const SegmentContext& ctx) {
 Simulation::Simulation(const Parameters& params, const SimulationSettings& settings)
     : m_params(params), m_settings(settings) {
     m_context.params = &m_params;
-    m_stepper = makeStepper(m_settings.integrator);
+    m_stepper = makeStepper(m_settings.integrator, m_settings.sampleInterval);
     reset();
 }
 
@@ -88,7 +92,7 @@ double Simulation::time() const { return m_stepper->time(); }
 double Simulation::previousStepTime() const { return m_stepper->previousTime(); }
 
 void Simulation::reset() {
-    m_stepper = makeStepper(m_settings.integrator);
+    m_stepper = makeStepper(m_settings.integrator, m_settings.sampleInterval);
     m_status = RunStatus::Running;
     m_stopReason.clear();
     m_events.clear();
@@ -101,18 +105,14 @@ void Simulation::reset() {
     updateControllerContext(0.0);
     chooseContactMode(x0, 0.0, true);
     restart(x0, 0.0);
+    // restart() stops a set that needs a pull from the floor; a non-finite start is no lift-off.
     ContactSolution c;
     State dxdt;
     Model::derivative(x0, dxdt, m_context, &c);
-    if (!std::isfinite(c.normalForce) || !finite(dxdt))
+    if (m_status == RunStatus::Running && (!std::isfinite(c.normalForce) || !finite(dxdt)))
         stop(RunStatus::IntegratorFailure,
              "the model is not defined at this input: at t = 0 s the contact forces and accelerations come out "
              "non-finite (a regularisation or coefficient at the edge of what a double holds)",
-             0.0);
-    else if (!(c.normalForce > 0))
-        stop(RunStatus::LiftOff,
-             fmt("lift-off at t = 0 s: the normal force would be %.6g N; the model needs the shell on the floor",
-                 c.normalForce),
              0.0);
 }
 
@@ -179,6 +179,13 @@ void Simulation::restart(State x, double t) {
     m_stepper->start(x, t);
     m_firstStepOfSegment = true;
     eventValues(x, m_eventStart);
+    // A set that needs a pull from the floor at once (an offset mass centre, a strong motor
+    // torque) lifts off here: the lift-off event only sees lambda_Phi cross zero inside a step.
+    if (m_eventStart[1] >= 0 && m_status == RunStatus::Running)
+        stop(RunStatus::LiftOff,
+             fmt("lift-off at t = %.9f s: the normal force would be %.6g N; the model needs the shell on the floor", t,
+                 -m_eventStart[1]),
+             t);
 }
 
 double Simulation::slipSpeedFloor(const State& x) const {
@@ -263,11 +270,26 @@ bool Simulation::handleEvents(const SampleSink& sink) {
     double tEvent = INFINITY;
     int which = -1;
     State x;
+    // The event functions inside the step too, every kEventScan at most: a long step (Bulirsch-
+    // Stoer's, say) can carry the stick force out of the cone and back in between its ends.
+    const int scans = std::clamp(static_cast<int>(std::ceil((t1 - t0) / kEventScan)), 1, kMaxScans);
+    double scanned[kMaxScans + 1][kEventCount];
+    double scanTime[kMaxScans + 1];
+    for (int k = 1; k < scans; ++k) {
+        scanTime[k] = t0 + (t1 - t0) * k / scans;
+        m_stepper->stateAt(rhs, scanTime[k], x);
+        eventValues(x, scanned[k]);
+    }
+    scanTime[scans] = t1;
+    std::copy(g1, g1 + kEventCount, scanned[scans]);
     for (int i = 0; i < kEventCount; ++i) {
         // Right after a stick->slip switch Psi = 0: the slip event starts from "before".
         const bool before = m_eventStart[i] < 0 || (i == 0 && m_firstStepOfSegment && m_context.mode == ContactMode::Slip);
-        if (!before || g1[i] < 0) continue;
-        double lo = t0, hi = t1;  // g(lo) < 0 <= g(hi)
+        if (!before) continue;
+        int k = 1;
+        while (k <= scans && scanned[k][i] < 0) ++k;
+        if (k > scans) continue;
+        double lo = k == 1 ? t0 : scanTime[k - 1], hi = scanTime[k];  // g(lo) < 0 <= g(hi)
         while (hi - lo > kEventTimeTolerance) {
             const double mid = 0.5 * (lo + hi);
             if (mid <= lo || mid >= hi) break;
@@ -296,7 +318,7 @@ bool Simulation::handleEvents(const SampleSink& sink) {
         return false;
     }
 
-    emitSamples(tEvent, sink);
+    holdPendingSamples(tEvent);  // the restart at the event forgets this step
     m_stepper->stateAt(rhs, tEvent, x);
     ContactSolution c;
     State dxdt;
@@ -313,6 +335,7 @@ bool Simulation::handleEvents(const SampleSink& sink) {
         which = 0;
     }
     if (which == 1) {
+        emitSamples(tEvent, sink);  // the run ends here: every sample up to the end goes out
         stop(RunStatus::LiftOff,
              fmt("lift-off at t = %.9f s: the normal force fell to zero (the robot would leave the floor, which "
                  "the model does not cover)",
@@ -321,6 +344,7 @@ bool Simulation::handleEvents(const SampleSink& sink) {
         return true;
     }
     if (++m_eventsAtOneInstant > kMaxEventsAtOneInstant) {
+        emitSamples(tEvent, sink);
         stop(RunStatus::IntegratorFailure,
              fmt("stick/slip chattering at t = %.9f s: more than 50 switches without progress", tEvent), tEvent);
         return true;
@@ -414,7 +438,10 @@ RunStatus Simulation::advanceNoCrossing(double tEnd, double landAt, const Sample
 }
 
 RunStatus Simulation::advance(double tEnd, const SampleSink& sink, Stop mode, double land) {
-    if (m_status != RunStatus::Running) return m_status;
+    if (m_status != RunStatus::Running) {
+        emitSamples(m_stopTime, sink);  // a stop at a change or restart: the samples up to it
+        return m_status;
+    }
     emitSamples(std::min(time(), tEnd), sink);
     const Rhs rhs{&m_context, &m_evaluations};
     const double limit = mode == Stop::Exactly ? tEnd : INFINITY;
@@ -454,31 +481,38 @@ RunStatus Simulation::advance(double tEnd, const SampleSink& sink, Stop mode, do
         const State& x = m_stepper->state();
         const double drift = std::max(std::abs(quatAt(x, idx::p).norm() - 1), std::abs(quatAt(x, idx::q).norm() - 1));
         const bool atBoundary = time() >= boundary - timeSlack(boundary);
-        if (atBoundary)
-            restart(x, boundary);  // a discontinuity (or the exact end): the stepper restarts here
-        else if (drift > kNormDriftLimit)
-            restart(x, time());
+        if (atBoundary || drift > kNormDriftLimit) {
+            // A restart forgets the step; the samples inside it past tEnd are taken first.
+            holdPendingSamples(time());
+            restart(x, atBoundary ? boundary : time());  // at a discontinuity, or to correct the drift
+            if (m_status != RunStatus::Running) {
+                emitSamples(m_stopTime, sink);
+                return m_status;
+            }
+        }
     }
+    emitSamples(std::min(time(), tEnd), sink);
     return RunStatus::Finished;
 }
 
-void Simulation::holdPendingSamples() {
-    // A restart forgets the last step; samples inside it that were not yet emitted are kept.
+void Simulation::holdPendingSamples(double upTo) {
+    // A restart forgets the last step; samples inside it up to the restart, not yet emitted, are
+    // taken from it now, with the state, set and contact mode they belong to.
     const double h = m_settings.sampleInterval;
-    while (static_cast<double>(m_nextSample) * h <= time() + timeSlack(time())) {
+    while (static_cast<double>(m_nextSample) * h <= upTo + timeSlack(upTo)) {
         m_pendingSamples.push_back(sampleAt(static_cast<double>(m_nextSample) * h));
         ++m_nextSample;
     }
 }
 
 void Simulation::setIntegratorSettings(const IntegratorSettings& settings) {
-    holdPendingSamples();
+    holdPendingSamples(time());
     m_windowSteps = 0;  // a new stepper is judged on its own steps
     m_windowStart = time();
     const State x = m_stepper->state();
     const double t = time();
     m_settings.integrator = settings;
-    m_stepper = makeStepper(settings);
+    m_stepper = makeStepper(settings, m_settings.sampleInterval);
     char detail[160];
     std::snprintf(detail, sizeof detail, "integrator: %s, rtol %g, atol %g, dt %g", stepperName(settings.stepper),
                   settings.rtol, settings.atol, settings.dt);
@@ -504,7 +538,7 @@ bool Simulation::setParameters(const Parameters& p, std::string* error) {
     if (changes.empty()) return true;
     const double t = time();
     // The samples inside the last step belong to the old set: their forces and torques too.
-    holdPendingSamples();
+    holdPendingSamples(t);
     m_params = next;
     m_events.push_back({t, EventKind::ParameterChange, changes});
     State x = m_stepper->state();
