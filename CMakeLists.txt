@@ -18,6 +18,21 @@ if(GYRO_TSAN)
   add_link_options(-fsanitize=thread)
 endif()
 
+# AddressSanitizer and UBSan build of the core, file and command-line tests (scripts/test runs
+# it in build-asan): cmake -B build-asan -DGYRO_ASAN=ON
+option(GYRO_ASAN "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(GYRO_ASAN)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# libFuzzer target of the file readers, with clang (scripts/fuzz):
+# cmake -B build-fuzz -DGYRO_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++
+option(GYRO_FUZZ "Build the fuzz target (clang, libFuzzer, ASan, UBSan)" OFF)
+if(GYRO_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL PrintSupport Svg 3DCore 3DRender 3DExtras 3DInput 3DLogic Test)
@@ -30,7 +45,7 @@ target_include_directories(gyrosphere_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(gyrosphere_core PUBLIC Eigen3::Eigen Boost::headers)
 
 # Session and parameter-set files (Qt Core's JSON) and the presets, shipped as such files.
-add_library(gyrosphere_files STATIC core/sessionfile.cpp core/presets.cpp)
+add_library(gyrosphere_files STATIC core/fileio.cpp core/sessionfile.cpp core/presets.cpp)
 target_link_libraries(gyrosphere_files PUBLIC gyrosphere_core Qt6::Core)
 target_compile_definitions(gyrosphere_files PUBLIC GYROSPHERE_VERSION="${PROJECT_VERSION}")
 file(GLOB GYRO_PRESET_FILES RELATIVE ${CMAKE_SOURCE_DIR} CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/resources/presets/*.json)

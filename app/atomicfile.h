@@ -1,55 +1,36 @@
-// A file written as PATH.part and renamed to PATH once complete, for the exports that are
-// streamed (a run's CSV): a reader never sees half a file, and a failed write leaves none.
-// Whole documents written at once use writeFileAtomically (core/sessionfile.h).
+// An output file of the command line (--csv, --summary, a sweep's run CSV), streamed and
+// replaced whole once complete (see ReplacingFile in core/fileio.h): a reader never sees half a
+// file, and a failed write leaves none. "-" is standard output.
 #pragma once
 
+#include "core/fileio.h"
 #include "core/parameters.h"
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
+#include <ostream>
 #include <string>
 
 namespace gyro::app {
 
 class AtomicFile {
 public:
-    // An empty path writes nothing (active() is false). Throws InputError naming option.
-    AtomicFile(const std::string& option, const std::string& path) : m_path(path), m_temp(path + ".part") {
+    // An empty path writes nothing (active() is false). Throws InputError naming option when
+    // the path cannot be written, IoError when the machine fails.
+    AtomicFile(const std::string& option, const std::string& path) {
         if (path.empty()) return;
-        m_stream.open(m_temp, std::ios::out | std::ios::trunc);
-        if (!m_stream)
-            throw InputError("option " + option + ": cannot write '" + path + "' (" + std::strerror(errno) + ")");
-    }
-    // Not committed: the partial file goes.
-    ~AtomicFile() {
-        if (m_stream.is_open()) {
-            m_stream.close();
-            std::remove(m_temp.c_str());
+        WriteError error;
+        if (!m_file.open(path, &error)) {
+            const std::string message = "option " + option + ": " + error.message;
+            if (error.machine) throw IoError(message);
+            throw InputError(message);
         }
     }
-    bool active() const { return m_stream.is_open(); }
-    std::ostream& stream() { return m_stream; }
-    bool commit(std::string& error) {
-        if (!active()) return true;
-        m_stream.flush();
-        const bool ok = static_cast<bool>(m_stream);
-        m_stream.close();
-        std::error_code ec;
-        if (ok) std::filesystem::rename(m_temp, m_path, ec);
-        if (!ok || ec) {
-            error = "cannot write '" + m_path + "'" + (ec ? " (" + ec.message() + ")" : std::string(" (write failed)"));
-            std::remove(m_temp.c_str());
-            return false;
-        }
-        return true;
-    }
+    bool active() const { return m_file.isOpen(); }
+    std::ostream& stream() { return m_file.stream(); }
+    // Not active: nothing to do. The message names the file and the system's reason.
+    bool commit(WriteError& error) { return !active() || m_file.commit(&error); }
 
 private:
-    std::string m_path, m_temp;
-    std::ofstream m_stream;
+    ReplacingFile m_file;
 };
 
 }  // namespace gyro::app

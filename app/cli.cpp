@@ -145,6 +145,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
         else if (arg == "--jobs")
             cl.jobs = static_cast<int>(parseNumberOption("--jobs", next(), {1, 256, false, false, "a whole number of parallel runs, 1 to 256"}));
         else if (arg == "--out-dir") cl.outDir = next();
+        else if (arg == "--resume") cl.resume = true;
         else
             throw InputError("unknown option '" + args[i] + "' (see --help)");
     }
@@ -158,6 +159,8 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
             cl.session = sessionFromJson(readFile(path));
         } catch (const InputError& e) {
             throw InputError("option --session: " + cl.sessionPath + ": " + e.what());
+        } catch (const IoError& e) {
+            throw IoError(std::string("option --session: ") + e.what());
         }
         cl.presetName = cl.session->presetName;
         cl.parameters = cl.session->start;
@@ -178,6 +181,8 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
             cl.loadedSet = std::make_shared<Preset>(parameterSetFromJson(readFile(QString::fromStdString(cl.paramsPath))));
         } catch (const InputError& e) {
             throw InputError("option --params: " + cl.paramsPath + ": " + e.what());
+        } catch (const IoError& e) {
+            throw IoError(std::string("option --params: ") + e.what());
         }
         cl.preset = cl.loadedSet.get();
         cl.presetName = cl.preset->name;
@@ -199,6 +204,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
     if (!cl.sweep.empty() && cl.outDir.empty()) throw InputError("option --sweep needs --out-dir DIR for the runs' files");
     if (cl.sweep.empty() && (!cl.outDir.empty() || cl.jobs != 0))
         throw InputError(std::string("option ") + (cl.outDir.empty() ? "--jobs" : "--out-dir") + " belongs to a sweep: add --sweep");
+    if (cl.sweep.empty() && cl.resume) throw InputError("option --resume belongs to a sweep: add --sweep and --out-dir");
     if ((!cl.sweep.empty() || !cl.figuresDir.empty()) && !cl.headless)
         throw InputError(std::string("option ") + (cl.sweep.empty() ? "--figures" : "--sweep") + " needs --headless");
     return cl;
@@ -214,7 +220,7 @@ std::string helpText() {
          "             [--csv FILE] [--summary FILE] [--figures DIR] [--params FILE]\n"
          "  gyrosphere --headless --session FILE [--csv FILE] [--summary FILE] [--figures DIR]\n"
          "  gyrosphere --headless [--preset NAME] --sweep NAME=FROM:TO:COUNT|NAME=V1,V2,...\n"
-         "             [--sweep ...]... [--jobs N] --out-dir DIR\n"
+         "             [--sweep ...]... [--jobs N] --out-dir DIR [--resume]\n"
          "  gyrosphere --list-params | --help | --version\n\n"
          "options:\n"
          "  --headless         run without a window and write the results\n"
@@ -235,12 +241,17 @@ std::string helpText() {
          "  --sweep SPEC       run every combination of the swept values (one scalar parameter\n"
          "                     a --sweep); each run's CSV and session, and sweep.csv, go to --out-dir\n"
          "  --jobs N           parallel runs of a sweep (default: one per core)\n"
-         "  --out-dir DIR      the folder of a sweep's files (made if missing)\n"
+         "  --out-dir DIR      the folder of a sweep's files (made if missing; one holding another\n"
+         "                     sweep's files is refused)\n"
+         "  --resume           finish the interrupted sweep in --out-dir: runs already written are kept\n"
          "  --list-params      the parameter table (name, symbol, unit, default, range, when it applies)\n\n"
          "presets:\n";
     for (const auto& p : presets()) o << "  " << p.name << "  " << p.title << ": " << p.lookFor << "\n";
-    o << "\nexit codes: 0 success; 2 bad input (the message names the option or parameter);\n"
-         "            3 the run stopped early (lift-off, integrator failure): the data so far is written\n";
+    o << "\nfiles: FILE - is standard input (--session, --params) or standard output (--csv, --summary);\n"
+         "       files read are regular files of at most 8 MiB\n"
+         "\nexit codes: 0 success; 2 bad input (the message names the option or parameter);\n"
+         "            3 the run stopped early (lift-off, integrator failure): the data so far is written;\n"
+         "            4 the machine failed: a file could not be written or read (disk full, I/O error)\n";
     return o.str();
 }
 

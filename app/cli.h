@@ -32,6 +32,7 @@ struct CommandLine {
     std::vector<std::string> sweepTexts;  // headless: NAME=A:B:N or NAME=V1,V2,...
     int jobs = 0;                // sweep: parallel runs (0: one per core)
     std::string outDir;          // sweep: where run-NNN.csv, run-NNN.session.json and sweep.csv go
+    bool resume = false;         // sweep: finish the interrupted sweep in outDir
 
     // Filled by resolve() for a sweep: each axis's parameter and values, in the given order.
     struct SweepAxis {

@@ -47,10 +47,10 @@ int runGui(int& argc, char** argv, const CommandLine& cl) {
         if (!done || window.framesHandled() < 5) return;
         if (++settled < 25) return;  // 25 x 40 ms: plots replotted, 3D frames drawn
         poll->stop();
-        QString error;
+        WriteError error;
         if (!window.saveWindowPicture(QString::fromStdString(cl.screenshotPath), &error)) {
-            std::fprintf(stderr, "gyrosphere: error: option --screenshot: %s\n", qPrintable(error));
-            result = kExitBadInput;
+            std::fprintf(stderr, "gyrosphere: error: option --screenshot: %s\n", error.message.c_str());
+            result = error.machine ? kExitIoFailure : kExitBadInput;
         } else {
             result = kExitOk;
         }

@@ -47,12 +47,16 @@ QJsonObject stateJson(const Sample& s) {
 
 }  // namespace
 
-int runHeadless(const CommandLine& cl, std::ostream& out, std::ostream& err) {
+int runHeadless(const CommandLine& cl, std::ostream& stdOut, std::ostream& err) {
+    if (!cl.sweep.empty()) return runSweep(cl, stdOut, err);
+    if (cl.csvPath == "-" && cl.summaryPath == "-")
+        throw InputError("options --csv and --summary: only one of them can be - (standard output)");
+    // A file on standard output gets it alone; the human summary goes to standard error.
+    std::ostream& out = cl.csvPath == "-" || cl.summaryPath == "-" ? err : stdOut;
     AtomicFile csv("--csv", cl.csvPath);
     AtomicFile summary("--summary", cl.summaryPath);
     if (csv.active()) csv.stream() << csvHeader() << '\n';
 
-    if (!cl.sweep.empty()) return runSweep(cl, out, err);
     if (!cl.figuresDir.empty()) {
         std::string error;
         if (!ui::prepareFigureFolder(cl.figuresDir, error)) throw InputError("option --figures: " + error);
@@ -164,25 +168,21 @@ int runHeadless(const CommandLine& cl, std::ostream& out, std::ostream& err) {
                                                    : "events: none (frictionless contact)\n");
         else if (contactEvents > 20) out << "... " << contactEvents - 20 << " more events\n";
     }
-    std::string error;
-    bool ok = csv.commit(error);
-    if (!cl.figuresDir.empty()) {
-        std::string figureError;
-        if (!ui::writeFigures(kept, sim.parameters(), cl.figuresDir, figureError)) {
-            err << "gyrosphere: error: option --figures: " << figureError << "\n";
-            ok = false;
-        }
-    }
-    if (!ok) err << "gyrosphere: error: option --csv: " << error << "\n";
-    if (!summary.commit(error)) {
-        err << "gyrosphere: error: option --summary: " << error << "\n";
-        ok = false;
-    }
-    if (early) {
-        err << "gyrosphere: the run stopped early: " << sim.stopReason() << "\n";
-        return kExitStoppedEarly;
-    }
-    return ok ? kExitOk : kExitBadInput;
+    // Every file that failed is named; a failure of the machine (exit 4) outranks a bad path (2),
+    // and both outrank an early stop (3), whose data is then not all written.
+    int failure = kExitOk;
+    const auto failed = [&](const char* option, const WriteError& e) {
+        err << "gyrosphere: error: option " << option << ": " << e.message << "\n";
+        failure = e.machine ? kExitIoFailure : std::max(failure, kExitBadInput);
+    };
+    WriteError error;
+    if (!csv.commit(error)) failed("--csv", error);
+    if (!cl.figuresDir.empty())
+        for (const WriteError& e : ui::writeFigures(kept, sim.parameters(), cl.figuresDir)) failed("--figures", e);
+    if (!summary.commit(error)) failed("--summary", error);
+    if (early) err << "gyrosphere: the run stopped early: " << sim.stopReason() << "\n";
+    if (failure != kExitOk) return failure;
+    return early ? kExitStoppedEarly : kExitOk;
 }
 
 }  // namespace gyro::app

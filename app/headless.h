@@ -12,6 +12,7 @@ namespace gyro::app {
 constexpr int kExitOk = 0;
 constexpr int kExitBadInput = 2;
 constexpr int kExitStoppedEarly = 3;
+constexpr int kExitIoFailure = 4;  // the machine failed: a file could not be written or read (disk full, I/O error)
 
 int runHeadless(const CommandLine& cl, std::ostream& out, std::ostream& err);
 

@@ -2,15 +2,20 @@
 #include "cli.h"
 #include "gui.h"
 #include "headless.h"
+#include "core/fileio.h"
 
 #include <QApplication>
 
+#include <cerrno>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <iostream>
 
 int main(int argc, char** argv) {
     using namespace gyro;
+    removeTemporaryFilesOnSignals();
     std::vector<std::string> args(argv + 1, argv + argc);
     app::CommandLine cl;
     try {
@@ -18,6 +23,9 @@ int main(int argc, char** argv) {
     } catch (const InputError& e) {
         std::cerr << "gyrosphere: error: " << e.what() << "\n";
         return app::kExitBadInput;
+    } catch (const IoError& e) {
+        std::cerr << "gyrosphere: error: " << e.what() << "\n";
+        return app::kExitIoFailure;
     }
     if (cl.help) {
         std::cout << app::helpText();
@@ -48,10 +56,21 @@ int main(int argc, char** argv) {
         if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
         figures = std::make_unique<QApplication>(argc, argv);
     }
+    int code = app::kExitOk;
     try {
-        return app::runHeadless(cl, std::cout, std::cerr);
+        code = app::runHeadless(cl, std::cout, std::cerr);
     } catch (const InputError& e) {
         std::cerr << "gyrosphere: error: " << e.what() << "\n";
         return app::kExitBadInput;
+    } catch (const IoError& e) {
+        std::cerr << "gyrosphere: error: " << e.what() << "\n";
+        return app::kExitIoFailure;
     }
+    // The human summary itself may not have been written (standard output on a full disk).
+    std::cout.flush();
+    if (std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout) {
+        std::cerr << "gyrosphere: error: cannot write standard output (" << std::strerror(errno) << ")\n";
+        return app::kExitIoFailure;
+    }
+    return code;
 }

@@ -1,14 +1,12 @@
 #include "sessionfile.h"
 
-#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonParseError>
 
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
+#include <initializer_list>
 
 namespace gyro {
 
@@ -48,7 +46,26 @@ std::string position(const QByteArray& bytes, int offset) {
     return "line " + std::to_string(line) + ", column " + std::to_string(column);
 }
 
+// JSON allows no raw control character (below U+0020) inside a string, and only whitespace
+// outside one; Qt's parser lets them through, NUL included.
+void refuseControlCharacters(const QByteArray& bytes) {
+    bool inString = false, escaped = false;
+    for (int i = 0; i < bytes.size(); ++i) {
+        const auto c = static_cast<unsigned char>(bytes[i]);
+        if (c < 0x20 && (inString || (c != '\t' && c != '\n' && c != '\r'))) {
+            char code[8];
+            std::snprintf(code, sizeof code, "U+%04X", c);
+            throw InputError(position(bytes, i) + ": a control character (" + code + ") " +
+                             (inString ? "inside a string (write it as an escape such as \\n)" : "outside a string"));
+        }
+        if (escaped) escaped = false;
+        else if (inString && c == '\\') escaped = true;
+        else if (c == '"') inString = !inString;
+    }
+}
+
 QJsonObject parseObject(const QByteArray& bytes) {
+    refuseControlCharacters(bytes);
     QJsonParseError error;
     const QJsonDocument doc = QJsonDocument::fromJson(bytes, &error);
     if (error.error != QJsonParseError::NoError)
@@ -74,7 +91,23 @@ std::string requireString(const QJsonObject& o, const QString& key, const std::s
     const QJsonValue v = require(o, key, path);
     const std::string where = path.empty() ? str(key) : path + "." + str(key);
     if (!v.isString()) fail(where, std::string("expected a string, found ") + typeName(v));
+    for (const QChar c : v.toString())
+        if (c.unicode() < 0x20 && c != '\n' && c != '\t')
+            fail(where, "a control character (an escaped one, such as \\u0000) is not allowed in this text");
     return str(v.toString());
+}
+
+// Every key of an object is one the format knows: a misspelt key is refused, not ignored.
+void checkKeys(const QJsonObject& o, std::initializer_list<const char*> known, const std::string& path) {
+    for (auto it = o.begin(); it != o.end(); ++it) {
+        bool found = false;
+        std::string list;
+        for (const char* k : known) {
+            found = found || it.key() == QLatin1String(k);
+            list += std::string(list.empty() ? "" : ", ") + k;
+        }
+        if (!found) fail(path.empty() ? str(it.key()) : path + "." + str(it.key()), "unknown key (allowed: " + list + ")");
+    }
 }
 
 // Checks the format and version keys every file starts with.
@@ -181,6 +214,7 @@ QJsonObject integratorJson(const IntegratorSettings& s) {
 IntegratorSettings readIntegrator(const QJsonValue& value, const std::string& path) {
     if (!value.isObject()) fail(path, std::string("expected an object, found ") + typeName(value));
     const QJsonObject o = value.toObject();
+    checkKeys(o, {"stepper", "rtol", "atol", "dt"}, path);
     IntegratorSettings s;
     const std::string name = requireString(o, "stepper", path);
     if (!parseStepper(name, s.stepper)) {
@@ -228,6 +262,10 @@ QByteArray sessionToJson(const Session& s, const std::string& programVersion) {
 Session sessionFromJson(const QByteArray& bytes) {
     const QJsonObject o = parseObject(bytes);
     checkFormat(o, kSessionFormat, kSessionFormatVersion, "gyrosphere session");
+    // "columns" and "export" describe the data of a window export, whose sidecar is a session.
+    checkKeys(o, {"format", "version", "program", "preset", "parameters", "integrator", "sample_dt", "duration", "timeline",
+                  "columns", "export"},
+              "");
     Session s;
     s.presetName = requireString(o, "preset", "");
     Parameters p = Parameters::defaults();
@@ -243,6 +281,7 @@ Session sessionFromJson(const QByteArray& bytes) {
         const std::string path = "timeline[" + std::to_string(i) + "]";
         if (!list[i].isObject()) fail(path, std::string("expected an object, found ") + typeName(list[i]));
         const QJsonObject e = list[i].toObject();
+        checkKeys(e, {"t", "kind", "set", "integrator"}, path);
         SessionChange c;
         c.t = requireNumber(e, "t", path);
         const std::string kind = requireString(e, "kind", path);
@@ -274,6 +313,7 @@ QByteArray parameterSetToJson(const Preset& meta, const Parameters& p) {
 Preset parameterSetFromJson(const QByteArray& bytes) {
     const QJsonObject o = parseObject(bytes);
     checkFormat(o, kParameterSetFormat, kParameterSetFormatVersion, "gyrosphere parameter set");
+    checkKeys(o, {"format", "version", "name", "title", "look_for", "duration", "parameters"}, "");
     Preset preset;
     preset.name = requireString(o, "name", "");
     if (preset.name.empty()) fail("name", "must not be empty");
@@ -290,45 +330,6 @@ Preset parameterSetFromJson(const QByteArray& bytes) {
         fail("parameters", std::string("the set is not allowed: ") + e.what());
     }
     return preset;
-}
-
-QByteArray readFile(const QString& path) {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) throw InputError("cannot read '" + str(path) + "' (" + str(f.errorString()) + ")");
-    return f.readAll();
-}
-
-bool replaceFileAtomically(const QString& path, const std::function<bool(const QString& temp, QString* why)>& write,
-                           QString* error) {
-    const QString temp = path + ".part";
-    QString why;
-    bool ok = write(temp, &why);
-    // rename() over an existing file: QFile::rename refuses to replace, std::rename does it atomically.
-    if (ok && std::rename(QFile::encodeName(temp).constData(), QFile::encodeName(path).constData()) != 0) {
-        why = QString::fromLocal8Bit(std::strerror(errno));
-        ok = false;
-    }
-    if (!ok) {
-        QFile::remove(temp);
-        if (error) *error = why.isEmpty() ? QString("cannot write '%1'").arg(path) : QString("cannot write '%1' (%2)").arg(path, why);
-    }
-    return ok;
-}
-
-bool writeFileAtomically(const QString& path, const QByteArray& data, QString* error) {
-    return replaceFileAtomically(
-        path,
-        [&](const QString& temp, QString* why) {
-            QFile f(temp);
-            const bool ok = f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(data) == data.size() && f.flush();
-            f.close();
-            if (!ok || f.error() != QFileDevice::NoError) {
-                *why = f.errorString();
-                return false;
-            }
-            return true;
-        },
-        error);
 }
 
 }  // namespace gyro

@@ -4,14 +4,13 @@
 // error) and the problem. Uses Qt Core's JSON; the physics does not.
 #pragma once
 
+#include "fileio.h"
 #include "presets.h"
 #include "session.h"
 
 #include <QByteArray>
 #include <QJsonObject>
 #include <QString>
-
-#include <functional>
 
 namespace gyro {
 
@@ -29,15 +28,5 @@ Preset parameterSetFromJson(const QByteArray& bytes);
 
 // The JSON of every row of a set ({"K1": 1.0, "R2": [0, 0, 0.01], "controller": "feedback", ...}).
 QJsonObject parametersToJson(const Parameters& p);
-
-// Reads a whole file; throws InputError naming the file and the system's reason.
-QByteArray readFile(const QString& path);
-// Writes PATH.part, then renames it over PATH: a reader never sees half a file, and a failed
-// write leaves an existing PATH as it was. Returns false with the reason in error.
-bool writeFileAtomically(const QString& path, const QByteArray& data, QString* error);
-// The same for any writer (an image's save, a plot's PNG or SVG): write fills the temporary
-// file it is given and returns false, with why set when it knows, if it could not.
-bool replaceFileAtomically(const QString& path, const std::function<bool(const QString& temp, QString* why)>& write,
-                           QString* error);
 
 }  // namespace gyro

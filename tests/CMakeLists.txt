@@ -1,11 +1,33 @@
+# Under the sanitizers every error ends the test; leaks are judged, less Qt's own (lsan.supp).
+set(GYRO_TEST_ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+if(GYRO_ASAN OR GYRO_FUZZ)
+  list(APPEND GYRO_TEST_ENVIRONMENT "ASAN_OPTIONS=halt_on_error=1:detect_leaks=1"
+       "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0"
+       "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1")
+endif()
+
 # One QtTest executable per concept; all run on the offscreen platform.
 function(gyro_add_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${ARGN} Qt6::Test)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${GYRO_TEST_ENVIRONMENT}" TIMEOUT 300)
 endfunction()
+
+# The fuzz corpus (seeds and every reproducer) through the readers, in every build; the
+# fuzzing itself is scripts/fuzz.
+add_library(gyrosphere_fuzz_entry STATIC fuzz/fuzz_entry.cpp)
+target_link_libraries(gyrosphere_fuzz_entry PUBLIC gyrosphere_files)
+add_executable(fuzz_corpus fuzz/fuzz_corpus.cpp)
+target_link_libraries(fuzz_corpus PRIVATE gyrosphere_fuzz_entry)
+add_test(NAME fuzz_corpus COMMAND fuzz_corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
+set_tests_properties(fuzz_corpus PROPERTIES ENVIRONMENT "${GYRO_TEST_ENVIRONMENT}" TIMEOUT 300)
+if(GYRO_FUZZ)
+  add_executable(fuzz_files fuzz/fuzz_files.cpp)
+  target_link_libraries(fuzz_files PRIVATE gyrosphere_fuzz_entry)
+  target_link_options(fuzz_files PRIVATE -fsanitize=fuzzer)
+endif()
 
 gyro_add_test(test_kinematics gyrosphere_files)
 gyro_add_test(test_parameters gyrosphere_files)

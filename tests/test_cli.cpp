@@ -11,10 +11,24 @@
 
 #include "core/parameters.h"
 
+#include <csignal>
+#include <sys/stat.h>
+#include <unistd.h>
+
 class TestCli : public QObject {
     Q_OBJECT
 
 private slots:
+    void initTestCase();
+    void cleanupTestCase();
+    void refusesBadFiles_data();
+    void refusesBadFiles();
+    void fullDiskFailsWithExit4_data();
+    void fullDiskFailsWithExit4();
+    void writesThroughLinksAndToStandardOutput();
+    void signalRemovesPartialFiles();
+    void sweepRefusesAnotherSweepsFolder();
+    void interruptedSweepResumes();
     void refusesBadInput_data();
     void refusesBadInput();
     void unwritableCsvIsRefused();
@@ -29,9 +43,18 @@ private:
         int code;
         QString out, err;
     };
-    Result run(const QStringList& args) {
+    QTemporaryDir m_dir;
+    QString m_full;  // a 16 KiB file system, full after the first few files
+    bool m_mounted = false;
+    // "@/x" in an argument or a redirection is m_dir's x; "@full/x" the small file system's.
+    QString place(QString a) const { return a.replace("@full/", m_full + "/").replace("@/", m_dir.path() + "/"); }
+    Result run(const QStringList& args, const QString& stdinFile = {}, const QString& stdoutFile = {}) {
         QProcess p;
-        p.start(GYROSPHERE_EXE, args);
+        QStringList placed;
+        for (const QString& a : args) placed << place(a);
+        if (!stdinFile.isEmpty()) p.setStandardInputFile(place(stdinFile));
+        if (!stdoutFile.isEmpty()) p.setStandardOutputFile(place(stdoutFile));
+        p.start(GYROSPHERE_EXE, placed);
         if (!p.waitForFinished(60000)) {
             p.kill();
             return {-1, "", "timed out"};
@@ -40,6 +63,259 @@ private:
                 p.readAllStandardError()};
     }
 };
+
+void TestCli::initTestCase() {
+    QVERIFY(m_dir.isValid());
+    QCOMPARE(mkfifo(m_dir.filePath("fifo").toLocal8Bit().constData(), 0600), 0);
+    const auto write = [&](const char* name, const QByteArray& bytes) {
+        QFile f(m_dir.filePath(name));
+        QVERIFY(f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size());
+    };
+    write("large.json", QByteArray(9 << 20, ' '));
+    // Sessions with what Qt's parser accepts and JSON does not, or a key the format does not know.
+    QByteArray session = "{\"format\": \"gyrosphere-session\", \"version\": 1, \"preset\": \"case2\", \"parameters\": {},"
+                         " \"integrator\": {\"stepper\": \"dopri5\", \"rtol\": 1e-10, \"atol\": 1e-12, \"dt\": 0.001},"
+                         " \"sample_dt\": 0.01, \"duration\": 0.2, \"timeline\": []}";
+    write("good.session.json", session);
+    write("nul.session.json", QByteArray(session).replace("\"case2\"", QByteArray("\"ca\0se2\"", 8)));
+    write("control.session.json", QByteArray(session).replace("\"case2\"", "\"ca\x1bse2\""));
+    write("unknown-key.session.json", QByteArray(session).replace("\"timeline\"", "\"comment\": \"mine\", \"timeline\""));
+    write("unknown-key.set.json", "{\"format\": \"gyrosphere-parameter-set\", \"version\": 1, \"name\": \"lab\", "
+                                  "\"parameters\": {}, \"gains\": {}}");
+    // A full disk: a tmpfs of 16 KiB (needs root, which CI has).
+    m_full = m_dir.filePath("full");
+    QVERIFY(QDir().mkpath(m_full));
+    QProcess mount;
+    mount.start("mount", {"-t", "tmpfs", "-o", "size=16k", "tmpfs", m_full});
+    m_mounted = mount.waitForFinished(10000) && mount.exitStatus() == QProcess::NormalExit && mount.exitCode() == 0;
+    QVERIFY2(m_mounted, "mounting a small tmpfs needs root: run the tests as root (CI does)");
+}
+
+void TestCli::cleanupTestCase() {
+    if (m_mounted) QProcess::execute("umount", {m_full});
+}
+
+void TestCli::refusesBadFiles_data() {
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("stdinFile");
+    QTest::addColumn<int>("code");
+    QTest::addColumn<QStringList>("mustSay");
+    const auto row = [](const char* name, QStringList args, QString in, int code, QStringList say) {
+        QTest::newRow(name) << (QStringList{"--headless"} + args) << in << code << say;
+    };
+    // Endless or blocking input: once 7 GB of memory, or waiting for ever.
+    row("session-dev-zero", {"--session", "/dev/zero"}, {}, 2,
+        {"option --session: /dev/zero: cannot read '/dev/zero': it is a character device, not a regular file",
+         "give a file, or - for standard input"});
+    row("session-dev-urandom", {"--session", "/dev/urandom"}, {}, 2, {"cannot read '/dev/urandom': it is a character device"});
+    row("session-fifo-without-writer", {"--session", "@/fifo"}, {}, 2, {"it is a FIFO (named pipe), not a regular file"});
+    row("params-dev-zero", {"--params", "/dev/zero"}, {}, 2, {"option --params: /dev/zero: cannot read '/dev/zero': it is a character device"});
+    row("session-folder", {"--session", "/tmp"}, {}, 2, {"cannot read '/tmp': it is a folder"});
+    row("session-over-the-cap", {"--session", "@/large.json"}, {}, 2,
+        {"it holds more than 8.0 MiB, the most a session or parameter set may hold (9.0 MiB)"});
+    row("session-stdin-endless", {"--session", "-"}, "/dev/zero", 2,
+        {"option --session: -: cannot read standard input: it holds more than 8.0 MiB"});
+    // Lax parsing.
+    row("session-nul-in-string", {"--session", "@/nul.session.json"}, {}, 2,
+        {"nul.session.json: line 1, column 61: a control character (U+0000) inside a string"});
+    row("session-control-in-string", {"--session", "@/control.session.json"}, {}, 2,
+        {"line 1, column 61: a control character (U+001B) inside a string"});
+    row("session-unknown-key", {"--session", "@/unknown-key.session.json"}, {}, 2,
+        {"unknown-key.session.json: comment: unknown key (allowed: format, version, program, preset"});
+    row("params-unknown-key", {"--params", "@/unknown-key.set.json"}, {}, 2, {"unknown-key.set.json: gains: unknown key"});
+    // Writes where no regular file is.
+    row("csv-dev-full", {"--duration", "0.1", "--csv", "/dev/full"}, {}, 2,
+        {"option --csv: cannot write '/dev/full': it is a character device, not a regular file (give a file's path, or - for standard output)"});
+    row("csv-fifo", {"--duration", "0.1", "--csv", "@/fifo"}, {}, 2, {"option --csv:", "it is a FIFO (named pipe)"});
+    row("summary-folder", {"--duration", "0.1", "--summary", "/tmp"}, {}, 2, {"option --summary: cannot write '/tmp': it is a folder"});
+    row("csv-and-summary-both-stdout", {"--duration", "0.1", "--csv", "-", "--summary", "-"}, {}, 2,
+        {"only one of them can be - (standard output)"});
+    row("resume-without-sweep", {"--duration", "0.1", "--resume"}, {}, 2, {"option --resume belongs to a sweep"});
+}
+
+void TestCli::refusesBadFiles() {
+    QFETCH(QStringList, args);
+    QFETCH(QString, stdinFile);
+    QFETCH(int, code);
+    QFETCH(QStringList, mustSay);
+    QElapsedTimer clock;
+    clock.start();
+    const Result r = run(args, stdinFile);
+    QCOMPARE(r.code, code);
+    for (const QString& say : mustSay) QVERIFY2(r.err.contains(place(say)), qPrintable(r.err));
+    QVERIFY2(clock.elapsed() < 10000, "refused at once, not after reading without end");
+    struct stat st;
+    QVERIFY(stat("/dev/full", &st) == 0 && S_ISCHR(st.st_mode));  // the device is still a device
+    QVERIFY(stat(m_dir.filePath("fifo").toLocal8Bit().constData(), &st) == 0 && S_ISFIFO(st.st_mode));
+}
+
+void TestCli::fullDiskFailsWithExit4_data() {
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("stdoutFile");
+    QTest::addColumn<QStringList>("mustSay");
+    QTest::newRow("csv") << QStringList{"--duration", "1", "--csv", "@full/run.csv"} << QString()
+                         << QStringList{"option --csv: cannot write '@full/run.csv' (No space left on device)"};
+    QTest::newRow("csv-and-summary") << QStringList{"--duration", "0.1", "--csv", "@full/a.csv", "--summary", "@full/run.json"} << QString()
+                             << QStringList{"option --csv: cannot write '@full/a.csv' (No space left on device)",
+                                            "option --summary: cannot write '@full/run.json' (No space left on device)"};
+    QTest::newRow("figures") << QStringList{"--duration", "2", "--figures", "@full/figures"} << QString()
+                             << QStringList{"option --figures: cannot write '@full/figures/eta.svg' (No space left on device)"};
+    QTest::newRow("standard-output") << QStringList{"--duration", "0.1"} << "/dev/full"
+                                     << QStringList{"cannot write standard output (No space left on device)"};
+    QTest::newRow("csv-to-standard-output") << QStringList{"--duration", "0.1", "--csv", "-"} << "/dev/full"
+                                            << QStringList{"option --csv: cannot write standard output (No space left on device)"};
+}
+
+void TestCli::fullDiskFailsWithExit4() {
+    QFETCH(QStringList, args);
+    QFETCH(QString, stdoutFile);
+    QFETCH(QStringList, mustSay);
+    // Filled to the last byte first.
+    QProcess::execute("sh", {"-c", "cat /dev/zero > '" + m_full + "/filler' 2>/dev/null"});
+    const Result r = run(QStringList{"--headless"} + args, {}, stdoutFile);
+    QCOMPARE(r.code, 4);
+    for (const QString& say : mustSay) QVERIFY2(r.err.contains(place(say)), qPrintable(r.err));
+    // Nothing said in vain: every error line names its file and the reason.
+    for (const QString& line : r.err.split('\n', Qt::SkipEmptyParts))
+        if (line.startsWith("gyrosphere: error:")) QVERIFY2(line.contains("cannot write"), qPrintable(r.err));
+    // Every file is there whole, or not at all and named; no temporary file is left.
+    const QDir dir(m_full + "/figures");
+    int named = 0;
+    for (const char* name : {"w20.png", "w20.svg", "position.png", "position.svg", "path.png", "path.svg", "axis-trace.png",
+                             "axis-trace.svg", "eta.png", "eta.svg"}) {
+        QFile f(dir.filePath(name));
+        if (!f.open(QIODevice::ReadOnly)) {
+            named += r.err.contains("cannot write '" + dir.filePath(name) + "' (No space left on device)");
+            continue;
+        }
+        const QByteArray bytes = f.readAll();
+        QVERIFY2(QString(name).endsWith(".png") ? bytes.right(8).startsWith("IEND") : bytes.trimmed().endsWith("</svg>"), name);
+    }
+    if (QTest::currentDataTag() == QString("figures")) QCOMPARE(named, 10);
+    QProcess find;
+    find.start("find", {m_full, "-name", "*.part"});
+    QVERIFY(find.waitForFinished());
+    QCOMPARE(find.readAllStandardOutput(), QByteArray());
+    QProcess::execute("sh", {"-c", "rm -rf '" + m_full + "'/*"});
+}
+
+void TestCli::writesThroughLinksAndToStandardOutput() {
+    QTemporaryDir dir;
+    QVERIFY(QFile::link("target.csv", dir.filePath("link.csv")));
+    Result r = run({"--headless", "--duration", "0.1", "--csv", dir.filePath("link.csv")});
+    QCOMPARE(r.code, 0);
+    QVERIFY(QFileInfo(dir.filePath("link.csv")).isSymLink());
+    QFile target(dir.filePath("target.csv"));
+    QVERIFY(target.open(QIODevice::ReadOnly));
+    QCOMPARE(QString(target.readAll()).split('\n', Qt::SkipEmptyParts).size(), 1 + 11);
+    // "-": the CSV alone on standard output, the human summary on standard error.
+    r = run({"--headless", "--duration", "0.1", "--csv", "-"});
+    QCOMPARE(r.code, 0);
+    const QStringList lines = r.out.split('\n', Qt::SkipEmptyParts);
+    QCOMPARE(lines.size(), 1 + 11);
+    QVERIFY(lines[0].startsWith("t,x,y,z,") && lines[11].startsWith("0.1,"));
+    QVERIFY2(r.err.contains("finished at t = 0.1 s"), qPrintable(r.err));
+    r = run({"--headless", "--duration", "0.1", "--summary", "-"});
+    QCOMPARE(r.code, 0);
+    QCOMPARE(QJsonDocument::fromJson(r.out.toUtf8()).object()["status"].toString(), QString("finished"));
+    // And a session from standard input.
+    r = run({"--headless", "--session", "-"}, "@/good.session.json");
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains("gyrosphere case2:") && r.out.contains("0.2 s simulated"), qPrintable(r.out));
+}
+
+void TestCli::signalRemovesPartialFiles() {
+    // A long run (rk4 at 10 us steps: seconds of wall time), stopped while its CSV is being written.
+    for (const int sig : {SIGINT, SIGTERM}) {
+        QTemporaryDir dir;
+        const QString csv = dir.filePath("run.csv");
+        QProcess p;
+        p.start(GYROSPHERE_EXE, {"--headless", "--preset", "case3", "--duration", "60", "--stepper", "rk4", "--dt", "1e-5",
+                                 "--csv", csv});
+        QVERIFY(p.waitForStarted());
+        QTRY_VERIFY_WITH_TIMEOUT(QFileInfo(csv + ".part").size() > 0, 20000);
+        ::kill(static_cast<pid_t>(p.processId()), sig);
+        QVERIFY(p.waitForFinished(20000));
+        QCOMPARE(p.exitStatus(), QProcess::CrashExit);  // ended by the signal, as the shell expects
+        QVERIFY(!QFileInfo::exists(csv + ".part"));
+        QVERIFY(!QFileInfo::exists(csv));
+    }
+}
+
+void TestCli::sweepRefusesAnotherSweepsFolder() {
+    QTemporaryDir dir;
+    const QStringList sweep = {"--headless", "--duration", "0.2", "--sweep", "K1=1,2", "--out-dir", dir.path()};
+    QCOMPARE(run(sweep).code, 0);
+    Result r = run(sweep);
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains("option --out-dir: '" + dir.path() + "' holds a sweep's files already (run-001.csv, ...): give --resume"),
+             qPrintable(r.err));
+    r = run({"--headless", "--duration", "0.2", "--sweep", "K1=1,3", "--out-dir", dir.path(), "--resume"});
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains("holds another sweep's files (run-002.session.json is not this sweep's run-002: K1=3)"), qPrintable(r.err));
+    r = run({"--headless", "--duration", "0.2", "--sweep", "mu_i=0.1,0.2", "--out-dir", dir.path(), "--resume"});
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains("holds another sweep's files (its sweep.csv has the columns run,K1,"), qPrintable(r.err));
+    r = run({"--headless", "--duration", "0.2", "--sweep", "K1=1", "--out-dir", dir.path(), "--resume"});
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains("run-002.csv is beyond this sweep's 1 runs"), qPrintable(r.err));
+    r = run(sweep + QStringList{"--resume"});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains("2 finished before are kept"), qPrintable(r.out));
+}
+
+void TestCli::interruptedSweepResumes() {
+    // Eight runs of about half a second each (rk4 at 20 us steps), two at a time.
+    QTemporaryDir dir, whole;
+    const auto sweep = [](const QString& out) {
+        return QStringList{"--headless", "--preset", "case3", "--duration", "1", "--stepper", "rk4", "--dt", "2e-5",
+                           "--sweep", "K1=0.5:2:8", "--jobs", "2", "--out-dir", out};
+    };
+    const auto rows = [](const QString& folder) {
+        QFile f(QDir(folder).filePath("sweep.csv"));
+        QStringList out;
+        if (!f.open(QIODevice::ReadOnly)) return out;
+        for (const QString& line : QString(f.readAll()).split('\n', Qt::SkipEmptyParts))
+            out << line.section(',', 0, -2);  // wall time aside
+        return out;
+    };
+    const auto parts = [](const QString& folder) { return QDir(folder).entryList({"*.part"}); };
+    QCOMPARE(run(sweep(whole.path())).code, 0);
+    QCOMPARE(rows(whole.path()).size(), 1 + 8);
+
+    // SIGTERM once two runs are done: sweep.csv holds exactly the finished runs, no .part is left.
+    QProcess p;
+    p.start(GYROSPHERE_EXE, sweep(dir.path()));
+    QTRY_VERIFY_WITH_TIMEOUT(rows(dir.path()).size() >= 3, 30000);
+    p.terminate();
+    QVERIFY(p.waitForFinished(30000));
+    QCOMPARE(p.exitCode(), 3);
+    QVERIFY2(p.readAllStandardError().contains("--resume finishes it"), "the interruption is reported");
+    QVERIFY(parts(dir.path()).isEmpty());
+    const QStringList kept = rows(dir.path());
+    QVERIFY(kept.size() < 1 + 8);
+    for (int i = 1; i < kept.size(); ++i) {
+        QCOMPARE(kept[i], rows(whole.path())[i]);
+        QVERIFY(QFileInfo::exists(dir.filePath(kept[i].section(',', 0, 0) + ".session.json")));
+    }
+    QCOMPARE(QDir(dir.path()).entryList({"run-*.csv"}).size(), kept.size() - 1);
+
+    // kill -9 while it resumes: the .part files stay behind, until the next run in that folder.
+    p.start(GYROSPHERE_EXE, sweep(dir.path()) + QStringList{"--resume"});
+    QTRY_VERIFY_WITH_TIMEOUT(!parts(dir.path()).isEmpty(), 30000);
+    p.kill();
+    QVERIFY(p.waitForFinished(30000));
+    QVERIFY(!parts(dir.path()).isEmpty());
+    const Result r = run(sweep(dir.path()) + QStringList{"--resume"});
+    QCOMPARE(r.code, 0);
+    QVERIFY(parts(dir.path()).isEmpty());
+    QCOMPARE(rows(dir.path()), rows(whole.path()));
+    for (const QString& name : QDir(whole.path()).entryList({"run-*.csv"})) {
+        QFile a(whole.filePath(name)), b(dir.filePath(name));
+        QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+        QCOMPARE(b.readAll(), a.readAll());
+    }
+}
 
 void TestCli::refusesBadInput_data() {
     QTest::addColumn<QStringList>("args");

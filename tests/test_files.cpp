@@ -6,6 +6,7 @@
 #include "core/sessionfile.h"
 
 #include <QDir>
+#include <QElapsedTimer>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -13,6 +14,7 @@
 #include <QtTest>
 
 #include <sstream>
+#include <sys/stat.h>
 #include <unistd.h>
 
 using namespace gyro;
@@ -62,7 +64,10 @@ private slots:
     void malformedSessionIsRefused();
     void malformedParameterSetIsRefused_data();
     void malformedParameterSetIsRefused();
+    void unreadableFileIsRefused_data();
+    void unreadableFileIsRefused();
     void atomicWriteWhereNothingCanBeWritten();
+    void atomicWriteFollowsLinksAndRefusesDevices();
     void replayAppliesChangesAtTheirTimes();
     void sweepTableMatchesItsRuns();
 };
@@ -190,6 +195,21 @@ void TestFiles::malformedSessionIsRefused_data() {
     QTest::newRow("reset-only row while running") << timelineWith(0, "set", QJsonObject{{"m1", 2.0}})
                                                   << "timeline[0].set.m1: 'm1' applies only at a reset";
     QTest::newRow("change out of range") << timelineWith(0, "set", QJsonObject{{"K2", 1e9}}) << "timeline[0].set.K2:";
+    // Qt's parser alone lets these through: raw control characters in a string, unknown keys.
+    const QByteArray named = QByteArray(full).replace("\"preset\": \"case3\"", "\"preset\": \"ca\x01se3\"");
+    QTest::newRow("control character inside a string") << named << ", column 18: a control character (U+0001) inside a string";
+    QByteArray withNul = json(base);
+    withNul.replace("\"preset\": \"case3\"", QByteArray("\"preset\": \"ca\0se3\"", 19));
+    QTest::newRow("NUL inside a string") << withNul << "a control character (U+0000) inside a string";
+    QTest::newRow("control character outside a string") << QByteArray("{\x0c\"format\": 1}") << "line 1, column 2: a control character (U+000C) outside a string";
+    QTest::newRow("escaped NUL in the preset name") << with([](QJsonObject& o) { o["preset"] = QString("ca") + QChar(0) + "se3"; })
+                                                    << "preset: a control character";
+    QTest::newRow("unknown top-level key") << with([](QJsonObject& o) { o["duraton"] = 5; })
+                                           << "duraton: unknown key (allowed: format, version, program, preset, parameters";
+    QTest::newRow("unknown integrator key")
+        << with([](QJsonObject& o) { o["integrator"] = QJsonObject{{"stepper", "dopri5"}, {"rtol", 1e-8}, {"atol", 1e-10}, {"dt", 1e-3}, {"order", 5}}; })
+        << "integrator.order: unknown key (allowed: stepper, rtol, atol, dt)";
+    QTest::newRow("unknown key of a change") << timelineWith(0, "when", 3.0) << "timeline[0].when: unknown key (allowed: t, kind, set, integrator)";
     QTest::newRow("change makes the set unphysical") << timelineWith(0, "set", QJsonObject{{"mu", 0.1}})
                                                      << "timeline[0]: the set after this change is not allowed";
 }
@@ -226,6 +246,11 @@ void TestFiles::malformedParameterSetIsRefused_data() {
            })
         << "parameters: the set is not allowed";
     QTest::newRow("newer version") << with([](QJsonObject& o) { o["version"] = 7; }) << "version: format version 7 is newer";
+    QTest::newRow("unknown top-level key") << with([](QJsonObject& o) { o["lookfor"] = "x"; })
+                                           << "lookfor: unknown key (allowed: format, version, name, title, look_for, duration, parameters)";
+    QByteArray tab = json(base);
+    tab.replace("\"name\": \"s\"", "\"name\": \"s\tt\"");
+    QTest::newRow("tab inside a string") << tab << "a control character (U+0009) inside a string";
 }
 
 void TestFiles::malformedParameterSetIsRefused() {
@@ -266,6 +291,78 @@ void TestFiles::atomicWriteWhereNothingCanBeWritten() {
     QVERIFY(writeFileAtomically(dir.filePath("locked/run.csv"), "replaced", &error));
     QCOMPARE(readFile(dir.filePath("locked/run.csv")), QByteArray("replaced"));
     QVERIFY(!QFileInfo::exists(dir.filePath("locked/run.csv.part")));
+}
+
+void TestFiles::unreadableFileIsRefused_data() {
+    QTest::addColumn<QString>("path");
+    QTest::addColumn<QString>("expected");
+    // Each of these once grew without bound (/dev/zero, /dev/urandom) or blocked for ever (a FIFO without writer).
+    QTest::newRow("endless zeros") << "/dev/zero" << "cannot read '/dev/zero': it is a character device, not a regular file";
+    QTest::newRow("endless random bytes") << "/dev/urandom" << "cannot read '/dev/urandom': it is a character device";
+    QTest::newRow("FIFO without a writer") << "FIFO" << "it is a FIFO (named pipe), not a regular file (give a file, or - for standard input)";
+    QTest::newRow("a folder") << "/tmp" << "cannot read '/tmp': it is a folder";
+    QTest::newRow("over the cap") << "LARGE" << "it holds more than 8.0 MiB, the most a session or parameter set may hold (8.0 MiB)";
+    QTest::newRow("missing") << "/nonexistent-folder/s.json" << "cannot read '/nonexistent-folder/s.json' (No such file or directory)";
+}
+
+void TestFiles::unreadableFileIsRefused() {
+    QFETCH(QString, path);
+    QFETCH(QString, expected);
+    QTemporaryDir dir;
+    if (path == "FIFO") {
+        path = dir.filePath("fifo");
+        QCOMPARE(mkfifo(path.toLocal8Bit().constData(), 0600), 0);
+    } else if (path == "LARGE") {
+        path = dir.filePath("large.json");
+        QVERIFY(writeFileAtomically(path, QByteArray(kMaxInputFileBytes + 1, ' '), static_cast<QString*>(nullptr)));
+    }
+    QElapsedTimer clock;
+    clock.start();
+    try {
+        readFile(path);
+        QFAIL("read");
+    } catch (const InputError& e) {
+        QVERIFY2(QString(e.what()).contains(expected), e.what());
+    }
+    QVERIFY(clock.elapsed() < 2000);
+    // The cap itself is allowed.
+    if (path.endsWith("large.json")) {
+        QVERIFY(writeFileAtomically(path, QByteArray(kMaxInputFileBytes, ' '), static_cast<QString*>(nullptr)));
+        QCOMPARE(readFile(path).size(), kMaxInputFileBytes);
+    }
+}
+
+void TestFiles::atomicWriteFollowsLinksAndRefusesDevices() {
+    QTemporaryDir dir;
+    // A link is followed: its target is replaced, the link stays a link.
+    QVERIFY(writeFileAtomically(dir.filePath("target.csv"), "old", static_cast<QString*>(nullptr)));
+    QVERIFY(QFile::link("target.csv", dir.filePath("link.csv")));
+    QVERIFY(QDir().mkpath(dir.filePath("sub")));
+    QVERIFY(QFile::link("../link.csv", dir.filePath("sub/chain.csv")));
+    QString error;
+    QVERIFY2(writeFileAtomically(dir.filePath("sub/chain.csv"), "new", &error), qPrintable(error));
+    QVERIFY(QFileInfo(dir.filePath("link.csv")).isSymLink() && QFileInfo(dir.filePath("sub/chain.csv")).isSymLink());
+    QCOMPARE(readFile(dir.filePath("target.csv")), QByteArray("new"));
+    // A FIFO (like a device) is refused, and stays what it was.
+    const QString fifo = dir.filePath("fifo");
+    QCOMPARE(mkfifo(fifo.toLocal8Bit().constData(), 0600), 0);
+    WriteError e;
+    QVERIFY(!writeFileAtomically(fifo, "data", &e));
+    QVERIFY2(QString::fromStdString(e.message).contains("cannot write '" + fifo + "': it is a FIFO (named pipe), not a regular file"),
+             e.message.c_str());
+    QVERIFY(!e.machine);
+    struct stat st;
+    QVERIFY(stat(fifo.toLocal8Bit().constData(), &st) == 0 && S_ISFIFO(st.st_mode));
+    QVERIFY(!QFileInfo::exists(fifo + ".part"));
+    // A device: the machine's /dev/full, refused before anything is written (root could replace it).
+    QVERIFY(!writeFileAtomically("/dev/full", "data", &e));
+    QVERIFY2(QString::fromStdString(e.message).contains("it is a character device"), e.message.c_str());
+    QVERIFY(stat("/dev/full", &st) == 0 && S_ISCHR(st.st_mode));
+    // A file keeps its permissions when replaced.
+    QFile::setPermissions(dir.filePath("target.csv"), QFileDevice::ReadOwner | QFileDevice::WriteOwner);
+    QVERIFY(writeFileAtomically(dir.filePath("target.csv"), "again", &error));
+    QVERIFY(stat(dir.filePath("target.csv").toLocal8Bit().constData(), &st) == 0);
+    QCOMPARE(st.st_mode & 0777, 0600u);
 }
 
 void TestFiles::replayAppliesChangesAtTheirTimes() {

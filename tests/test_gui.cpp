@@ -10,6 +10,7 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QLabel>
 #include <QPushButton>
 #include <QSettings>
@@ -52,6 +53,7 @@ private slots:
     void plotsExportAsPngAndSvg();
     void refusedExportKeepsTheData();
     void parameterSetSavesAndLoads();
+    void endlessFilesAreRefusedAtOnce();
     void settingsRememberTheLastParameters();
     void wholeRunBeyondMemoryIsReplayedForExport();
 };
@@ -343,6 +345,26 @@ void TestGui::parameterSetSavesAndLoads() {
     QVERIFY(!other.loadParameterSet(dir.filePath("broken.json"), &error));
     QVERIFY2(error.contains("parameters.mu: expected a number"), qPrintable(error));
     QCOMPARE(other.lastSnapshot().presetName, std::string("lab3"));
+}
+
+void TestGui::endlessFilesAreRefusedAtOnce() {
+    // Once the window aborted with bad_alloc on /dev/zero: the same reader as the command line.
+    MainWindow w(options("case2"));
+    w.show();
+    QTRY_VERIFY(w.framesHandled() > 2);
+    QElapsedTimer clock;
+    clock.start();
+    QString error;
+    QVERIFY(!w.openSession("/dev/zero", &error));
+    QVERIFY2(error.contains("cannot read '/dev/zero': it is a character device, not a regular file"), qPrintable(error));
+    QVERIFY(!w.loadParameterSet("/dev/urandom", &error));
+    QVERIFY2(error.contains("cannot read '/dev/urandom': it is a character device"), qPrintable(error));
+    QVERIFY(clock.elapsed() < 2000);
+    QCOMPARE(w.lastSnapshot().presetName, std::string("case2"));
+    // A picture onto a device is refused, naming it; the device is not replaced.
+    WriteError e;
+    QVERIFY(!w.saveWindowPicture("/dev/full", &e));
+    QVERIFY2(QString::fromStdString(e.message).contains("cannot write '/dev/full': it is a character device"), e.message.c_str());
 }
 
 void TestGui::settingsRememberTheLastParameters() {

@@ -99,9 +99,9 @@ void TestGui3D::pinnedReferenceShowsAsGhost() {
         QVERIFY(plot->graph(live)->visible());
         QVERIFY(plot->graph(live)->dataCount() > 50);
     }
-    QString error;
+    WriteError error;
     const QString picture = qEnvironmentVariable("GYRO_TEST_PICTURES", QDir::tempPath()) + "/reference-ghost.png";
-    QVERIFY2(w.saveWindowPicture(picture, &error), qPrintable(error));
+    QVERIFY2(w.saveWindowPicture(picture, &error), error.message.c_str());
     w.clearReference();
     QVERIFY(!w.plots()->hasReference());
     QVERIFY(!w.plots()->plots()[0]->graph(2)->visible());

@@ -1,13 +1,13 @@
 #include "figures.h"
 
 #include "plotpanel.h"
-#include "core/sessionfile.h"
 
 #include <qcustomplot.h>
 
 #include <QDir>
 #include <QFileInfo>
 #include <QSvgGenerator>
+#include <QBuffer>
 #include <QTemporaryFile>
 
 namespace gyro::ui {
@@ -26,32 +26,51 @@ bool prepareFigureFolder(const std::string& dir, std::string& error) {
     return true;
 }
 
-bool savePlot(QCustomPlot* plot, const QString& path, int width, int height, bool svg, QString* error) {
-    return replaceFileAtomically(
-        path,
-        [&](const QString& temp, QString*) {
-            if (!svg) return plot->savePng(temp, width, height, 1.0);
-            {
-                QSvgGenerator generator;
-                generator.setFileName(temp);
-                generator.setSize(QSize(width, height));
-                generator.setViewBox(QRect(0, 0, width, height));
-                generator.setTitle(plot->objectName());
-                QCPPainter painter;
-                if (!painter.begin(&generator)) return false;
-                plot->toPainter(&painter, width, height);
-                painter.end();
-            }
-            return QFileInfo(temp).exists() && QFileInfo(temp).size() > 0;
-        },
-        error);
+QByteArray pngBytes(const QImage& image) {
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
+    if (image.isNull() || !buffer.open(QIODevice::WriteOnly) || !image.save(&buffer, "PNG")) return {};
+    return bytes;
 }
 
-bool writeFigures(const std::vector<Sample>& samples, const Parameters& params, const std::string& dir, std::string& error) {
-    if (samples.empty()) {
-        error = "the run has no samples to draw";
+namespace {
+
+QByteArray plotPicture(QCustomPlot* plot, int width, int height, bool svg) {
+    if (!svg) {
+        QImage image = plot->toPixmap(width, height, 1.0).toImage();
+        const int dotsPerMeter = qRound(96 / 0.0254);  // 96 dpi, as QCustomPlot::savePng marks it
+        image.setDotsPerMeterX(dotsPerMeter);
+        image.setDotsPerMeterY(dotsPerMeter);
+        return pngBytes(image);
+    }
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
+    QSvgGenerator generator;
+    generator.setOutputDevice(&buffer);
+    generator.setSize(QSize(width, height));
+    generator.setViewBox(QRect(0, 0, width, height));
+    generator.setTitle(plot->objectName());
+    QCPPainter painter;
+    if (!painter.begin(&generator)) return {};
+    plot->toPainter(&painter, width, height);
+    painter.end();
+    return bytes;
+}
+
+}  // namespace
+
+bool savePlot(QCustomPlot* plot, const QString& path, int width, int height, bool svg, QString* error) {
+    const QByteArray bytes = plotPicture(plot, width, height, svg);
+    if (bytes.isEmpty()) {
+        if (error) *error = QString("cannot write '%1': the plot could not be drawn").arg(path);
         return false;
     }
+    return writeFileAtomically(path, bytes, error);
+}
+
+std::vector<WriteError> writeFigures(const std::vector<Sample>& samples, const Parameters& params, const std::string& dir) {
+    if (samples.empty()) return {WriteError{"the run has no samples to draw", false}};
     PlotPanel panel(nullptr, samples.size());
     panel.resize(1400, 1600);
     panel.append(samples, params);
@@ -68,18 +87,20 @@ bool writeFigures(const std::vector<Sample>& samples, const Parameters& params, 
     }
     panel.refreshWhole(samples.back().t);
     const QDir out(QString::fromStdString(dir));
+    std::vector<WriteError> failures;
     for (const auto& [index, name] : wanted) {
         QCustomPlot* plot = panel.plots()[static_cast<std::size_t>(index)];
         for (const bool svg : {false, true}) {
-            QString why;
-            if (!savePlot(plot, out.filePath(QString(name) + (svg ? ".svg" : ".png")), size(index).width(),
-                          size(index).height(), svg, &why)) {
-                error = why.toStdString();
-                return false;
-            }
+            const QString path = out.filePath(QString(name) + (svg ? ".svg" : ".png"));
+            const QByteArray bytes = plotPicture(plot, size(index).width(), size(index).height(), svg);
+            WriteError error;
+            if (bytes.isEmpty())
+                failures.push_back({"cannot write '" + path.toStdString() + "': the plot could not be drawn", false});
+            else if (!writeFileAtomically(path, bytes, &error))
+                failures.push_back(error);
         }
     }
-    return true;
+    return failures;
 }
 
 }  // namespace gyro::ui

@@ -3,12 +3,15 @@
 // floor plane and the tilt eta, each with labelled axes and units.
 #pragma once
 
+#include "core/fileio.h"
 #include "core/simulation.h"
 
 #include <string>
 #include <vector>
 
+class QByteArray;
 class QCustomPlot;
+class QImage;
 class QString;
 
 namespace gyro::ui {
@@ -17,12 +20,16 @@ namespace gyro::ui {
 bool prepareFigureFolder(const std::string& dir, std::string& error);
 
 // Writes w20, position, path, axis-trace and eta as .png and .svg into dir. Needs a
-// QApplication (the offscreen platform will do).
-bool writeFigures(const std::vector<Sample>& samples, const Parameters& params, const std::string& dir,
-                  std::string& error);
+// QApplication (the offscreen platform will do). Returns every file that failed, each named
+// with its reason; empty when all were written.
+std::vector<WriteError> writeFigures(const std::vector<Sample>& samples, const Parameters& params, const std::string& dir);
 
-// One plot as PNG or SVG (vector, for slides and papers), width x height in pixels, written
-// atomically; false with the reason in error.
+// One plot as PNG or SVG (vector, for slides and papers), width x height in pixels, drawn in
+// memory and then written whole; false with the reason in error.
 bool savePlot(QCustomPlot* plot, const QString& path, int width, int height, bool svg, QString* error);
+
+// A picture as the bytes of a PNG file, drawn in memory: writing the file is then one checked
+// write (Qt's PNG writer does not report a failed write).
+QByteArray pngBytes(const QImage& image);
 
 }  // namespace gyro::ui

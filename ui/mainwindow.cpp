@@ -1,5 +1,6 @@
 #include "mainwindow.h"
 
+#include "figures.h"
 #include "parameterpanel.h"
 
 #include "core/sessionfile.h"
@@ -250,19 +251,22 @@ void MainWindow::buildMenus() {
     file->addSeparator();
     file->addAction(tr("Save Window Picture..."), this, [this] {
         const QString path = askPath(true, tr("Save a picture of the window"), "gyrosphere.png", tr("PNG pictures (*.png)"));
-        QString error;
-        if (!path.isEmpty() && !saveWindowPicture(path, &error)) fileError(tr("The picture was not saved."), error);
+        WriteError error;
+        if (!path.isEmpty() && !saveWindowPicture(path, &error))
+            fileError(tr("The picture was not saved."), QString::fromStdString(error.message));
     });
     file->addAction(tr("Save 3D View Picture..."), this, [this] {
         const QString path = askPath(true, tr("Save a picture of the 3D view"), "gyrosphere-3d.png", tr("PNG pictures (*.png)"));
         if (path.isEmpty()) return;
         if (!m_scene->rendersPixels()) {
-            if (!m_scene->widget()->grab().save(path, "PNG")) fileError(tr("The picture was not saved."), path);
+            QString error;
+            if (!writeFileAtomically(path, pngBytes(m_scene->widget()->grab().toImage()), &error))
+                fileError(tr("The picture was not saved."), error);
             return;
         }
         m_scene->captureFrame([this, path](const QImage& image) {
-            if (image.isNull() || !image.save(path, "PNG"))
-                fileError(tr("The picture was not saved."), tr("cannot write '%1'").arg(path));
+            QString error;
+            if (!writeFileAtomically(path, pngBytes(image), &error)) fileError(tr("The picture was not saved."), error);
         });
     });
     file->addSeparator();
@@ -496,7 +500,7 @@ void MainWindow::rebuildPresetChoices() {
             Preset set = parameterSetFromJson(readFile(dir.filePath(file)));
             if (findPreset(set.name) != nullptr) set.name = "user:" + set.name;  // never shadow a shipped preset
             m_userSets.push_back(std::move(set));
-        } catch (const InputError& e) {
+        } catch (const std::runtime_error& e) {  // InputError or IoError
             skipped << QString("%1 (%2)").arg(file, e.what());
         }
     }
@@ -724,7 +728,7 @@ bool MainWindow::openSession(const QString& path, QString* error) {
     Session session;
     try {
         session = sessionFromJson(readFile(path));
-    } catch (const InputError& e) {
+    } catch (const std::runtime_error& e) {  // InputError, or IoError when reading failed
         if (error) *error = QString("%1: %2").arg(path, e.what());
         return false;  // the run in the window stays as it is
     }
@@ -820,14 +824,14 @@ bool MainWindow::loadParameterSet(const QString& path, QString* error) {
         if (findPreset(set.name) != nullptr) set.name = "file:" + set.name;
         m_userSets.push_back(set);
         startSet(m_userSets.back());
-    } catch (const InputError& e) {
+    } catch (const std::runtime_error& e) {  // InputError, or IoError when reading failed
         if (error) *error = QString("%1: %2").arg(path, e.what());
         return false;
     }
     return true;
 }
 
-bool MainWindow::saveWindowPicture(const QString& path, QString* error) {
+bool MainWindow::saveWindowPicture(const QString& path, WriteError* error) {
     // A GL window container is empty in QWidget::grab: where a display exists, read the screen.
     QPixmap shot;
     if (QGuiApplication::platformName() != "offscreen" && screen() != nullptr) {
@@ -836,8 +840,7 @@ bool MainWindow::saveWindowPicture(const QString& path, QString* error) {
     } else {
         shot = grab();
     }
-    return replaceFileAtomically(
-        path, [&](const QString& temp, QString*) { return !shot.isNull() && shot.save(temp, "PNG"); }, error);
+    return writeFileAtomically(path, pngBytes(shot.toImage()), error);
 }
 
 void MainWindow::pinReference() {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/export.h"
+#include "core/fileio.h"
 #include "plotpanel.h"
 #include "sceneview.h"
 #include "simulationworker.h"
@@ -69,7 +70,7 @@ public:
     bool exportData(const QString& csvPath, bool wholeRun, QString* error);
     bool saveParameterSet(const QString& path, QString* error);
     bool loadParameterSet(const QString& path, QString* error);
-    bool saveWindowPicture(const QString& path, QString* error);
+    bool saveWindowPicture(const QString& path, WriteError* error);
     // The run so far as exported rows (the newest WindowOptions::exportRows), for export and tests.
     const std::deque<CsvRow>& exportRows() const { return m_exportRows; }
 
