@@ -22,7 +22,8 @@ endif()
 # it in build-asan): cmake -B build-asan -DGYRO_ASAN=ON
 option(GYRO_ASAN "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(GYRO_ASAN)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  # -g1: line tables for the reports, without the cost of full debug information in the build.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 # libFuzzer target of the file readers, with clang (scripts/fuzz):

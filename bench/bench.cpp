@@ -98,6 +98,7 @@ int main() {
             const auto cl = app::parseCommandLine(
                 {"--headless", "--preset", "case3", "--sweep", "K1=0.5:2.0:4", "--jobs", jobs, "--out-dir", dir});
             std::ostringstream out, err;
+            std::filesystem::remove_all(dir);  // a folder holding a sweep's files is refused
             const auto start = Clock::now();
             app::runSweep(cl, out, err);
             (jobs[0] == '1' ? serial : parallel).push_back(std::chrono::duration<double>(Clock::now() - start).count());

@@ -1,6 +1,8 @@
 # Under the sanitizers every error ends the test; leaks are judged, less Qt's own (lsan.supp).
 set(GYRO_TEST_ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+set(GYRO_TEST_TIMEOUT 300)
 if(GYRO_ASAN OR GYRO_FUZZ)
+  set(GYRO_TEST_TIMEOUT 900)  # s: test_steppers alone took 95 s under ASan and UBSan on a busy 2-core machine
   list(APPEND GYRO_TEST_ENVIRONMENT "ASAN_OPTIONS=halt_on_error=1:detect_leaks=1"
        "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0"
        "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1")
@@ -12,7 +14,7 @@ function(gyro_add_test name)
   target_link_libraries(${name} PRIVATE ${ARGN} Qt6::Test)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${GYRO_TEST_ENVIRONMENT}" TIMEOUT 300)
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${GYRO_TEST_ENVIRONMENT}" TIMEOUT ${GYRO_TEST_TIMEOUT})
 endfunction()
 
 # The fuzz corpus (seeds and every reproducer) through the readers, in every build; the

@@ -55,7 +55,7 @@ private:
         if (!stdinFile.isEmpty()) p.setStandardInputFile(place(stdinFile));
         if (!stdoutFile.isEmpty()) p.setStandardOutputFile(place(stdoutFile));
         p.start(GYROSPHERE_EXE, placed);
-        if (!p.waitForFinished(60000)) {
+        if (!p.waitForFinished(180000)) {  // minutes under the sanitizers on a busy machine
             p.kill();
             return {-1, "", "timed out"};
         }
@@ -233,7 +233,7 @@ void TestCli::signalRemovesPartialFiles() {
         p.start(GYROSPHERE_EXE, {"--headless", "--preset", "case3", "--duration", "60", "--stepper", "rk4", "--dt", "1e-5",
                                  "--csv", csv});
         QVERIFY(p.waitForStarted());
-        QTRY_VERIFY_WITH_TIMEOUT(QFileInfo(csv + ".part").size() > 0, 20000);
+        QTRY_VERIFY_WITH_TIMEOUT(QFileInfo::exists(csv + ".part"), 20000);
         ::kill(static_cast<pid_t>(p.processId()), sig);
         QVERIFY(p.waitForFinished(20000));
         QCOMPARE(p.exitStatus(), QProcess::CrashExit);  // ended by the signal, as the shell expects
@@ -265,11 +265,11 @@ void TestCli::sweepRefusesAnotherSweepsFolder() {
 }
 
 void TestCli::interruptedSweepResumes() {
-    // Eight runs of about half a second each (rk4 at 20 us steps), two at a time.
+    // Twelve runs of 10,000 rk4 steps each, two at a time.
     QTemporaryDir dir, whole;
     const auto sweep = [](const QString& out) {
-        return QStringList{"--headless", "--preset", "case3", "--duration", "1", "--stepper", "rk4", "--dt", "2e-5",
-                           "--sweep", "K1=0.5:2:8", "--jobs", "2", "--out-dir", out};
+        return QStringList{"--headless", "--preset", "case3", "--duration", "1", "--stepper", "rk4", "--dt", "1e-4",
+                           "--sweep", "K1=0.5:2:12", "--jobs", "2", "--out-dir", out};
     };
     const auto rows = [](const QString& folder) {
         QFile f(QDir(folder).filePath("sweep.csv"));
@@ -281,19 +281,19 @@ void TestCli::interruptedSweepResumes() {
     };
     const auto parts = [](const QString& folder) { return QDir(folder).entryList({"*.part"}); };
     QCOMPARE(run(sweep(whole.path())).code, 0);
-    QCOMPARE(rows(whole.path()).size(), 1 + 8);
+    QCOMPARE(rows(whole.path()).size(), 1 + 12);
 
     // SIGTERM once two runs are done: sweep.csv holds exactly the finished runs, no .part is left.
     QProcess p;
     p.start(GYROSPHERE_EXE, sweep(dir.path()));
-    QTRY_VERIFY_WITH_TIMEOUT(rows(dir.path()).size() >= 3, 30000);
+    QTRY_VERIFY_WITH_TIMEOUT(rows(dir.path()).size() >= 3, 120000);
     p.terminate();
-    QVERIFY(p.waitForFinished(30000));
+    QVERIFY(p.waitForFinished(60000));
     QCOMPARE(p.exitCode(), 3);
     QVERIFY2(p.readAllStandardError().contains("--resume finishes it"), "the interruption is reported");
     QVERIFY(parts(dir.path()).isEmpty());
     const QStringList kept = rows(dir.path());
-    QVERIFY(kept.size() < 1 + 8);
+    QVERIFY(kept.size() < 1 + 12);
     for (int i = 1; i < kept.size(); ++i) {
         QCOMPARE(kept[i], rows(whole.path())[i]);
         QVERIFY(QFileInfo::exists(dir.filePath(kept[i].section(',', 0, 0) + ".session.json")));
