@@ -78,7 +78,7 @@ std::optional<long> sweepFileIndex(const std::string& name) {
     std::size_t digits = 4;
     while (digits < name.size() && std::isdigit(static_cast<unsigned char>(name[digits]))) ++digits;
     const std::string rest = name.substr(digits);
-    if (digits < 7 || (rest != ".csv" && rest != ".session.json")) return std::nullopt;
+    if (digits < 7 || digits > 13 || (rest != ".csv" && rest != ".session.json")) return std::nullopt;
     return std::stol(name.substr(4, digits - 4)) - 1;
 }
 

@@ -245,6 +245,8 @@ void TestCli::signalRemovesPartialFiles() {
 void TestCli::sweepRefusesAnotherSweepsFolder() {
     QTemporaryDir dir;
     const QStringList sweep = {"--headless", "--duration", "0.2", "--sweep", "K1=1,2", "--out-dir", dir.path()};
+    // Files of the user's own, even with names like a run's, are no sweep's.
+    for (const char* name : {"notes.txt", "run-99999999999999999999.csv", "run-1.csv"}) QFile(dir.filePath(name)).open(QIODevice::WriteOnly);
     QCOMPARE(run(sweep).code, 0);
     Result r = run(sweep);
     QCOMPARE(r.code, 2);
