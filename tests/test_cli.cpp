@@ -267,10 +267,10 @@ void TestCli::sweepRefusesAnotherSweepsFolder() {
 }
 
 void TestCli::interruptedSweepResumes() {
-    // Twelve runs of 10,000 rk4 steps each, two at a time.
+    // Twelve runs of 20,000 rk4 steps each, two at a time.
     QTemporaryDir dir, whole;
     const auto sweep = [](const QString& out) {
-        return QStringList{"--headless", "--preset", "case3", "--duration", "1", "--stepper", "rk4", "--dt", "1e-4",
+        return QStringList{"--headless", "--preset", "case3", "--duration", "1", "--stepper", "rk4", "--dt", "5e-5",
                            "--sweep", "K1=0.5:2:12", "--jobs", "2", "--out-dir", out};
     };
     const auto rows = [](const QString& folder) {
