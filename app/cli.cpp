@@ -130,6 +130,7 @@ const OptionRule kOptions[] = {
     {"--sweep", Sweep, true},
     {"--jobs", Sweep, true},
     {"--out-dir", Sweep, true},
+    {"--resume", Sweep, false},
 };
 
 const OptionRule* findOption(const std::string& name) {
@@ -140,7 +141,8 @@ const OptionRule* findOption(const std::string& name) {
 
 // Why an option does not apply in a mode, where a plain "does not apply" would leave the user guessing.
 std::string hint(const std::string& option, unsigned mode) {
-    if (option == "--jobs" || option == "--out-dir") return "it belongs to a sweep: add --sweep NAME=...";
+    if (option == "--jobs" || option == "--out-dir" || option == "--resume")
+        return "it belongs to a sweep: add --sweep NAME=...";
     if (option == "--run-for" || option == "--screenshot")
         return "it belongs to the window: leave out --headless (a headless run's length is --duration)";
     if (option == "--duration" && mode == Window) return "the window runs until paused: --run-for S runs it S seconds";
@@ -236,6 +238,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
         else if (arg == "--jobs")
             cl.jobs = static_cast<int>(parseCount("option --jobs:", next(), 1, 256, "a whole number of parallel runs, 1 to 256"));
         else if (arg == "--out-dir") cl.outDir = next();
+        else if (arg == "--resume") cl.resume = true;
     }
     if (cl.help) return cl;
     const unsigned mode = cl.listParams || cl.version ? Info
@@ -263,6 +266,8 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
             cl.session = sessionFromJson(readFile(path));
         } catch (const InputError& e) {
             throw InputError("option --session: " + cl.sessionPath + ": " + e.what());
+        } catch (const IoError& e) {
+            throw IoError(std::string("option --session: ") + e.what());
         }
         cl.presetName = cl.session->presetName;
         cl.parameters = cl.session->start;
@@ -283,6 +288,8 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
             cl.loadedSet = std::make_shared<Preset>(parameterSetFromJson(readFile(QString::fromStdString(cl.paramsPath))));
         } catch (const InputError& e) {
             throw InputError("option --params: " + cl.paramsPath + ": " + e.what());
+        } catch (const IoError& e) {
+            throw IoError(std::string("option --params: ") + e.what());
         }
         cl.preset = cl.loadedSet.get();
         cl.presetName = cl.preset->name;
@@ -339,7 +346,7 @@ std::string helpText() {
          "             [--csv FILE] [--summary FILE] [--figures DIR] [--params FILE]\n"
          "  gyrosphere --headless --session FILE [--csv FILE] [--summary FILE] [--figures DIR]\n"
          "  gyrosphere --headless [--preset NAME] --sweep NAME=FROM:TO:COUNT|NAME=V1,V2,...\n"
-         "             [--sweep ...]... [--jobs N] --out-dir DIR\n"
+         "             [--sweep ...]... [--jobs N] --out-dir DIR [--resume]\n"
          "  gyrosphere --list-params | --help | --version\n\n"
          "options:\n"
          "  --headless         run without a window and write the results\n"
@@ -360,15 +367,20 @@ std::string helpText() {
          "  --sweep SPEC       run every combination of the swept values (one scalar parameter\n"
          "                     a --sweep); each run's CSV and session, and sweep.csv, go to --out-dir\n"
          "  --jobs N           parallel runs of a sweep (default: one per core)\n"
-         "  --out-dir DIR      the folder of a sweep's files (made if missing)\n"
+         "  --out-dir DIR      the folder of a sweep's files (made if missing; one holding another\n"
+         "                     sweep's files is refused)\n"
+         "  --resume           finish the interrupted sweep in --out-dir: runs already written are kept\n"
          "  --list-params      the parameter table (name, symbol, unit, default, range, when it applies)\n"
          "                     and the run-settings table (stepper, rtol, atol, dt, sample_dt, duration)\n"
          "an option that does not apply to the mode (window, headless run, replay, sweep) is refused;\n"
          "a sweep has at most " << kMaxSweepRuns << " runs\n\n"
          "presets:\n";
     for (const auto& p : presets()) o << "  " << p.name << "  " << p.title << ": " << p.lookFor << "\n";
-    o << "\nexit codes: 0 success; 2 bad input (the message names the option or parameter);\n"
-         "            3 the run stopped early (lift-off, integrator failure): the data so far is written\n";
+    o << "\nfiles: FILE - is standard input (--session, --params) or standard output (--csv, --summary);\n"
+         "       files read are regular files of at most 8 MiB\n"
+         "\nexit codes: 0 success; 2 bad input (the message names the option or parameter);\n"
+         "            3 the run stopped early (lift-off, integrator failure): the data so far is written;\n"
+         "            4 the machine failed: a file could not be written or read (disk full, I/O error)\n";
     return o.str();
 }
 
