@@ -14,8 +14,58 @@ namespace {
 using P = Parameters;
 constexpr double kBig = 1e6;
 
+// name, words, notation (rich text): how the window and the help name each row.
+struct Words {
+    const char* name;
+    const char* words;
+    const char* notation;
+};
+const Words kWords[] = {
+    {"m1", "shell mass", "m<sub>1</sub>"},
+    {"m2", "gyro case mass", "m<sub>2</sub>"},
+    {"m3", "rotor mass", "m<sub>3</sub>"},
+    {"J1", "shell principal inertia, shell frame", "J<sub>1</sub>"},
+    {"J2", "gyro case principal inertia, case frame", "J<sub>2</sub>"},
+    {"J3", "rotor principal inertia, rotor frame", "J<sub>3</sub>"},
+    {"r", "shell radius", "r"},
+    {"g", "gravity", "g"},
+    {"R1", "shell mass-centre offset, shell frame", "R<sub>1</sub>"},
+    {"R2", "gyro case mass-centre offset, case frame", "R<sub>2</sub>"},
+    {"R3", "rotor mass-centre offset, case frame", "R<sub>3</sub>"},
+    {"mu", "static friction coefficient", "&mu;"},
+    {"mu_k", "kinetic friction coefficient", "&mu;&prime;"},
+    {"mu_r", "rolling friction length", "&mu;<sub>r</sub>"},
+    {"mu_z", "spin friction coefficient", "&mu;<sub>z</sub>"},
+    {"mu_i", "internal drive friction", "&mu;<sub>i</sub>"},
+    {"v_eps", "rolling friction's speed at rest", "v<sub>&epsilon;</sub>"},
+    {"controller", "motor controller", ""},
+    {"K1", "velocity-error gain", "K<sub>1</sub>"},
+    {"K2", "nutation damping gain", "K<sub>2</sub>"},
+    {"theta_dot0", "initial rotor rate, relative to the case", "&theta;&#775;(0)"},
+    {"w_d", "desired shell angular velocity, floor frame", "&omega;<sub>10d</sub>"},
+    {"t_d", "desired velocity ends at", "t<sub>d</sub>"},
+    {"impulse", "kick torque, case frame", "&tau;<sub>2</sub>"},
+    {"impulse_t", "kick duration", ""},
+    {"impulse_start", "kick start time", ""},
+    {"w10_0", "initial shell angular velocity, floor frame", "&omega;<sub>10</sub>(0)"},
+    {"friction_sliding", "stick/slip friction at the contact", ""},
+    {"friction_rolling", "rolling friction torque", ""},
+    {"friction_spin", "spin friction about the vertical", ""},
+    {"friction_internal", "internal friction in the drive", ""},
+};
+
+std::vector<ParamSpec> withWords(std::vector<ParamSpec> table) {
+    for (auto& spec : table)
+        for (const Words& w : kWords)
+            if (std::string(w.name) == spec.name) {
+                spec.words = w.words;
+                spec.notation = w.notation;
+            }
+    return table;
+}
+
 // name, symbol, unit, kind, default, min, max, minExclusive, description, applies, field
-const std::vector<ParamSpec> kTable = {
+const std::vector<ParamSpec> kTable = withWords({
     {"m1", "m1", "kg", ParamKind::Scalar, "1.0", 0, 1000, true, "mass of the outer shell", Applies::AtReset, &P::m1, "bodies", 0.1, 10},
     {"m2", "m2", "kg", ParamKind::Scalar, "2.8", 0, 1000, true, "mass of the gyro case (gimbal merged in)", Applies::AtReset, &P::m2, "bodies", 0.1, 10},
     {"m3", "m3", "kg", ParamKind::Scalar, "1.0", 0, 1000, true, "mass of the gyro rotor", Applies::AtReset, &P::m3, "bodies", 0.1, 10},
@@ -75,7 +125,7 @@ const std::vector<ParamSpec> kTable = {
      &P::friction_spin, "friction", 0, 1},
     {"friction_internal", "", "", ParamKind::Switch, "on", 0, 1, false, "internal friction in the drive",
      Applies::Live, &P::friction_internal, "friction", 0, 1},
-};
+});
 
 const char* kChoices[] = {"none", "impulse", "feedback"};
 

@@ -76,6 +76,11 @@ struct ParamSpec {
     const char* group;        // where the GUI shows it: "controller", "mass centres", "friction", "bodies"
     double sliderMin;         // the slider's span: the range worth exploring, inside [min, max]
     double sliderMax;
+    // For people: what the row is in a few words, with the frame of a vector ("kick torque,
+    // case frame"), and its symbol in rich text ("&mu;<sub>i</sub>"); "" for none. Filled from
+    // the words table in parameters.cpp.
+    const char* words = "";
+    const char* notation = "";
 };
 
 // Bad input: names the field, the value and what is allowed.

@@ -2,14 +2,23 @@
 // running simulation, the transport does what it says, presets reset, plots fill, closing
 // while running stops the simulation thread cleanly; undo and redo, plot pictures, exports
 // (refused, and beyond what memory keeps), parameter sets and the remembered settings.
+#include "core/session.h"
 #include "core/sessionfile.h"
 #include "ui/mainwindow.h"
 #include "ui/parameterpanel.h"
 
 #include <qcustomplot.h>
 
+#include <QAbstractButton>
+#include <QCheckBox>
 #include <QComboBox>
+#include <QDockWidget>
+#include <QStatusBar>
 #include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QTextDocument>
 #include <QLabel>
 #include <QPushButton>
 #include <QSettings>
@@ -30,6 +39,38 @@ WindowOptions options(const char* preset) {
     o.presetName = preset;
     o.parameters = presetParameters(*findPreset(preset));
     return o;
+}
+
+// Case 1 from a headless run: after the impulse its energy is constant (no dissipation), the
+// flattest curve a plot has to label.
+std::vector<Sample> case1Samples(double duration) {
+    Session session;
+    session.presetName = "case1";
+    session.start = presetParameters(*findPreset("case1"));
+    session.duration = duration;
+    std::vector<Sample> samples;
+    replaySession(session, [&](const Sample& s) { samples.push_back(s); });
+    return samples;
+}
+
+// Rich text as it reads.
+QString plainText(const QString& html) {
+    QTextDocument doc;
+    doc.setHtml(html);
+    return doc.toPlainText();
+}
+
+void sendWheel(QWidget* target, int notches) {
+    const QPointF at(target->width() / 2.0, target->height() / 2.0);
+    QWheelEvent wheel(at, target->mapToGlobal(at), QPoint(), QPoint(0, 120 * notches), Qt::NoButton, Qt::NoModifier,
+                      Qt::NoScrollPhase, false);
+    QApplication::sendEvent(target, &wheel);
+}
+
+QScrollArea* scrollAreaAround(QWidget* w) {
+    for (QWidget* up = w->parentWidget(); up != nullptr; up = up->parentWidget())
+        if (auto* area = qobject_cast<QScrollArea*>(up)) return area;
+    return nullptr;
 }
 
 }  // namespace
@@ -54,7 +95,229 @@ private slots:
     void parameterSetSavesAndLoads();
     void settingsRememberTheLastParameters();
     void wholeRunBeyondMemoryIsReplayedForExport();
+    void wheelOverTheControlsScrollsThePanel();
+    void labelsSayWhatEachControlIs();
+    void refusalDescribesTheValuesInForce();
+    void tickLabelsAreDistinct();
+    void timePlotsShareOneRange();
+    void legendsStayOffTheData();
+    void windowIsUsableFrom1024x700();
+    void windowIsUsableFrom1024x700_data();
 };
+
+// Scrolling the panel over a slider or a box moves the panel, not the parameter; once clicked
+// (focused) the control takes the wheel.
+void TestGui::wheelOverTheControlsScrollsThePanel() {
+    MainWindow w(options("case2"));
+    w.resize(1024, 700);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    QTRY_VERIFY(w.framesHandled() > 0);
+    w.play();
+    auto* slider = w.findChild<QSlider*>("slider-R1-z");
+    auto* spin = w.findChild<QDoubleSpinBox*>("param-R1-z");
+    QScrollArea* area = scrollAreaAround(slider);
+    QVERIFY(slider && spin && area);
+    QVERIFY(area->verticalScrollBar()->maximum() > 0);  // the panel is taller than the window
+    const double r1z = w.worker()->currentParameters().R1.z();
+    for (QWidget* control : {static_cast<QWidget*>(slider), static_cast<QWidget*>(spin)}) {
+        const int scrolled = area->verticalScrollBar()->value();
+        sendWheel(control, -3);
+        QVERIFY2(area->verticalScrollBar()->value() > scrolled, qPrintable(control->objectName()));
+    }
+    QTest::qWait(200);
+    QCOMPARE(spin->value(), r1z);
+    QCOMPARE(w.worker()->currentParameters().R1.z(), r1z);
+    QCOMPARE(w.undoStack()->count(), 0);
+    spin->setFocus(Qt::MouseFocusReason);
+    QTRY_VERIFY(spin->hasFocus());
+    sendWheel(spin, 1);
+    QTRY_VERIFY(w.worker()->currentParameters().R1.z() > r1z);
+}
+
+// Words, symbols in proper notation, units and frames, from the parameter table.
+void TestGui::labelsSayWhatEachControlIs() {
+    for (const auto& spec : parameterTable()) QVERIFY2(*spec.words, spec.name);
+    MainWindow w(options("case2"));
+    w.show();
+    QTRY_VERIFY(w.framesHandled() > 0);
+    ParameterPanel* panel = w.parameterPanel();
+    const auto labelOf = [](QWidget* editor) {
+        QWidget* field = editor->parentWidget();
+        for (QWidget* up = field; up != nullptr; up = up->parentWidget())
+            if (auto* form = qobject_cast<QFormLayout*>(up->layout()))
+                if (auto* label = qobject_cast<QLabel*>(form->labelForField(field))) return label->text();
+        return QString();
+    };
+    const QString k1 = plainText(labelOf(w.findChild<QDoubleSpinBox*>("param-K1")));
+    QVERIFY2(k1.contains("velocity-error gain") && k1.contains("K1") && k1.contains("N m s/rad"), qPrintable(k1));
+    QVERIFY2(labelOf(w.findChild<QDoubleSpinBox*>("param-K1")).contains("K<sub>1</sub>"), "K1's symbol is not subscripted");
+    const QString muI = plainText(labelOf(w.findChild<QDoubleSpinBox*>("param-mu_i")));
+    QVERIFY2(muI.contains("internal drive friction") && muI.contains(QString::fromUtf8("\u03bc")) &&
+                 muI.contains(QString::fromUtf8("kg m\u00b2/s")),
+             qPrintable(muI));
+    auto* sliding = w.findChild<QCheckBox*>("param-friction_sliding");
+    QVERIFY2(sliding->text().contains("stick/slip friction"), qPrintable(sliding->text()));
+    // The kick's torque names its frame; every label reads without a raw table name.
+    bool kickFrame = false;
+    for (QLabel* l : panel->findChildren<QLabel*>()) {
+        const QString text = plainText(l->text());
+        kickFrame = kickFrame || (text.contains("kick torque") && text.contains("case frame"));
+        QVERIFY2(!text.contains('_') && !text.contains('['), qPrintable(text));
+        const QString tip = plainText(l->toolTip());
+        QVERIFY2(!tip.contains("K1 (K1)"), qPrintable(tip));
+    }
+    QVERIFY(kickFrame);
+    // K1's slider stops at 5, the box takes all of [0, 1000], and the tooltip says so.
+    auto* k1Spin = w.findChild<QDoubleSpinBox*>("param-K1");
+    QCOMPARE(k1Spin->maximum(), 1000.0);
+    const QString tip = plainText(k1Spin->parentWidget()->toolTip());
+    QVERIFY2(tip.contains("slider spans 0 to 5") && tip.contains("[0, 1000]"), qPrintable(tip));
+    k1Spin->setValue(40);
+    QTRY_COMPARE(w.worker()->currentParameters().K1, 40.0);
+}
+
+// Dragging mu below mu_k is refused; the message then names the value in force, which the box
+// shows, and goes once the values change.
+void TestGui::refusalDescribesTheValuesInForce() {
+    MainWindow w(options("case2"));
+    w.show();
+    QTRY_VERIFY(w.framesHandled() > 0);
+    auto* mu = w.findChild<QDoubleSpinBox*>("param-mu");
+    mu->setValue(0.364);
+    QTRY_COMPARE(w.worker()->currentParameters().mu, 0.364);
+    w.findChild<QSlider*>("slider-mu")->setValue(0);  // mu = 0 < mu_k = 0.3: not physical
+    QCOMPARE(mu->value(), 0.364);
+    QLabel* message = nullptr;
+    for (auto* l : w.findChild<QWidget*>("group-friction")->findChildren<QLabel*>())
+        if (l->isVisible() && l->text().contains("not physical")) message = l;
+    QVERIFY(message != nullptr);
+    QVERIFY2(message->text().contains("mu stays 0.364") && message->text().contains("mu = 0 was not applied"),
+             qPrintable(message->text()));
+    // Any later change of the values (here in another group) makes the refusal history: it goes.
+    w.findChild<QDoubleSpinBox*>("param-K1")->setValue(2.0);
+    QTRY_COMPARE(w.worker()->currentParameters().K1, 2.0);
+    QVERIFY(!message->isVisible());
+    // So does a change that comes from the simulation (an undo).
+    w.findChild<QSlider*>("slider-mu")->setValue(0);
+    QVERIFY(message->isVisible());
+    w.undoStack()->undo();
+    QTRY_COMPARE(w.worker()->currentParameters().K1, 1.0);
+    QTRY_VERIFY(!message->isVisible());
+}
+
+// Case 1's energy is constant to about 1e-10 J after the impulse: its axis must still label
+// every tick with a different number, each the value at its tick.
+void TestGui::tickLabelsAreDistinct() {
+    const std::vector<Sample> samples = case1Samples(10);
+    PlotPanel panel(nullptr, samples.size());
+    panel.resize(1400, 1600);
+    panel.show();
+    panel.append(samples, presetParameters(*findPreset("case1")));
+    panel.refresh(samples.back().t);
+    for (std::size_t k = 0; k < PlotPanel::timePlotSpecs().size(); ++k) {
+        QCPAxis* axis = panel.plots()[k]->yAxis;
+        const QVector<QString> labels = axis->tickVectorLabels();
+        const QVector<double> ticks = axis->tickVector();
+        QVERIFY(labels.size() >= 3);
+        for (int i = 0; i < labels.size(); ++i) {
+            if (i > 0) QVERIFY2(labels[i] != labels[i - 1], qPrintable(PlotPanel::timePlotSpecs()[k].title + (": " + labels[i])));
+            // Each label reads back as its tick's value, to a tenth of the tick step.
+            const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1;
+            QVERIFY(std::abs(QLocale().toDouble(labels[i]) - ticks[i]) < 0.1 * step);
+        }
+    }
+}
+
+// Frame after frame, every time plot shows the same range, at any speed (here: a frame every
+// 0.13 s of simulated time, as at 8x).
+void TestGui::timePlotsShareOneRange() {
+    const std::vector<Sample> samples = case1Samples(14);
+    PlotPanel panel(nullptr, samples.size());
+    panel.resize(1000, 1200);
+    panel.show();
+    const Parameters p = presetParameters(*findPreset("case1"));
+    std::size_t next = 0;
+    for (double now = 0.13; now < 14; now += 0.13) {
+        std::vector<Sample> batch;
+        while (next < samples.size() && samples[next].t <= now) batch.push_back(samples[next++]);
+        panel.append(batch, p);
+        panel.refresh(now, 1);  // as the window does each frame
+        const QCPRange first = panel.plots()[0]->xAxis->range();
+        for (std::size_t k = 1; k < PlotPanel::timePlotSpecs().size(); ++k) {
+            const QCPRange range = panel.plots()[k]->xAxis->range();
+            QVERIFY2(range.lower == first.lower && range.upper == first.upper,
+                     qPrintable(QString("t = %1: plot %2 shows %3-%4 s, plot 1 %5-%6 s")
+                                    .arg(now).arg(k + 1).arg(range.lower).arg(range.upper).arg(first.lower).arg(first.upper)));
+        }
+    }
+}
+
+// A legend never sits on the axes' rectangle, with a pinned reference too.
+void TestGui::legendsStayOffTheData() {
+    const std::vector<Sample> samples = case1Samples(4);
+    PlotPanel panel(nullptr, samples.size());
+    panel.resize(1000, 1200);
+    panel.show();
+    panel.append(samples, presetParameters(*findPreset("case1")));
+    panel.refreshWhole(samples.back().t);
+    for (const bool pinned : {false, true}) {
+        if (pinned) panel.pinReference();
+        int legends = 0;
+        for (QCustomPlot* plot : panel.plots()) {
+            plot->replot();
+            if (!plot->legend->visible()) continue;
+            ++legends;
+            const QRect legend = plot->legend->outerRect(), data = plot->axisRect()->rect();
+            QVERIFY2(!legend.intersects(data), qPrintable(QString("legend %1,%2 %3x%4 over the axes").arg(legend.x()).arg(legend.y()).arg(legend.width()).arg(legend.height())));
+            QVERIFY(plot->rect().contains(legend));
+        }
+        QCOMPARE(legends, pinned ? 6 : 4);
+    }
+}
+
+void TestGui::windowIsUsableFrom1024x700_data() {
+    QTest::addColumn<QSize>("size");
+    QTest::newRow("1024x700") << QSize(1024, 700);
+    QTest::newRow("1920x1080") << QSize(1920, 1080);
+    QTest::newRow("3840x2160") << QSize(3840, 2160);
+}
+
+// At every size: the window takes it, every plot lies whole inside the window's width, no text
+// is cut (every title fits its plot, every label and button its width) and the controls need
+// no sideways scrolling.
+void TestGui::windowIsUsableFrom1024x700() {
+    QFETCH(QSize, size);
+    MainWindow w(options("case1"));
+    w.resize(size);
+    w.show();
+    QTRY_VERIFY(w.framesHandled() > 2);
+    w.pinReference();  // the widest legends: a pinned reference joins every time plot's
+    QCOMPARE(w.size(), size);
+    for (QCustomPlot* plot : w.plots()->plots()) {
+        const QRect at(plot->mapTo(&w, QPoint(0, 0)), plot->size());
+        QVERIFY2(at.left() >= 0 && at.right() < w.width(), qPrintable(QString("plot at x %1..%2").arg(at.left()).arg(at.right())));
+        QVERIFY(plot->width() >= plot->minimumWidth());
+        auto* title = qobject_cast<QCPTextElement*>(plot->plotLayout()->element(0, 0));
+        QVERIFY(title != nullptr);
+        QVERIFY2(QFontMetrics(title->font()).horizontalAdvance(title->text()) < plot->width(), qPrintable(title->text()));
+        plot->replot();
+        if (plot->legend->visible())
+            QVERIFY2(plot->legend->minimumOuterSizeHint().width() <= plot->width(),
+                     qPrintable(QString("legend of '%1' is cut: %2 of %3 px").arg(title->text()).arg(plot->legend->minimumOuterSizeHint().width()).arg(plot->width())));
+    }
+    for (QWidget* widget : w.findChildren<QWidget*>()) {
+        if (!widget->isVisible()) continue;
+        auto* label = qobject_cast<QLabel*>(widget);
+        auto* button = qobject_cast<QAbstractButton*>(widget);
+        if ((label && !label->wordWrap() && !label->text().isEmpty()) || (button && !button->text().isEmpty()))
+            QVERIFY2(widget->width() >= widget->minimumSizeHint().width(),
+                     qPrintable(QString("'%1' is cut: %2 of %3 px").arg(label ? label->text() : qobject_cast<QAbstractButton*>(widget)->text())
+                                    .arg(widget->width()).arg(widget->minimumSizeHint().width())));
+    }
+    QScrollArea* controls = scrollAreaAround(w.parameterPanel());
+    QCOMPARE(controls->horizontalScrollBar()->maximum(), 0);
+}
 
 void TestGui::buildsWithFallbackView() {
     MainWindow w(options("case1"));

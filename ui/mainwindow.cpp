@@ -1,6 +1,8 @@
 #include "mainwindow.h"
 
 #include "parameterpanel.h"
+#include "scenekey.h"
+#include "wheelguard.h"
 
 #include "core/sessionfile.h"
 
@@ -149,6 +151,9 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
     leftLayout->setContentsMargins(0, 0, 0, 0);
     leftLayout->addWidget(m_banner);
     leftLayout->addWidget(m_scene->widget(), 1);
+    m_sceneKey = new SceneKey;
+    m_sceneKey->setVisible(m_scene->rendersPixels());
+    leftLayout->addWidget(m_sceneKey);
     auto* split = new QSplitter(Qt::Horizontal);
     split->addWidget(left);
     split->addWidget(m_plots);
@@ -162,7 +167,8 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
     auto* scroll = new QScrollArea;
     scroll->setWidgetResizable(true);
     scroll->setWidget(buildControls());
-    scroll->setMinimumWidth(390);
+    wheelOnlyWithFocus(scroll->widget());
+    scroll->setMinimumWidth(330);  // with the 3D view and one plot column, the window fits 1024 px
     dock->setWidget(scroll);
     addDockWidget(Qt::LeftDockWidgetArea, dock);
 
@@ -299,8 +305,18 @@ void MainWindow::buildMenus() {
         connect(a, &QAction::toggled, this, [this, apply](bool v) {
             apply(m_sceneOptions, v);
             m_scene->setOptions(m_sceneOptions);
+            showSceneKey();
         });
     };
+    QAction* home = view->addAction(tr("Reset View"), this, [this] { m_scene->applyCameraPreset(CameraPreset::Follow); });
+    home->setObjectName("reset-view");
+    home->setShortcut(Qt::Key_Home);
+    QMenu* cameras = view->addMenu(tr("Camera"));
+    for (const auto& [preset, text] : {std::pair{CameraPreset::Follow, tr("Follow the sphere (the default view)")},
+                                       std::pair{CameraPreset::Top, tr("Top: straight down")},
+                                       std::pair{CameraPreset::Side, tr("Side: level with the floor")},
+                                       std::pair{CameraPreset::CloseUp, tr("Close-up on the gyro")}})
+        cameras->addAction(text, this, [this, preset = preset] { m_scene->applyCameraPreset(preset); });
     toggle(tr("Camera follows the sphere"), m_sceneOptions.follow, [](SceneOptions& o, bool v) { o.follow = v; });
     toggle(tr("Arrow: shell angular velocity"), m_sceneOptions.showShellRate,
            [](SceneOptions& o, bool v) { o.showShellRate = v; });
@@ -578,7 +594,7 @@ void MainWindow::frame() {
         m_sceneSamples.clear();
         m_sceneGeneration = s.generation;
     }
-    m_plots->refresh(s.t, 2);  // each of the 8 plots at 15 Hz
+    m_plots->refresh(s.t, 1);  // the time plots together, the path, the axis trace: each at 20 Hz
     if (s.editsApplied >= m_editsPosted) m_parameters->showParameters(shownParameters(s));
     updateStatus(s);
     m_last = std::move(s);
@@ -671,21 +687,35 @@ void MainWindow::showHelp() {
         "<tr><td>Ctrl+Z / Ctrl+Shift+Z</td><td>undo / redo a parameter change</td></tr>"
         "<tr><td>Ctrl+P</td><td>pin this run as a reference (ghost curves, violet path)</td></tr>"
         "<tr><td>right click on a plot</td><td>save it as PNG or SVG</td></tr>"
-        "<tr><td>F1</td><td>this help</td></tr><tr><td>mouse</td><td>3D view: left drag orbits, right drag pans, "
-        "wheel zooms</td></tr></table>"
+        "<tr><td>F1</td><td>this help</td></tr>"
+        "<tr><td>left drag</td><td>3D view: orbit about the sphere (never below the floor)</td></tr>"
+        "<tr><td>right or middle drag</td><td>3D view: pan over the floor</td></tr>"
+        "<tr><td>wheel</td><td>3D view: zoom, from a close-up to a few metres away</td></tr>"
+        "<tr><td>Home</td><td>reset the view: the default camera on the sphere (View &gt; Reset View); "
+        "View &gt; Camera has top, side and close-up views</td></tr></table>"
+        "<p>The wheel over the controls scrolls them; a slider or box takes the wheel once you click it.</p>"
         "<h3>Symbols and frames</h3><ul>"
-        "<li>a^(0): the floor's frame, z up. a^(1), a^(2), a^(3): frames fixed in shell, case and rotor.</li>"
-        "<li>w10 (omega_10): the shell's angular velocity; w20: the gyro case's (its wobble is the nutation); "
-        "theta_dot: the rotor's rate relative to the case.</li>"
-        "<li>eta: tilt of the gyro axis from the vertical. H: angular momentum about the contact point.</li>"
-        "<li>lambda_Phi: normal force. lambda_Psi: friction force while the contact sticks; it slips when "
-        "|lambda_Psi| would exceed mu lambda_Phi, and then the friction is mu_k lambda_Phi against the slip.</li>"
-        "<li>R1, R2, R3: offsets of the three mass centres from the sphere's centre.</li>"
-        "<li>v_eps: the rolling friction is regularised at rest, |v| taken as sqrt(|v|^2 + v_eps^2).</li></ul>"
+        "<li>a<sup>(0)</sup>: the floor's frame, z up. a<sup>(1)</sup>, a<sup>(2)</sup>, a<sup>(3)</sup>: frames "
+        "fixed in shell, gyro case and rotor.</li>"
+        "<li>&omega;<sub>10</sub>: the shell's angular velocity; &omega;<sub>20</sub>: the gyro case's (its wobble "
+        "is the nutation); &theta;&#775;: the rotor's rate relative to the case.</li>"
+        "<li>&eta;: tilt of the gyro axis from the vertical. H: angular momentum about the contact point.</li>"
+        "<li>&lambda;<sub>&Phi;</sub>: normal force. &lambda;<sub>&Psi;</sub>: friction force while the contact "
+        "sticks; it slips when |&lambda;<sub>&Psi;</sub>| would exceed &mu; &lambda;<sub>&Phi;</sub>, and then the "
+        "friction is &mu;&prime; &lambda;<sub>&Phi;</sub> against the slip.</li>"
+        "<li>R<sub>1</sub>, R<sub>2</sub>, R<sub>3</sub>: offsets of the three mass centres from the sphere's "
+        "centre, in the shell's frame (R<sub>1</sub>) and the case's (R<sub>2</sub>, R<sub>3</sub>). The kick "
+        "torque &tau;<sub>2</sub> is in the case's frame, which turns with the gyro: a kick while rolling pushes "
+        "along wherever the case points then.</li>"
+        "<li>v<sub>&epsilon;</sub>: the rolling friction is regularised at rest, |v| taken as "
+        "&radic;(|v|&sup2; + v<sub>&epsilon;</sub>&sup2;).</li></ul>"
         "<h3>Presets</h3><ul>%1</ul>"
-        "<h3>In the 3D view</h3><p>Orange arrow: the gyro axis. Coloured rings are fixed in the shell, so its "
-        "rolling shows. Blue line: the path of the contact point. A red ring at the contact and a reddish shell: "
-        "the contact slips.</p>")
+        "<h3>In the 3D view</h3><p>The key under the view names each arrow and line. Orange arrow: the gyro "
+        "axis. Teal arrow (View menu): the shell's angular velocity, drawn from the shell's surface. Near-black "
+        "arrow (View menu): H, drawn from the floor beside the sphere. Coloured rings are fixed in the shell, "
+        "so its rolling shows. Blue line: the path of the contact point; violet: a pinned run's path. A red "
+        "ring at the contact and a reddish shell: the contact slips. The grid (a darker line every metre) "
+        "goes where the sphere goes.</p>")
                       .arg(presetsHtml));
     text->setMinimumSize(620, 560);
     layout->addWidget(text);
@@ -840,15 +870,21 @@ bool MainWindow::saveWindowPicture(const QString& path, QString* error) {
         path, [&](const QString& temp, QString*) { return !shot.isNull() && shot.save(temp, "PNG"); }, error);
 }
 
+void MainWindow::showSceneKey() {
+    m_sceneKey->showItems(m_sceneOptions.showShellRate, m_sceneOptions.showMomentum, m_plots->hasReference());
+}
+
 void MainWindow::pinReference() {
     m_plots->pinReference();
     m_scene->setReferencePath(m_plots->referencePath());
+    showSceneKey();
     statusBar()->showMessage(tr("Pinned: this run stays on the plots as pale curves and in the 3D view as a violet path"), 8000);
 }
 
 void MainWindow::clearReference() {
     m_plots->clearReference();
     m_scene->setReferencePath({});
+    showSceneKey();
 }
 
 bool MainWindow::restoreLastUsed(WindowOptions& options, QString* note) {

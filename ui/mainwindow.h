@@ -27,6 +27,7 @@ class QUndoStack;
 namespace gyro::ui {
 
 class ParameterPanel;
+class SceneKey;
 
 struct WindowOptions {
     std::string presetName = "case2";
@@ -95,6 +96,7 @@ private:
     void updateStatus(const Snapshot& s);
     void showHelp();
     void updateManualDrive();
+    void showSceneKey();  // the key under the 3D view for what it shows now
     void applyIntegrator();
     void postEdit(const Parameters& p);
     static Parameters shownParameters(const Snapshot& s);
@@ -114,6 +116,7 @@ private:
     std::unique_ptr<SceneView> m_scene;
     PlotPanel* m_plots = nullptr;
     ParameterPanel* m_parameters = nullptr;
+    SceneKey* m_sceneKey = nullptr;
     QTimer* m_frameTimer = nullptr;
     Snapshot m_last;
     int m_generation = -1;

@@ -20,16 +20,31 @@ namespace {
 
 constexpr int kSliderSteps = 1000;
 
+// A unit as people write it: "kg m^2" as "kg m²".
+QString unitText(const char* unit) {
+    return QString(unit).replace("^2", QStringLiteral("\u00b2")).replace("^3", QStringLiteral("\u00b3"));
+}
+
+// "velocity-error gain K<sub>1</sub>": the row's words and, where it has one, its symbol.
+QString wordsAndSymbol(const ParamSpec& spec) {
+    QString text = QString(spec.words).toHtmlEscaped();
+    if (*spec.notation) text += QString(" %1").arg(spec.notation);
+    return text;
+}
+
 QString tooltipFor(const ParamSpec& spec) {
-    QString tip = QString("<b>%1</b>").arg(spec.name);
-    if (*spec.symbol) tip += QString(" (%1)").arg(spec.symbol);
+    QString tip = QString("<b>%1</b>").arg(wordsAndSymbol(spec));
+    if (*spec.unit) tip += QString(" in %1").arg(unitText(spec.unit));
     tip += QString("<br>%1").arg(QString(spec.description).toHtmlEscaped());
-    if (*spec.unit) tip += QString("<br>unit: %1").arg(spec.unit);
     tip += QString("<br>allowed: %1").arg(QString::fromStdString(allowedText(spec)).toHtmlEscaped());
+    if (spec.kind != ParamKind::Switch && (spec.sliderMin > spec.min || spec.sliderMax < spec.max))
+        tip += QString("<br>The slider spans %1 to %2; type any allowed value into the box.")
+                   .arg(QString::fromStdString(formatNumber(spec.sliderMin)), QString::fromStdString(formatNumber(spec.sliderMax)));
     tip += spec.applies == Applies::Live ? "<br>applies at once, while running" : "<br>applies on reset";
+    tip += QString("<br>on the command line and in files: <tt>%1</tt>").arg(spec.name);
     if (std::string(spec.name) == "v_eps")
-        tip += "<br>The rolling-friction law mu_r r0_dot/|r0_dot| is singular at rest; |r0_dot| is taken as "
-               "sqrt(|r0_dot|^2 + v_eps^2).";
+        tip += "<br>The rolling-friction law &mu;<sub>r</sub> v/|v| (v the centre's velocity) is singular at rest; "
+               "|v| is taken as &radic;(|v|&sup2; + v<sub>&epsilon;</sub>&sup2;).";
     return tip;
 }
 
@@ -54,6 +69,7 @@ void ParameterPanel::buildGroup(const char* group, const QString& title, QWidget
     box->setObjectName(QString("group-%1").arg(group).replace(' ', '-'));
     auto* form = new QFormLayout(box);
     form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows);
     auto* error = new QLabel(box);
     error->setWordWrap(true);
     error->setStyleSheet("QLabel { color: #b00020; }");
@@ -65,12 +81,20 @@ void ParameterPanel::buildGroup(const char* group, const QString& title, QWidget
         for (int c = 0; c < components; ++c) {
             Editor e{&spec, c};
             e.error = error;
-            QString label = spec.name;
-            if (components == 3) label += QString(" ") + "xyz"[c];
-            if (*spec.unit) label += QString(" [%1]").arg(spec.unit);
+            // A vector's words once, above its three components.
+            const QString unit = *spec.unit ? QString(" (%1)").arg(unitText(spec.unit)) : QString();
+            if (components == 3 && c == 0) {
+                auto* heading = new QLabel(wordsAndSymbol(spec) + unit);
+                heading->setWordWrap(true);
+                heading->setToolTip(tooltipFor(spec));
+                form->addRow(heading);
+            }
+            QString label = components == 3 ? QString("&nbsp;&nbsp;&nbsp;%1 %2").arg(*spec.notation ? spec.notation : spec.name, QString("xyz"[c]))
+                                            : wordsAndSymbol(spec) + unit;
             QWidget* field;
             if (spec.kind == ParamKind::Switch) {
-                e.check = new QCheckBox(tr("on"));
+                e.check = new QCheckBox(QString(spec.words));
+                label.clear();
                 e.check->setObjectName(QString("param-%1").arg(spec.name));
                 field = e.check;
             } else {
@@ -93,6 +117,8 @@ void ParameterPanel::buildGroup(const char* group, const QString& title, QWidget
             }
             field->setToolTip(tooltipFor(spec));
             auto* name = new QLabel(label);
+            name->setTextFormat(Qt::RichText);
+            name->setWordWrap(true);
             name->setToolTip(tooltipFor(spec));
             form->addRow(name, field);
             m_editors.push_back(e);
@@ -166,12 +192,18 @@ void ParameterPanel::edited(const Editor& e, double value) {
     try {
         validate(candidate);  // the same rules as everywhere: every row's range, then the physics
     } catch (const InputError& err) {
-        e.error->setText(QString::fromStdString(err.what()));
+        // Says what was refused and what is in force now, which the box shows again.
+        const QString row = QString(e.spec->name) + (e.spec->kind == ParamKind::Vector || e.spec->kind == ParamKind::Diagonal
+                                                         ? QString(" ") + "xyz"[e.component]
+                                                         : QString());
+        e.error->setText(tr("%1 = %2 was not applied (%3). %1 stays %4.")
+                             .arg(row, QString::fromStdString(formatNumber(value)), QString::fromStdString(err.what()),
+                                  QString::fromStdString(formatNumber(valueOf(m_current, e)))));
         e.error->show();
         refreshEditor(e);  // back to the value in force
         return;
     }
-    e.error->hide();
+    hideMessages();
     m_current = candidate;
     refreshEditor(e);
     emit parametersEdited(candidate);
@@ -183,9 +215,14 @@ void ParameterPanel::showParameters(const Parameters& p) {
     if (!differs) return;
     m_shownOnce = true;
     m_current = p;
+    hideMessages();  // a refusal spoke of the values before these
     m_updating = true;
     for (const auto& e : m_editors) refreshEditor(e);
     m_updating = false;
+}
+
+void ParameterPanel::hideMessages() {
+    for (auto& [group, label] : m_groupErrors) label->hide();
 }
 
 void ParameterPanel::restoreGroup(const char* group) {
@@ -199,7 +236,7 @@ void ParameterPanel::restoreGroup(const char* group) {
         m_groupErrors[group]->show();
         return;
     }
-    m_groupErrors[group]->hide();
+    hideMessages();
     m_current = candidate;
     m_updating = true;
     for (const auto& e : m_editors) refreshEditor(e);

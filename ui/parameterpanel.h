@@ -50,6 +50,7 @@ private:
     double valueOf(const Parameters& p, const Editor& e) const;
     void setValue(Parameters& p, const Editor& e, double value) const;
     void restoreGroup(const char* group);
+    void hideMessages();
 
     std::vector<Editor> m_editors;
     std::map<std::string, QLabel*> m_groupErrors;

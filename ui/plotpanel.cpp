@@ -1,6 +1,7 @@
 #include "plotpanel.h"
 
 #include "figures.h"
+#include "scenekey.h"
 
 #include <qcustomplot.h>
 
@@ -10,6 +11,8 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMenu>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -23,14 +26,45 @@ const QColor kRed(200, 40, 40), kGreen(30, 140, 60), kBlue(30, 80, 200), kGrey(1
 
 void styleAxes(QCustomPlot* plot, const QString& title, const QString& xLabel, const QString& yLabel) {
     plot->plotLayout()->insertRow(0);
-    auto* heading = new QCPTextElement(plot, title, QFont("Sans", 10, QFont::Bold));
+    auto* heading = new QCPTextElement(plot, title, QFont("Sans", 9, QFont::Bold));
+    heading->setObjectName("title");
     plot->plotLayout()->addElement(0, 0, heading);
+    // The legend as one compact row under the title, outside the axes: never over the data.
+    plot->plotLayout()->insertRow(1);
+    plot->axisRect()->insetLayout()->take(plot->legend);
+    plot->plotLayout()->addElement(1, 0, plot->legend);
+    plot->legend->setWrap(3);  // three entries a row: four (with a pinned reference) take two rows
+    plot->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+    plot->legend->setIconSize(18, 8);
+    plot->legend->setBorderPen(Qt::NoPen);
+    plot->legend->setMargins(QMargins(2, 0, 2, 0));
+    plot->legend->setRowSpacing(0);
+    plot->legend->setColumnSpacing(10);
+    plot->plotLayout()->setRowStretchFactor(1, 0.001);
+    plot->plotLayout()->setRowSpacing(0);
     plot->xAxis->setLabel(xLabel);
     plot->yAxis->setLabel(yLabel);
     plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
     plot->setNoAntialiasingOnDrag(true);
     plot->setNotAntialiasedElements(QCP::aePlottables | QCP::aeGrid | QCP::aeAxes);  // 3x cheaper replots
-    plot->setMinimumSize(260, 170);
+    plot->setMinimumSize(300, 190);
+}
+
+// Tick labels that differ from each other: the axis's default six significant digits print a
+// nearly constant energy as the same number at every tick; take as many as the ticks need.
+void distinctTickLabels(QCPAxis* axis) {
+    const QLocale locale = axis->parentPlot()->locale();
+    for (int precision = 6; precision <= 15; ++precision) {
+        QVector<double> ticks;
+        QVector<QString> labels;
+        axis->ticker()->generate(axis->range(), locale, 'g', precision, ticks, nullptr, &labels);
+        bool distinct = true;
+        for (int i = 1; i < labels.size() && distinct; ++i) distinct = labels[i] != labels[i - 1];
+        if (distinct || precision == 15) {
+            axis->setNumberPrecision(precision);
+            return;
+        }
+    }
 }
 
 }  // namespace
@@ -91,22 +125,22 @@ const std::vector<TimePlotSpec>& PlotPanel::timePlotSpecs() {
         {"Position of the centre", "m",
          {{"x", kRed, [](const Sample& s, const Parameters&) { return s.x[idx::r0]; }},
           {"y", kGreen, [](const Sample& s, const Parameters&) { return s.x[idx::r0 + 1]; }}}},
-        {"Gyro case angular velocity w20 (nutation)", "rad/s",
-         {{"w20x", kRed, [](const Sample& s, const Parameters&) { return s.x[idx::w2]; }},
-          {"w20y", kGreen, [](const Sample& s, const Parameters&) { return s.x[idx::w2 + 1]; }},
-          {"w20z", kBlue, [](const Sample& s, const Parameters&) { return s.x[idx::w2 + 2]; }}}},
-        {"Tilt of the gyro axis, eta", "deg",
-         {{"eta", kOrange, [](const Sample& s, const Parameters&) { return s.diagnostics.tilt * 180.0 / M_PI; }}}},
-        {"Angular momentum about the contact point, H", "kg m\u00b2/s",
+        {"Gyro case rate \u03c9\u2082\u2080 (nutation)", "rad/s",
+         {{"\u03c9\u2082\u2080x", kRed, [](const Sample& s, const Parameters&) { return s.x[idx::w2]; }},
+          {"\u03c9\u2082\u2080y", kGreen, [](const Sample& s, const Parameters&) { return s.x[idx::w2 + 1]; }},
+          {"\u03c9\u2082\u2080z", kBlue, [](const Sample& s, const Parameters&) { return s.x[idx::w2 + 2]; }}}},
+        {"Tilt \u03b7 of the gyro axis", "deg",
+         {{"\u03b7", kOrange, [](const Sample& s, const Parameters&) { return s.diagnostics.tilt * 180.0 / M_PI; }}}},
+        {"Angular momentum H about the contact", "kg m\u00b2/s",
          {{"Hx", kRed, [](const Sample& s, const Parameters&) { return s.diagnostics.angularMomentum.x(); }},
           {"Hy", kGreen, [](const Sample& s, const Parameters&) { return s.diagnostics.angularMomentum.y(); }},
           {"Hz", kBlue, [](const Sample& s, const Parameters&) { return s.diagnostics.angularMomentum.z(); }}}},
         {"Mechanical energy", "J",
          {{"energy", kBlue, [](const Sample& s, const Parameters&) { return s.diagnostics.energy; }}}},
         {"Contact forces", "N",
-         {{"normal", kBlue, [](const Sample& s, const Parameters&) { return s.contact.normalForce; }},
+         {{"normal \u03bb\u03a6", kBlue, [](const Sample& s, const Parameters&) { return s.contact.normalForce; }},
           {"|friction|", kRed, [](const Sample& s, const Parameters&) { return s.contact.frictionForce.norm(); }},
-          {"mu normal (limit)", kGrey,
+          {"limit \u03bc\u03bb\u03a6", kGrey,
            [](const Sample& s, const Parameters& p) { return p.mu * s.contact.normalForce; }}}},
     };
     return specs;
@@ -117,7 +151,8 @@ PlotPanel::PlotPanel(QWidget* parent, std::size_t historyCapacity) : QWidget(par
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     auto* bar = new QHBoxLayout;
-    m_freeze = new QCheckBox(tr("Freeze plots (drag and zoom to inspect)"));
+    m_freeze = new QCheckBox(tr("Freeze plots"));
+    m_freeze->setToolTip(tr("Stop the scrolling: drag and zoom a plot to inspect the history"));
     m_window = new QDoubleSpinBox;
     m_window->setRange(1, 120);
     m_window->setValue(10);
@@ -128,11 +163,17 @@ PlotPanel::PlotPanel(QWidget* parent, std::size_t historyCapacity) : QWidget(par
     bar->addWidget(m_freeze);
     bar->addStretch();
     layout->addLayout(bar);
-    auto* grid = new QGridLayout;
-    layout->addLayout(grid, 1);
+    m_scroll = new QScrollArea;
+    m_scroll->setWidgetResizable(true);
+    m_scroll->setFrameShape(QFrame::NoFrame);
+    m_scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);  // reflows to fewer columns instead
+    auto* sheet = new QWidget;
+    m_grid = new QGridLayout(sheet);
+    m_grid->setContentsMargins(0, 0, 0, 0);
+    m_scroll->setWidget(sheet);
+    layout->addWidget(m_scroll, 1);
 
     std::size_t column = 0;
-    int cell = 0;
     for (const auto& spec : timePlotSpecs()) {
         auto* plot = new QCustomPlot;
         // One curve: its name on the axis; several: the unit, and a legend names them.
@@ -159,33 +200,31 @@ PlotPanel::PlotPanel(QWidget* parent, std::size_t historyCapacity) : QWidget(par
         }
         plot->legend->setVisible(spec.series.size() > 1);  // one curve needs no legend until a reference joins it
         plot->legend->setFont(QFont("Sans", 8));
-        plot->legend->setBrush(QColor(255, 255, 255, 200));
-        plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
-        grid->addWidget(plot, cell / 2, cell % 2);
+        plot->legend->setBrush(Qt::NoBrush);
         m_plots.push_back(plot);
-        ++cell;
     }
     m_pathColumn = 0;  // x and y of the first plot
     m_axisColumn = column;
 
     m_path = new QCustomPlot;
-    styleAxes(m_path, tr("Path of the contact point (top view)"), "x (m)", "y (m)");
+    styleAxes(m_path, tr("Path of the contact (top view)"), "x (m)", "y (m)");
     m_pathGhost = new QCPCurve(m_path->xAxis, m_path->yAxis);
-    m_pathGhost->setPen(QPen(QColor(165, 95, 200, 110), 2.5));  // the colour of the pinned path in the 3D view
+    QColor ghost = sceneColours().reference;  // the colour of the pinned path in the 3D view
+    ghost.setAlpha(110);
+    m_pathGhost->setPen(QPen(ghost, 2.5));
     m_pathGhost->setVisible(false);
     m_pathCurve = new QCPCurve(m_path->xAxis, m_path->yAxis);
     m_pathCurve->setPen(QPen(kBlue, 1.5));
     m_axisTrace = new QCustomPlot;
     styleAxes(m_axisTrace, tr("Gyro-axis tip on the floor plane"), "axis x", "axis y");
     m_axisGhost = new QCPCurve(m_axisTrace->xAxis, m_axisTrace->yAxis);
-    m_axisGhost->setPen(QPen(QColor(165, 95, 200, 110), 2.0));
+    m_axisGhost->setPen(QPen(ghost, 2.0));
     m_axisGhost->setVisible(false);
     m_axisCurve = new QCPCurve(m_axisTrace->xAxis, m_axisTrace->yAxis);
     m_axisCurve->setPen(QPen(kOrange, 1.2));
-    grid->addWidget(m_path, cell / 2, 0);
-    grid->addWidget(m_axisTrace, cell / 2, 1);
     m_plots.push_back(m_path);
     m_plots.push_back(m_axisTrace);
+    reflow(2);
     for (std::size_t i = 0; i < m_plots.size(); ++i) {
         QCustomPlot* plot = m_plots[i];
         plot->setContextMenuPolicy(Qt::CustomContextMenu);
@@ -196,6 +235,21 @@ PlotPanel::PlotPanel(QWidget* parent, std::size_t historyCapacity) : QWidget(par
             menu.exec(plot->mapToGlobal(at));
         });
     }
+}
+
+void PlotPanel::reflow(int columns) {
+    if (columns == m_columns) return;
+    m_columns = columns;
+    for (QCustomPlot* plot : m_plots) m_grid->removeWidget(plot);
+    for (int i = 0; i < static_cast<int>(m_plots.size()); ++i) m_grid->addWidget(m_plots[static_cast<std::size_t>(i)], i / columns, i % columns);
+    for (int c = 0; c < 4; ++c) m_grid->setColumnStretch(c, c < columns ? 1 : 0);
+}
+
+void PlotPanel::resizeEvent(QResizeEvent* event) {
+    QWidget::resizeEvent(event);
+    // A column per 440 px (a plot whose titles, legend and ticks have room), one to three (4K).
+    const int available = width() - m_scroll->verticalScrollBar()->sizeHint().width();
+    reflow(std::clamp(available / 440, 1, 3));
 }
 
 void PlotPanel::pinReference() {
@@ -296,14 +350,19 @@ void PlotPanel::append(const std::vector<Sample>& samples, const Parameters& par
     }
 }
 
-void PlotPanel::refresh(double now, int plots) {
+void PlotPanel::refresh(double now, int groups) {
     m_now = now;
     if (m_freeze->isChecked() || m_history.size() == 0) return;
     const double from = now - windowSeconds();
-    const std::size_t all = m_plots.size();
-    std::vector<bool> due(all, false);
-    for (int i = 0; i < std::min<int>(plots, static_cast<int>(all)); ++i) due[(m_nextPlot + i) % all] = true;
-    m_nextPlot = (m_nextPlot + static_cast<std::size_t>(std::min<int>(plots, static_cast<int>(all)))) % all;
+    const std::size_t timePlots = timePlotSpecs().size();
+    std::vector<bool> due(m_plots.size(), false);
+    const int n = std::min(groups, 3);
+    for (int i = 0; i < n; ++i) {
+        const std::size_t group = (m_nextGroup + static_cast<std::size_t>(i)) % 3;
+        if (group == 0) std::fill(due.begin(), due.begin() + static_cast<std::ptrdiff_t>(timePlots), true);
+        else due[timePlots + group - 1] = true;
+    }
+    m_nextGroup = (m_nextGroup + static_cast<std::size_t>(n)) % 3;
     draw(from, now, due);
 }
 
@@ -341,6 +400,7 @@ void PlotPanel::draw(double from, double now, const std::vector<bool>& due) {
         if (std::isfinite(lo)) {
             const double pad = std::max(1e-9, 0.08 * (hi - lo) + 1e-6 * std::max(std::abs(lo), std::abs(hi)));
             plot->yAxis->setRange(lo - pad, hi + pad);
+            distinctTickLabels(plot->yAxis);
         }
         plot->replot();
     }

@@ -14,6 +14,8 @@ class QCustomPlot;
 class QCPCurve;
 class QCheckBox;
 class QDoubleSpinBox;
+class QGridLayout;
+class QScrollArea;
 
 namespace gyro::ui {
 
@@ -59,9 +61,12 @@ public:
 
     void clear();
     void append(const std::vector<Sample>& samples, const Parameters& params);
-    // Redraws up to `plots` of the plots (round robin) for the simulated time now; a frame that
-    // redraws two keeps the GUI thread's work per frame small.
-    void refresh(double now, int plots = 1000);
+    // Redraws up to `groups` groups of plots (round robin) for the simulated time now: every time
+    // plot together (so that they always show one time range), then the path, then the
+    // axis trace. A frame that redraws one group keeps the GUI thread's work per frame small.
+    void refresh(double now, int groups = 1000);
+    // Columns of the plot grid now (it reflows to the panel's width and scrolls vertically).
+    int columns() const { return m_columns; }
     // Redraws every plot over the whole history up to now (for figures and exports).
     void refreshWhole(double now);
     std::size_t historySize() const { return m_history.size(); }
@@ -84,6 +89,9 @@ public:
     // reason in error, if it cannot be written.
     bool exportPlot(std::size_t index, const QString& path, bool svg, QString* error = nullptr);
 
+protected:
+    void resizeEvent(QResizeEvent* event) override;
+
 signals:
     // The user asked for a plot's picture (its context menu).
     void exportRequested(std::size_t index, bool svg);
@@ -105,8 +113,12 @@ private:
     std::size_t m_pathColumn = 0, m_axisColumn = 0;
     void draw(double from, double now, const std::vector<bool>& due);
     void showReference();  // the ghosts from m_reference (hidden when it is empty)
+    void reflow(int columns);
     double m_now = 0;
-    std::size_t m_nextPlot = 0;
+    std::size_t m_nextGroup = 0;
+    QScrollArea* m_scroll = nullptr;
+    QGridLayout* m_grid = nullptr;
+    int m_columns = 0;
 };
 
 }  // namespace gyro::ui

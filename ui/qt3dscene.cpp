@@ -1,5 +1,7 @@
 #include "qt3dscene.h"
 
+#include "cameracontroller.h"
+#include "scenekey.h"
 #include "scenematerials.h"
 
 #include <Qt3DCore/QAttribute>
@@ -12,7 +14,6 @@
 #include <Qt3DExtras/QCuboidMesh>
 #include <Qt3DExtras/QCylinderMesh>
 #include <Qt3DExtras/QForwardRenderer>
-#include <Qt3DExtras/QOrbitCameraController>
 #include <Qt3DExtras/QSphereMesh>
 #include <Qt3DExtras/QTorusMesh>
 #include <Qt3DExtras/Qt3DWindow>
@@ -45,7 +46,6 @@ const QColor kFloorColour(228, 231, 236);
 const QColor kGridColour(172, 178, 188);
 const QColor kMajorGridColour(128, 134, 146);
 const QColor kShellSlipColour(235, 120, 110);
-const QColor kReferenceColour(165, 95, 200);  // a pinned run's path: apart from the grid's greys and the trail's blue
 
 QQuaternion toQuaternion(const Mat3& A) {
     float values[9];
@@ -250,7 +250,7 @@ Qt3DSceneView::Qt3DSceneView() {
     // a camera move), not continuously, so that the simulation and the window keep their share.
     m_window->renderSettings()->setRenderPolicy(Qt3DRender::QRenderSettings::OnDemand);
     m_container = QWidget::createWindowContainer(m_window);
-    m_container->setMinimumSize(400, 300);
+    m_container->setMinimumSize(320, 240);
     m_container->setFocusPolicy(Qt::NoFocus);
     m_root = new Qt3DCore::QEntity;
     auto* frames = new Qt3DLogic::QFrameAction(m_root);
@@ -263,15 +263,11 @@ Qt3DSceneView::Qt3DSceneView() {
 
     Qt3DRender::QCamera* camera = m_window->camera();
     camera->lens()->setPerspectiveProjection(40.0f, 16.0f / 10.0f, 0.02f, 100.0f);
-    camera->setPosition(QVector3D(0.62f, 0.55f, 0.85f));
-    camera->setViewCenter(QVector3D(0, 0.13f, 0));
-    camera->setUpVector(QVector3D(0, 1, 0));
-    auto* controller = new Qt3DExtras::QOrbitCameraController(m_root);
-    controller->setCamera(camera);
-    controller->setLinearSpeed(4.0f);
-    controller->setLookSpeed(180.0f);
-
     buildScene(0.15);
+    // Our own controller: Qt3D's orbit controller pans on the left button and lets the camera
+    // wander under the floor or out of reach.
+    m_camera = std::make_unique<CameraController>(camera, m_radius);
+    m_window->installEventFilter(m_camera.get());
     m_window->setRootEntity(m_root);
 }
 
@@ -287,7 +283,8 @@ void Qt3DSceneView::buildScene(double radius) {
 
     // Floor: the background colour itself (a floor quad would cost a full-screen pass of
     // fragments on software GL) under a grid of 0.25 m with a darker line every metre, fading
-    // into the background towards its edge at 4 m so that it reads as a floor, not a box.
+    // into the background towards its edge at 4 m so that it reads as a floor, not a box. The
+    // grid moves with the sphere in whole metres, so its lines stay where they are on the floor.
     {
         const float half = 4.0f, step = 0.25f;
         const int lines = static_cast<int>(std::lround(2 * half / step));
@@ -315,6 +312,8 @@ void Qt3DSceneView::buildScene(double radius) {
             }
         }
         auto* entity = new Qt3DCore::QEntity(m_world);
+        m_floor = new Qt3DCore::QTransform(entity);
+        entity->addComponent(m_floor);
         auto* geometry = new Qt3DCore::QGeometry(entity);
         const auto count = static_cast<uint>(positions.size() / 3);
         addVec3Attribute(geometry, Qt3DCore::QAttribute::defaultPositionAttributeName(), bufferOf(geometry, positions), count);
@@ -323,8 +322,8 @@ void Qt3DSceneView::buildScene(double radius) {
         entity->addComponent(vertexColourMaterial(entity));
     }
 
-    m_trail = std::make_unique<Polyline>(m_world, QColor(20, 90, 200), kTrailPoints);
-    m_reference = std::make_unique<Polyline>(m_world, kReferenceColour, kTrailPoints);
+    m_trail = std::make_unique<Polyline>(m_world, sceneColours().trail, kTrailPoints);
+    m_reference = std::make_unique<Polyline>(m_world, sceneColours().reference, kTrailPoints);
 
     // The shell: translucent sphere with three great circles fixed in it, so rolling shows.
     auto* shellEntity = new Qt3DCore::QEntity(m_world);
@@ -373,9 +372,9 @@ void Qt3DSceneView::buildScene(double radius) {
     part(rotorEntity, marker, shadedMaterial(rotorEntity, QColor(40, 40, 40)), &markerAt);
     markerAt->setTranslation(QVector3D(r * 0.3f, 0, 0));
 
-    m_axisArrow = std::make_unique<Arrow>(m_world, QColor(235, 120, 0), r * 0.03f);
-    m_rateArrow = std::make_unique<Arrow>(m_world, QColor(30, 140, 60), r * 0.025f);
-    m_momentumArrow = std::make_unique<Arrow>(m_world, QColor(150, 40, 160), r * 0.025f);
+    m_axisArrow = std::make_unique<Arrow>(m_world, sceneColours().gyroAxis, r * 0.03f);
+    m_rateArrow = std::make_unique<Arrow>(m_world, sceneColours().shellRate, r * 0.03f);
+    m_momentumArrow = std::make_unique<Arrow>(m_world, sceneColours().momentum, r * 0.025f);
     m_rateArrow->setVisible(m_options.showShellRate);
     m_momentumArrow->setVisible(m_options.showMomentum);
 
@@ -388,7 +387,7 @@ void Qt3DSceneView::buildScene(double radius) {
     cue->setRings(48);
     cue->setSlices(8);
     m_slipCueEntity->addComponent(cue);
-    m_slipCueEntity->addComponent(shadedMaterial(m_slipCueEntity, QColor(220, 20, 20)));
+    m_slipCueEntity->addComponent(shadedMaterial(m_slipCueEntity, sceneColours().slip));
     m_slipCueEntity->addComponent(m_slipCue);
     m_slipCueEntity->setEnabled(false);
 
@@ -415,7 +414,9 @@ void Qt3DSceneView::setContinuousRendering(bool on) {
 }
 
 void Qt3DSceneView::setOptions(const SceneOptions& o) {
+    const bool followAgain = o.follow && !m_options.follow;
     m_options = o;
+    if (followAgain) m_camera->recentre();  // back on the sphere, at the same angles and distance
     m_rateArrow->setVisible(o.showShellRate);
     m_momentumArrow->setVisible(o.showMomentum);
 }
@@ -460,8 +461,15 @@ void Qt3DSceneView::showSnapshot(const Snapshot& s) {
     m_rotor->setRotation(toQuaternion(C3));
     const float r = static_cast<float>(p.r);
     m_axisArrow->set(centre, toQt(s.sample.diagnostics.spinAxis) * (1.7f * r));
-    if (m_options.showShellRate) m_rateArrow->set(centre, toQt(vec3At(x, idx::w1)) * (0.1f));
-    if (m_options.showMomentum) m_momentumArrow->set(centre, toQt(s.sample.diagnostics.angularMomentum) * (0.5f));
+    // The shell's rate from the shell's surface along its axis (from the centre it hid in the
+    // rotor); H, nearly along the gyro axis, from the floor beside the sphere, not on that arrow.
+    const QVector3D rate = toQt(vec3At(x, idx::w1));
+    if (m_options.showShellRate && rate.length() > 1e-6f)
+        m_rateArrow->set(centre + rate.normalized() * r, rate * 0.15f);  // 0.15 m per rad/s
+    else m_rateArrow->set(centre, QVector3D());
+    if (m_options.showMomentum)
+        m_momentumArrow->set(QVector3D(centre.x(), centre.y() - 1.6f * r, 0), toQt(s.sample.diagnostics.angularMomentum) * 0.5f);
+    m_floor->setTranslation(QVector3D(std::round(centre.x()), std::round(centre.y()), 0));
     m_slipCueEntity->setEnabled(s.sample.slipping);
     m_slipCue->setTranslation(QVector3D(centre.x(), centre.y(), 0.003f));
     if (s.sample.slipping != m_shellShowsSlip) {
@@ -470,19 +478,10 @@ void Qt3DSceneView::showSnapshot(const Snapshot& s) {
         m_shellColour->setValue(QVector4D(c.redF(), c.greenF(), c.blueF(), 0.22f));
     }
 
-    if (m_options.follow) {
-        // Keep the camera's offset from the sphere: the view centre moves with the centre.
-        Qt3DRender::QCamera* camera = m_window->camera();
-        const QVector3D centreQt(centre.x(), centre.z(), -centre.y());  // z-up into y-up
-        const QVector3D shift = m_haveCentre ? centreQt - m_lastCentre : QVector3D();
-        m_haveCentre = true;
-        if (shift.lengthSquared() > 0) {
-            camera->setPosition(camera->position() + shift);
-            camera->setViewCenter(camera->viewCenter() + shift);
-        }
-        m_lastCentre = centreQt;
-    }
+    m_camera->setSphereCentre(QVector3D(centre.x(), centre.z(), -centre.y()), m_options.follow);  // z-up into y-up
 }
+
+void Qt3DSceneView::applyCameraPreset(CameraPreset preset) { m_camera->applyPreset(preset); }
 
 void Qt3DSceneView::captureFrame(std::function<void(const QImage&)> done) {
     Qt3DRender::QRenderCaptureReply* reply = m_capture->requestCapture();

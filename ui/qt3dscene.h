@@ -1,6 +1,7 @@
-// The Qt3D implementation of the 3D view: floor with a grid, translucent marked shell, gyro
-// case and rotor, gyro-axis arrow, optional shell-rate and H arrows, the contact trail and a
-// slip cue. Physics is z-up; the scene's root turns it into Qt3D's y-up world.
+// The Qt3D implementation of the 3D view: floor with a grid that goes where the sphere goes,
+// translucent marked shell, gyro case and rotor, gyro-axis arrow, optional shell-rate and H
+// arrows, the contact trail and a slip cue, seen through our own camera controller. Physics is z-up; the scene's
+// root turns it into Qt3D's y-up world.
 #pragma once
 
 #include "sceneview.h"
@@ -28,6 +29,7 @@ class Qt3DWindow;
 namespace gyro::ui {
 
 class Arrow;
+class CameraController;
 class Polyline;
 
 class Qt3DSceneView final : public SceneView {
@@ -42,7 +44,9 @@ public:
     void captureFrame(std::function<void(const QImage&)> done) override;
     long framesDrawn() const override { return m_frames; }
     void setReferencePath(const std::vector<std::pair<double, double>>& path) override;
+    void applyCameraPreset(CameraPreset preset) override;
     Qt3DExtras::Qt3DWindow* window() const { return m_window; }
+    CameraController* camera() const { return m_camera.get(); }
     // Draw every frame (Qt3D's "Always") instead of on demand: for measuring the draw rate
     // against another scene under the same policy.
     void setContinuousRendering(bool on);
@@ -60,17 +64,17 @@ private:
     Qt3DCore::QTransform* m_case = nullptr;
     Qt3DCore::QTransform* m_rotor = nullptr;
     Qt3DCore::QTransform* m_slipCue = nullptr;
+    Qt3DCore::QTransform* m_floor = nullptr;  // the grid, moved with the sphere in whole metres
     Qt3DCore::QEntity* m_slipCueEntity = nullptr;
     Qt3DRender::QParameter* m_shellColour = nullptr;
     bool m_shellShowsSlip = false;
     std::unique_ptr<Arrow> m_axisArrow, m_rateArrow, m_momentumArrow;
     std::unique_ptr<Polyline> m_trail;
     std::unique_ptr<Polyline> m_reference;  // a pinned run's path, grey
+    std::unique_ptr<CameraController> m_camera;
     SceneOptions m_options;
     int m_generation = -1;
     double m_radius = 0;
-    QVector3D m_lastCentre;
-    bool m_haveCentre = false;
     long m_frames = 0;
 };
 

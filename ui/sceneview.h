@@ -2,6 +2,7 @@
 // successor from Qt 6.8 on) can be swapped in one place.
 #pragma once
 
+#include "cameracontroller.h"
 #include "simulationworker.h"
 
 #include <QImage>
@@ -31,6 +32,8 @@ public:
     virtual long framesDrawn() const = 0;
     // A pinned reference run's contact path (x, y on the floor, m), drawn as a ghost; empty clears it.
     virtual void setReferencePath(const std::vector<std::pair<double, double>>& path) = 0;
+    // Puts the camera at a preset view of the sphere (Home: CameraPreset::Follow).
+    virtual void applyCameraPreset(CameraPreset preset) = 0;
 };
 
 // Shown where no OpenGL context can be made (the offscreen platform): says so; never crashes.
@@ -45,6 +48,7 @@ public:
     void captureFrame(std::function<void(const QImage&)> done) override { done(QImage()); }
     long framesDrawn() const override { return 0; }
     void setReferencePath(const std::vector<std::pair<double, double>>&) override {}
+    void applyCameraPreset(CameraPreset) override {}
 
 private:
     QLabel* m_label;

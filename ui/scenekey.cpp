@@ -1,0 +1,46 @@
+#include "scenekey.h"
+
+namespace gyro::ui {
+
+const SceneColours& sceneColours() {
+    static const SceneColours colours{
+        QColor(235, 120, 0),   // orange
+        QColor(0, 150, 160),   // teal: apart from the shell's green great circle
+        QColor(45, 45, 55),    // near black: apart from every other arrow and path
+        QColor(20, 90, 200),   // blue
+        QColor(165, 95, 200),  // violet: only the pinned path has it
+        QColor(220, 20, 20),   // red
+    };
+    return colours;
+}
+
+namespace {
+
+QString mark(const QColor& colour, const QString& glyph) {
+    return QString("<span style='color:%1; font-weight:bold'>%2</span>").arg(colour.name(), glyph);
+}
+
+}  // namespace
+
+SceneKey::SceneKey(QWidget* parent) : QLabel(parent) {
+    setObjectName("scene-key");
+    setWordWrap(true);
+    setTextFormat(Qt::RichText);
+    setStyleSheet("QLabel { background: #f4f5f7; color: #202020; padding: 2px 6px; }");
+    showItems(false, false, false);
+}
+
+void SceneKey::showItems(bool shellRate, bool momentum, bool reference) {
+    const SceneColours& c = sceneColours();
+    const QString arrow = QStringLiteral("\u2501\u25B6"), line = QStringLiteral("\u2501\u2501");
+    QStringList items;
+    items << mark(c.gyroAxis, arrow) + tr(" gyro axis");
+    if (shellRate) items << mark(c.shellRate, arrow) + tr(" shell's angular velocity \u03C9<sub>10</sub> (from its surface)");
+    if (momentum) items << mark(c.momentum, arrow) + tr(" angular momentum H about the contact (beside the sphere)");
+    items << mark(c.trail, line) + tr(" path of the contact");
+    if (reference) items << mark(c.reference, line) + tr(" pinned run's path");
+    items << mark(c.slip, QStringLiteral("\u25EF")) + tr(" the contact slips");
+    setText(items.join(QStringLiteral("&nbsp;&nbsp; ")));
+}
+
+}  // namespace gyro::ui
