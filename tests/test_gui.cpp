@@ -207,9 +207,9 @@ void TestGui::refusalDescribesTheValuesInForce() {
 }
 
 // Case 1's energy is constant to about 1e-10 J after the impulse: its axis must still label
-// every tick with a different number, each the value at its tick.
+// every tick with a different number, each the value at its tick (the window 4-14 s).
 void TestGui::tickLabelsAreDistinct() {
-    const std::vector<Sample> samples = case1Samples(10);
+    const std::vector<Sample> samples = case1Samples(14);
     PlotPanel panel(nullptr, samples.size());
     panel.resize(1400, 1600);
     panel.show();

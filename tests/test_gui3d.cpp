@@ -100,8 +100,13 @@ void drag(QWindow* view, Qt::MouseButton button, QPointF from, QPointF to, int s
         const QPointF p = from + f * (to - from);
         return QPoint(static_cast<int>(p.x() * (view->width() - 1)), static_cast<int>(p.y() * (view->height() - 1)));
     };
+    // At a hand's pace: a move every 20 ms, so that frames are drawn during the drag.
     QTest::mousePress(view, button, Qt::NoModifier, at(0));
-    for (int i = 1; i <= steps; ++i) QTest::mouseMove(view, at(static_cast<double>(i) / steps));
+    for (int i = 1; i <= steps; ++i) {
+        QTest::qWait(20);
+        QTest::mouseMove(view, at(static_cast<double>(i) / steps));
+    }
+    QTest::qWait(20);
     QTest::mouseRelease(view, button, Qt::NoModifier, at(1));
 }
 
@@ -111,6 +116,7 @@ void wheel(QWindow* view, int notches) {
         QWheelEvent e(at, view->mapToGlobal(at), QPoint(), QPoint(0, notches > 0 ? 120 : -120), Qt::NoButton, Qt::NoModifier,
                       Qt::NoScrollPhase, false);
         QCoreApplication::sendEvent(view, &e);
+        QTest::qWait(20);
     }
 }
 
@@ -249,12 +255,18 @@ void TestGui3D::floorGoesWhereTheSphereGoes() {
 void TestGui3D::arrowsHaveTheirOwnColoursAndAKey() {
     const SceneColours& c = sceneColours();
     const QColor all[] = {c.gyroAxis, c.shellRate, c.momentum, c.trail, c.reference, c.slip};
+    // Told apart by eye: hues 30 degrees apart, or one grey and the other not, or two greys
+    // 60 levels apart in lightness.
+    const auto distinct = [](const QColor& a, const QColor& b) {
+        const bool greyA = a.hslSaturation() < 60, greyB = b.hslSaturation() < 60;
+        if (greyA != greyB) return true;
+        if (greyA) return std::abs(a.lightness() - b.lightness()) >= 60;
+        const int d = std::abs(a.hslHue() - b.hslHue());
+        return std::min(d, 360 - d) >= 30;
+    };
     for (int i = 0; i < 6; ++i)
-        for (int j = i + 1; j < 6; ++j) {
-            const int d = std::abs(all[i].red() - all[j].red()) + std::abs(all[i].green() - all[j].green()) +
-                          std::abs(all[i].blue() - all[j].blue());
-            QVERIFY2(d > 90, qPrintable(QString("colours %1 and %2 are alike").arg(i).arg(j)));
-        }
+        for (int j = i + 1; j < 6; ++j)
+            QVERIFY2(distinct(all[i], all[j]), qPrintable(QString("colours %1 and %2 are alike").arg(all[i].name(), all[j].name())));
     MainWindow w(presetOptions("case2"));
     QVERIFY2(showAndRender(w), "no GL here: run this test under xvfb-run");
     for (QAction* a : w.findChildren<QAction*>())

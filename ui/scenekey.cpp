@@ -5,7 +5,7 @@ namespace gyro::ui {
 const SceneColours& sceneColours() {
     static const SceneColours colours{
         QColor(235, 120, 0),   // orange
-        QColor(0, 150, 160),   // teal: apart from the shell's green great circle
+        QColor(0, 160, 140),   // teal: apart from the shell's green great circle and the blue trail
         QColor(45, 45, 55),    // near black: apart from every other arrow and path
         QColor(20, 90, 200),   // blue
         QColor(165, 95, 200),  // violet: only the pinned path has it
