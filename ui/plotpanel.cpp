@@ -247,9 +247,9 @@ void PlotPanel::reflow(int columns) {
 
 void PlotPanel::resizeEvent(QResizeEvent* event) {
     QWidget::resizeEvent(event);
-    // A column per 440 px (a plot whose titles, legend and ticks have room), one to three (4K).
+    // A column per 380 px (a plot whose titles, legend and ticks have room), one to three (4K).
     const int available = width() - m_scroll->verticalScrollBar()->sizeHint().width();
-    reflow(std::clamp(available / 440, 1, 3));
+    reflow(std::clamp(available / 380, 1, 3));
 }
 
 void PlotPanel::pinReference() {
