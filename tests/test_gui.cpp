@@ -192,7 +192,9 @@ void TestGui::refusalDescribesTheValuesInForce() {
     for (auto* l : w.findChild<QWidget*>("group-friction")->findChildren<QLabel*>())
         if (l->isVisible() && l->text().contains("not physical")) message = l;
     QVERIFY(message != nullptr);
-    QVERIFY2(message->text().contains("mu stays 0.364") && message->text().contains("mu = 0 was not applied"),
+    // In the box's own digits: what the message says is kept is what the box shows.
+    QCOMPARE(mu->cleanText(), QString("0.364"));
+    QVERIFY2(message->text().contains("mu stays 0.364.") && message->text().contains("mu = 0.000 was not applied"),
              qPrintable(message->text()));
     // Any later change of the values (here in another group) makes the refusal history: it goes.
     w.findChild<QDoubleSpinBox*>("param-K1")->setValue(2.0);

@@ -94,7 +94,6 @@ void ParameterPanel::buildGroup(const char* group, const QString& title, QWidget
             QWidget* field;
             if (spec.kind == ParamKind::Switch) {
                 e.check = new QCheckBox(QString(spec.words));
-                label.clear();
                 e.check->setObjectName(QString("param-%1").arg(spec.name));
                 field = e.check;
             } else {
@@ -116,11 +115,15 @@ void ParameterPanel::buildGroup(const char* group, const QString& title, QWidget
                 row->addWidget(e.spin);
             }
             field->setToolTip(tooltipFor(spec));
-            auto* name = new QLabel(label);
-            name->setTextFormat(Qt::RichText);
-            name->setWordWrap(true);
-            name->setToolTip(tooltipFor(spec));
-            form->addRow(name, field);
+            if (e.check) {
+                form->addRow(field);  // the check box says what it is
+            } else {
+                auto* name = new QLabel(label);
+                name->setTextFormat(Qt::RichText);
+                name->setWordWrap(true);
+                name->setToolTip(tooltipFor(spec));
+                form->addRow(name, field);
+            }
             m_editors.push_back(e);
             const Editor& stored = m_editors.back();
             const std::size_t index = m_editors.size() - 1;
@@ -196,9 +199,12 @@ void ParameterPanel::edited(const Editor& e, double value) {
         const QString row = QString(e.spec->name) + (e.spec->kind == ParamKind::Vector || e.spec->kind == ParamKind::Diagonal
                                                          ? QString(" ") + "xyz"[e.component]
                                                          : QString());
+        // Numbers as the box writes them, so that the message and the box agree.
+        const auto shown = [&](double v) {
+            return e.spin ? e.spin->textFromValue(v) : QString::fromStdString(formatNumber(v));
+        };
         e.error->setText(tr("%1 = %2 was not applied (%3). %1 stays %4.")
-                             .arg(row, QString::fromStdString(formatNumber(value)), QString::fromStdString(err.what()),
-                                  QString::fromStdString(formatNumber(valueOf(m_current, e)))));
+                             .arg(row, shown(value), QString::fromStdString(err.what()), shown(valueOf(m_current, e))));
         e.error->show();
         refreshEditor(e);  // back to the value in force
         return;
