@@ -245,13 +245,24 @@ void TestGui::timePlotsShareOneRange() {
         while (next < samples.size() && samples[next].t <= now) batch.push_back(samples[next++]);
         panel.append(batch, p);
         panel.refresh(now, 1);  // as the window does each frame
-        const QCPRange first = panel.plots()[0]->xAxis->range();
-        for (std::size_t k = 1; k < PlotPanel::timePlotSpecs().size(); ++k) {
-            const QCPRange range = panel.plots()[k]->xAxis->range();
-            QVERIFY2(range.lower == first.lower && range.upper == first.upper,
-                     qPrintable(QString("t = %1: plot %2 shows %3-%4 s, plot 1 %5-%6 s")
-                                    .arg(now).arg(k + 1).arg(range.lower).arg(range.upper).arg(first.lower).arg(first.upper)));
+        // What is on the screen: every plot that shows its latest drawing (one held back keeps
+        // its last picture, drawn for the same range as these) ends at one time, at most five
+        // frames behind.
+        const double shown = panel.shownUntil();
+        int onScreen = 0;
+        for (std::size_t k = 0; k < PlotPanel::timePlotSpecs().size(); ++k) {
+            QCustomPlot* plot = panel.plots()[k];
+            if (!plot->updatesEnabled()) continue;
+            ++onScreen;
+            if (shown == 0) continue;  // the first cycle is still being drawn
+            const QCPRange range = plot->xAxis->range();
+            QVERIFY2(range.upper == std::max(shown, 0.05 * panel.windowSeconds() + std::max(0.0, shown - panel.windowSeconds())) &&
+                         range.lower == std::max(0.0, shown - panel.windowSeconds()),
+                     qPrintable(QString("t = %1: plot %2 shows %3-%4 s, the others end at %5 s")
+                                    .arg(now).arg(k + 1).arg(range.lower).arg(range.upper).arg(shown)));
         }
+        QVERIFY(onScreen >= 2);
+        if (now > 1) QVERIFY(now - shown <= 5 * 0.13 + 1e-9);  // a cycle of 4 frames, then 2 to draw less 1
     }
 }
 

@@ -594,7 +594,7 @@ void MainWindow::frame() {
         m_sceneSamples.clear();
         m_sceneGeneration = s.generation;
     }
-    m_plots->refresh(s.t, 1);  // the time plots together, the path, the axis trace: each at 20 Hz
+    m_plots->refresh(s.t, 1);  // two plots a frame; every plot at 15 Hz, the time plots shown together
     if (s.editsApplied >= m_editsPosted) m_parameters->showParameters(shownParameters(s));
     updateStatus(s);
     m_last = std::move(s);

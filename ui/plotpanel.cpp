@@ -350,20 +350,39 @@ void PlotPanel::append(const std::vector<Sample>& samples, const Parameters& par
     }
 }
 
-void PlotPanel::refresh(double now, int groups) {
+void PlotPanel::refresh(double now, int steps) {
     m_now = now;
     if (m_freeze->isChecked() || m_history.size() == 0) return;
-    const double from = now - windowSeconds();
     const std::size_t timePlots = timePlotSpecs().size();
-    std::vector<bool> due(m_plots.size(), false);
-    const int n = std::min(groups, 3);
-    for (int i = 0; i < n; ++i) {
-        const std::size_t group = (m_nextGroup + static_cast<std::size_t>(i)) % 3;
-        if (group == 0) std::fill(due.begin(), due.begin() + static_cast<std::ptrdiff_t>(timePlots), true);
-        else due[timePlots + group - 1] = true;
+    const int timeSlots = static_cast<int>((timePlots + 1) / 2);
+    if (steps > timeSlots) {  // everything now
+        draw(now - windowSeconds(), now, std::vector<bool>(m_plots.size(), true));
+        for (std::size_t k = 0; k < timePlots; ++k) m_plots[k]->setUpdatesEnabled(true);
+        m_shownUntil = now;
+        m_slot = 0;
+        return;
     }
-    m_nextGroup = (m_nextGroup + static_cast<std::size_t>(n)) % 3;
-    draw(from, now, due);
+    for (int i = 0; i < steps; ++i) {
+        std::vector<bool> due(m_plots.size(), false);
+        if (m_slot < timeSlots) {
+            // Two time plots a frame, all for the time at the cycle's start, each held off the
+            // screen (its picture stays the last cycle's) until the last of them is drawn.
+            if (m_slot == 0) m_cycleNow = now;
+            for (std::size_t k = 2 * static_cast<std::size_t>(m_slot); k < std::min(timePlots, 2 * static_cast<std::size_t>(m_slot) + 2); ++k) {
+                due[k] = true;
+                m_plots[k]->setUpdatesEnabled(false);
+            }
+            draw(m_cycleNow - windowSeconds(), m_cycleNow, due);
+            if (m_slot == timeSlots - 1) {
+                for (std::size_t k = 0; k < timePlots; ++k) m_plots[k]->setUpdatesEnabled(true);  // shown together
+                m_shownUntil = m_cycleNow;
+            }
+        } else {
+            for (std::size_t k = timePlots; k < m_plots.size(); ++k) due[k] = true;
+            draw(now - windowSeconds(), now, due);
+        }
+        m_slot = (m_slot + 1) % (timeSlots + 1);
+    }
 }
 
 void PlotPanel::refreshWhole(double now) {

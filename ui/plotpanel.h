@@ -61,10 +61,14 @@ public:
 
     void clear();
     void append(const std::vector<Sample>& samples, const Parameters& params);
-    // Redraws up to `groups` groups of plots (round robin) for the simulated time now: every time
-    // plot together (so that they always show one time range), then the path, then the
-    // axis trace. A frame that redraws one group keeps the GUI thread's work per frame small.
-    void refresh(double now, int groups = 1000);
+    // Redraws `steps` slots of a cycle for the simulated time now: three slots draw two time
+    // plots each, for the time at the cycle's start, and show all six together at the third
+    // (so that every time plot on the screen shows one time range); the fourth draws the path
+    // and the axis trace. One slot a frame keeps the GUI thread's work per frame at two plots;
+    // more slots than a cycle has redraw everything now.
+    void refresh(double now, int steps = 1000);
+    // The end of the time range every time plot shows on the screen, s.
+    double shownUntil() const { return m_shownUntil; }
     // Columns of the plot grid now (it reflows to the panel's width and scrolls vertically).
     int columns() const { return m_columns; }
     // Redraws every plot over the whole history up to now (for figures and exports).
@@ -115,7 +119,9 @@ private:
     void showReference();  // the ghosts from m_reference (hidden when it is empty)
     void reflow(int columns);
     double m_now = 0;
-    std::size_t m_nextGroup = 0;
+    int m_slot = 0;
+    double m_cycleNow = 0;     // s: the time the time plots of this cycle are drawn for
+    double m_shownUntil = 0;   // s: the time they show
     QScrollArea* m_scroll = nullptr;
     QGridLayout* m_grid = nullptr;
     int m_columns = 0;
