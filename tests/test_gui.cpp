@@ -264,6 +264,11 @@ void TestGui::timePlotsShareOneRange() {
         QVERIFY(onScreen >= 2);
         if (now > 1) QVERIFY(now - shown <= 5 * 0.13 + 1e-9);  // a cycle of 4 frames, then 2 to draw less 1
     }
+    // Frozen mid-cycle, every plot is on the screen for the user to drag and zoom.
+    for (int i = 0; i < 4 && panel.plots()[0]->updatesEnabled(); ++i) panel.refresh(14, 1);
+    QVERIFY(!panel.plots()[0]->updatesEnabled());
+    panel.findChild<QCheckBox*>()->setChecked(true);
+    for (std::size_t k = 0; k < PlotPanel::timePlotSpecs().size(); ++k) QVERIFY(panel.plots()[k]->updatesEnabled());
 }
 
 // A legend never sits on the axes' rectangle, with a pinned reference too.

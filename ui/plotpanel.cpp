@@ -153,6 +153,9 @@ PlotPanel::PlotPanel(QWidget* parent, std::size_t historyCapacity) : QWidget(par
     auto* bar = new QHBoxLayout;
     m_freeze = new QCheckBox(tr("Freeze plots"));
     m_freeze->setToolTip(tr("Stop the scrolling: drag and zoom a plot to inspect the history"));
+    connect(m_freeze, &QCheckBox::toggled, this, [this](bool on) {
+        if (on) showTimePlots();
+    });
     m_window = new QDoubleSpinBox;
     m_window->setRange(1, 120);
     m_window->setValue(10);
@@ -350,16 +353,23 @@ void PlotPanel::append(const std::vector<Sample>& samples, const Parameters& par
     }
 }
 
+void PlotPanel::showTimePlots() {
+    for (std::size_t k = 0; k < timePlotSpecs().size(); ++k) m_plots[k]->setUpdatesEnabled(true);
+    m_slot = 0;  // the next cycle starts afresh
+}
+
 void PlotPanel::refresh(double now, int steps) {
     m_now = now;
-    if (m_freeze->isChecked() || m_history.size() == 0) return;
+    if (m_freeze->isChecked() || m_history.size() == 0) {
+        showTimePlots();  // a frozen plot is the user's to drag and zoom: never held back
+        return;
+    }
     const std::size_t timePlots = timePlotSpecs().size();
     const int timeSlots = static_cast<int>((timePlots + 1) / 2);
     if (steps > timeSlots) {  // everything now
         draw(now - windowSeconds(), now, std::vector<bool>(m_plots.size(), true));
-        for (std::size_t k = 0; k < timePlots; ++k) m_plots[k]->setUpdatesEnabled(true);
+        showTimePlots();
         m_shownUntil = now;
-        m_slot = 0;
         return;
     }
     for (int i = 0; i < steps; ++i) {

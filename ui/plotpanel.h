@@ -118,6 +118,7 @@ private:
     void draw(double from, double now, const std::vector<bool>& due);
     void showReference();  // the ghosts from m_reference (hidden when it is empty)
     void reflow(int columns);
+    void showTimePlots();  // every time plot's latest drawing on the screen; a new cycle next
     double m_now = 0;
     int m_slot = 0;
     double m_cycleNow = 0;     // s: the time the time plots of this cycle are drawn for
