@@ -29,6 +29,7 @@ class QUndoStack;
 namespace gyro::ui {
 
 class ParameterPanel;
+class SceneKey;
 
 struct WindowOptions {
     std::string presetName = "case2";
@@ -100,6 +101,7 @@ private:
     void showHelp();
     void updateManualDrive();
     void driveKey(int key, bool pressed);
+    void showSceneKey();  // the key under the 3D view for what it shows now
     void applyIntegrator();
     void postEdit(const Parameters& p);
     static Parameters shownParameters(const Snapshot& s);
@@ -119,6 +121,7 @@ private:
     std::unique_ptr<SceneView> m_scene;
     PlotPanel* m_plots = nullptr;
     ParameterPanel* m_parameters = nullptr;
+    SceneKey* m_sceneKey = nullptr;
     QTimer* m_frameTimer = nullptr;
     Snapshot m_last;
     int m_generation = -1;

@@ -14,6 +14,8 @@ class QCustomPlot;
 class QCPCurve;
 class QCheckBox;
 class QDoubleSpinBox;
+class QGridLayout;
+class QScrollArea;
 
 namespace gyro::ui {
 
@@ -59,9 +61,16 @@ public:
 
     void clear();
     void append(const std::vector<Sample>& samples, const Parameters& params);
-    // Redraws up to `plots` of the plots (round robin) for the simulated time now; a frame that
-    // redraws two keeps the GUI thread's work per frame small.
-    void refresh(double now, int plots = 1000);
+    // Redraws `steps` slots of a cycle for the simulated time now: three slots draw two time
+    // plots each, for the time at the cycle's start, and show all six together at the third
+    // (so that every time plot on the screen shows one time range); the fourth draws the path
+    // and the axis trace. One slot a frame keeps the GUI thread's work per frame at two plots;
+    // more slots than a cycle has redraw everything now.
+    void refresh(double now, int steps = 1000);
+    // The end of the time range every time plot shows on the screen, s.
+    double shownUntil() const { return m_shownUntil; }
+    // Columns of the plot grid now (it reflows to the panel's width and scrolls vertically).
+    int columns() const { return m_columns; }
     // Redraws every plot over the whole history up to now (for figures and exports).
     void refreshWhole(double now);
     std::size_t historySize() const { return m_history.size(); }
@@ -84,6 +93,9 @@ public:
     // reason in error, if it cannot be written.
     bool exportPlot(std::size_t index, const QString& path, bool svg, QString* error = nullptr);
 
+protected:
+    void resizeEvent(QResizeEvent* event) override;
+
 signals:
     // The user asked for a plot's picture (its context menu).
     void exportRequested(std::size_t index, bool svg);
@@ -105,8 +117,15 @@ private:
     std::size_t m_pathColumn = 0, m_axisColumn = 0;
     void draw(double from, double now, const std::vector<bool>& due);
     void showReference();  // the ghosts from m_reference (hidden when it is empty)
+    void reflow(int columns);
+    void showTimePlots();  // every time plot's latest drawing on the screen; a new cycle next
     double m_now = 0;
-    std::size_t m_nextPlot = 0;
+    int m_slot = 0;
+    double m_cycleNow = 0;     // s: the time the time plots of this cycle are drawn for
+    double m_shownUntil = 0;   // s: the time they show
+    QScrollArea* m_scroll = nullptr;
+    QGridLayout* m_grid = nullptr;
+    int m_columns = 0;
 };
 
 }  // namespace gyro::ui
