@@ -51,3 +51,13 @@ target_compile_definitions(test_gui3d PRIVATE GYROSPHERE_EXE="$<TARGET_FILE:gyro
 add_dependencies(test_gui3d gyrosphere)
 add_test(NAME test_gui3d COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" $<TARGET_FILE:test_gui3d>)
 set_tests_properties(test_gui3d PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+
+# The monkey test: random real input on the whole window, 3D view included (see its header;
+# GYRO_MONKEY_SEED, GYRO_MONKEY_SECONDS, GYRO_MONKEY_EPISODE). About 60 s.
+add_executable(test_monkey test_monkey.cpp)
+target_link_libraries(test_monkey PRIVATE gyrosphere_ui Qt6::Test)
+target_include_directories(test_monkey PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_monkey PRIVATE GYROSPHERE_EXE="$<TARGET_FILE:gyrosphere>")
+add_dependencies(test_monkey gyrosphere)
+add_test(NAME test_monkey COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" $<TARGET_FILE:test_monkey>)
+set_tests_properties(test_monkey PROPERTIES TIMEOUT 400 ENVIRONMENT "QT_QPA_PLATFORM=xcb")

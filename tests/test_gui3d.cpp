@@ -1,6 +1,7 @@
 // The 3D view under a real display (run through xvfb-run): it renders, the picture changes as
 // the sphere moves, and --screenshot writes the whole window with the 3D view's pixels.
 #include "ui/mainwindow.h"
+#include "windowsupport.h"
 
 #include <qcustomplot.h>
 
@@ -36,17 +37,6 @@ double changedFraction(const QImage& a, const QImage& b) {
     return static_cast<double>(changed) / static_cast<double>(total);
 }
 
-QImage capture(SceneView* scene) {
-    QImage result;
-    bool done = false;
-    scene->captureFrame([&](const QImage& image) {
-        result = image;
-        done = true;
-    });
-    if (!QTest::qWaitFor([&] { return done; }, 15000)) return QImage();  // no frame came
-    return result;
-}
-
 }  // namespace
 
 class TestGui3D : public QObject {
@@ -80,7 +70,7 @@ void TestGui3D::pinnedReferenceShowsAsGhost() {
     w.simulation()->post([wk = w.worker()] { wk->runUntil(4.0); });
     QTRY_VERIFY_WITH_TIMEOUT(w.lastSnapshot().t >= 4.0 - 1e-9 && !w.lastSnapshot().running, 30000);
     QTest::qWait(300);
-    const int before = referencePixels(capture(w.scene()));
+    const int before = referencePixels(gyro::test::captureFrame(w.scene()));
     w.pinReference();
     QVERIFY(w.plots()->hasReference());
     // A new run from the start with a lower gain: the pinned run stays as a ghost.
@@ -89,7 +79,7 @@ void TestGui3D::pinnedReferenceShowsAsGhost() {
     w.simulation()->post([wk = w.worker()] { wk->reset(); wk->runUntil(2.0); });
     QTRY_VERIFY_WITH_TIMEOUT(w.lastSnapshot().t >= 2.0 - 1e-9 && !w.lastSnapshot().running && w.lastSnapshot().t < 3, 30000);
     QTest::qWait(500);
-    const int after = referencePixels(capture(w.scene()));
+    const int after = referencePixels(gyro::test::captureFrame(w.scene()));
     qInfo("reference-coloured pixels in the 3D view: %d before pinning, %d with the pinned path", before, after);
     QVERIFY(after > before + 100);
     // Every time plot carries the reference's curves over the new run's window.
@@ -116,7 +106,7 @@ void TestGui3D::viewRendersAndFollowsTheMotion() {
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     QVERIFY2(w.scene()->rendersPixels(), "no GL here: run this test under xvfb-run");
     QTRY_VERIFY_WITH_TIMEOUT(w.scene()->framesDrawn() > 3, 15000);
-    const QImage before = capture(w.scene());
+    const QImage before = gyro::test::captureFrame(w.scene());
     QVERIFY(!before.isNull());
     QVERIFY(before.width() > 200 && before.height() > 200);
     QVERIFY2(distinctColours(before, before.rect()) > 20, "the frame is nearly uniform");
@@ -125,7 +115,7 @@ void TestGui3D::viewRendersAndFollowsTheMotion() {
     w.simulation()->post([worker = w.worker()] { worker->runUntil(2.0); });
     QTRY_VERIFY_WITH_TIMEOUT(w.lastSnapshot().t >= 2.0 - 1e-9, 15000);
     QTest::qWait(500);
-    const QImage after = capture(w.scene());
+    const QImage after = gyro::test::captureFrame(w.scene());
     const double changed = changedFraction(before, after);
     qInfo("frame %dx%d, %d distinct colours; %.1f%% of the pixels changed over 2 s", before.width(), before.height(),
           distinctColours(before, before.rect()), 100 * changed);

@@ -3,6 +3,7 @@
 // agree to 1e-9 in every column. Also: an opened session replays its changes in the window.
 #include "core/sessionfile.h"
 #include "ui/mainwindow.h"
+#include "windowsupport.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -17,42 +18,8 @@
 
 using namespace gyro;
 using namespace gyro::ui;
-
-namespace {
-
-std::vector<std::vector<double>> readCsv(const QString& path, QString& header) {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) return {};
-    header = QString::fromUtf8(f.readLine()).trimmed();
-    std::vector<std::vector<double>> rows;
-    while (!f.atEnd()) {
-        const QList<QByteArray> cells = f.readLine().trimmed().split(',');
-        std::vector<double> row;
-        for (const QByteArray& c : cells) row.push_back(c.toDouble());
-        rows.push_back(std::move(row));
-    }
-    return rows;
-}
-
-// Waits (processing events) until the window shows simulated time t or later.
-bool waitForTime(MainWindow& w, double t, int timeoutMs = 60000) {
-    QElapsedTimer clock;
-    clock.start();
-    while (w.lastSnapshot().t < t) {
-        if (clock.elapsed() > timeoutMs) return false;
-        QTest::qWait(5);
-    }
-    return true;
-}
-
-// Pauses and waits until the window has every sample the simulation produced.
-void pauseAndSettle(MainWindow& w) {
-    w.pause();
-    QTRY_VERIFY(!w.lastSnapshot().running);
-    QTest::qWait(100);
-}
-
-}  // namespace
+using gyro::test::readCsv;
+using gyro::test::waitForTime;
 
 class TestReplay : public QObject {
     Q_OBJECT
@@ -102,7 +69,7 @@ void TestReplay::windowRunReplaysHeadlessExactly() {
     rtol->setCurrentIndex(2);  // 1e-8
     emit rtol->activated(2);
     QVERIFY(waitForTime(w, 3.0));
-    pauseAndSettle(w);
+    QVERIFY(gyro::test::pauseAndSettle(w));
 
     const Session recorded = w.worker()->sessionRecord();
     QStringList kinds;
