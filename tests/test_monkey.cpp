@@ -12,7 +12,9 @@
 //
 // GYRO_MONKEY_SEED (default 1) and GYRO_MONKEY_SECONDS (default 60) choose the run;
 // GYRO_MONKEY_EPISODE="hold 0 0 0 900; kick 1 0 0 0" runs that one list of actions instead
-// (each failure prints its episode in this form). GYRO_MONKEY_SECONDS=1800 is the benchmark run.
+// (each failure prints its episode in this form; GYRO_MONKEY_EXPORT_RUNNING=1 or 0 exports it while
+// running or paused, else every other episode exports while running). GYRO_MONKEY_SECONDS=1800
+// is the benchmark run (bench_monkey).
 #include "core/sessionfile.h"
 #include "ui/mainwindow.h"
 #include "ui/parameterpanel.h"
@@ -610,28 +612,37 @@ void TestMonkey::resetView() {
 
 void TestMonkey::endOfEpisode() {
     MainWindow& w = *m_window;
+    // Export Data as a user does it: in every other episode while the run goes on (the
+    // simulation then is ahead of the shown time), else paused.
+    const QString stem = m_dir.filePath(QString("episode%1").arg(m_episode));
+    const bool whileRunning = (qEnvironmentVariableIsSet("GYRO_MONKEY_EXPORT_RUNNING")
+                                   ? qEnvironmentVariableIntValue("GYRO_MONKEY_EXPORT_RUNNING") != 0
+                                   : m_episode % 2 == 0) &&
+                              w.lastSnapshot().running;
+    QString error;
+    bool exported = false;
+    const auto exportNow = [&] {
+        exported = w.exportData(stem + "-window.csv", true, &error);
+        if (!exported) fail("the run exports", error);
+    };
+    if (whileRunning) exportNow();
     if (!gyro::test::pauseAndSettle(w)) fail("pause stops the run", "still running 10 s after pause");
     const Snapshot& s = w.lastSnapshot();
+    if (!whileRunning && s.t > 0) exportNow();
     for (const CsvRow& row : w.exportRows())
         if (!finiteRow(row)) {
             fail("the state stays finite", QString("a sample at t = %1 s has a non-finite value").arg(row[0]));
             break;
         }
     resetView();
-    // The recorded session's headless replay equals the window's export, column by column.
-    if (s.t <= 0) return;
-    const QString stem = m_dir.filePath(QString("episode%1").arg(m_episode));
-    QString error;
-    if (!w.saveSession(stem + ".session.json", &error) || !w.exportData(stem + "-window.csv", true, &error)) {
-        fail("the run saves and exports", error);
-        return;
-    }
+    if (!exported) return;
+    // The export's own sidecar (its session) replayed headless equals the export, column by column.
     const bool stoppedEarly = s.status != RunStatus::Running;
     QProcess headless;
-    headless.start(GYROSPHERE_EXE, {"--headless", "--session", stem + ".session.json", "--csv", stem + "-replay.csv"});
+    headless.start(GYROSPHERE_EXE, {"--headless", "--session", stem + "-window.session.json", "--csv", stem + "-replay.csv"});
     if (!headless.waitForFinished(300000) || headless.exitStatus() != QProcess::NormalExit ||
         (headless.exitCode() != 0 && !(stoppedEarly && headless.exitCode() == 3))) {
-        fail("the recorded session replays headless",
+        fail("the exported session replays headless",
              QString("exit %1: %2").arg(headless.exitCode()).arg(QString::fromUtf8(headless.readAllStandardError()).trimmed()));
         return;
     }
@@ -640,7 +651,11 @@ void TestMonkey::endOfEpisode() {
     const QStringList names = h1.split(',');
     if (h1 != h2 || a.size() != b.size()) {
         fail("the headless replay equals the window's export",
-             QString("the window exported %1 rows, the replay has %2%3").arg(a.size()).arg(b.size()).arg(h1 != h2 ? " and other columns" : ""));
+             QString("the window exported %1 rows%2, the replay has %3%4")
+                 .arg(a.size())
+                 .arg(whileRunning ? " while running" : "")
+                 .arg(b.size())
+                 .arg(h1 != h2 ? " and other columns" : ""));
         return;
     }
     ++m_replays;
@@ -660,11 +675,12 @@ void TestMonkey::endOfEpisode() {
         QStringList columns;
         for (const auto& [name, n] : byColumn) columns << QString("%1 (%2)").arg(name).arg(n);
         fail("the headless replay equals the window's export",
-             QString("%1 of %2 cells differ (%3 rows to t = %4 s); %5; in %6")
+             QString("%1 of %2 cells differ (%3 rows to t = %4 s, exported %5); %6; in %7")
                  .arg(differing)
                  .arg(a.size() * a.front().size())
                  .arg(a.size())
                  .arg(a.back()[0])
+                 .arg(whileRunning ? "while running" : "paused")
                  .arg(first, columns.join(", ")));
     }
 }

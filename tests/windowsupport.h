@@ -1,14 +1,12 @@
 // Helpers shared by the window tests (test_replay, test_gui3d, test_monkey): read an exported
-// CSV, wait for the window's simulated time, pause and settle, capture a 3D frame, run the
-// headless program. Apart from tests/support.h, which the physics tests include without Qt's
-// widgets.
+// CSV, wait for the window's simulated time, pause and settle, capture a 3D frame. Apart from
+// tests/support.h, which the physics tests include without Qt's widgets.
 #pragma once
 
 #include "ui/mainwindow.h"
 
 #include <QElapsedTimer>
 #include <QFile>
-#include <QProcess>
 #include <QtTest>
 
 #include <vector>
@@ -59,27 +57,6 @@ inline QImage captureFrame(ui::SceneView* scene) {
     });
     if (!QTest::qWaitFor([&] { return done; }, 15000)) return QImage();
     return result;
-}
-
-// Runs the headless program with arguments; false with what it said when it does not exit 0.
-inline bool runHeadless(const QString& exe, const QStringList& arguments, QString* error, int timeoutMs = 120000) {
-    QProcess p;
-    p.start(exe, arguments);
-    if (!p.waitForFinished(timeoutMs)) {
-        if (error) *error = QString("%1 %2: did not finish within %3 s").arg(exe, arguments.join(' ')).arg(timeoutMs / 1000);
-        p.kill();
-        p.waitForFinished();
-        return false;
-    }
-    if (p.exitStatus() != QProcess::NormalExit || p.exitCode() != 0) {
-        if (error)
-            *error = QString("%1 %2: exit %3: %4")
-                         .arg(exe, arguments.join(' '))
-                         .arg(p.exitCode())
-                         .arg(QString::fromUtf8(p.readAllStandardError()).trimmed());
-        return false;
-    }
-    return true;
 }
 
 }  // namespace gyro::test
