@@ -170,10 +170,17 @@ int spherePixels(const QImage& image, const QRect& area) {
     return n;
 }
 
+// The sphere is in the frame when at least this many of its pixels show in the middle (a disc
+// of about 23 px across; the default view shows about 45,000).
+constexpr int kSpherePixels = 400;
+
 // Sphere-coloured pixels in the middle half of the frame (each way).
 int spherePixelsInCentre(const QImage& image) {
     return spherePixels(image, QRect(image.width() / 4, image.height() / 4, image.width() / 2, image.height() / 2));
 }
+
+// Frames of failures are kept where test_gui3d keeps its pictures.
+QString picturePath(const QString& name) { return qEnvironmentVariable("GYRO_TEST_PICTURES", QDir::tempPath()) + "/" + name; }
 
 bool finiteRow(const CsvRow& row) {
     for (double v : row)
@@ -199,6 +206,7 @@ private:
     void afterAction(const Action& x);
     void endOfEpisode();
     void resetView();
+    void sphereStaysInView(const Action& x);
     bool chooseFromPopup(QComboBox* combo, int index);
     QWindow* view3D() const;
     void press(Qt::Key key, Qt::KeyboardModifiers m = Qt::NoModifier);
@@ -219,6 +227,7 @@ private:
     int m_replays = 0;     // episodes whose export was compared with the headless replay
     long m_replayRows = 0;
     int m_endPlayedGeneration = -1;  // a generation in which the user pressed Play or Step at the run's end
+    bool m_viewPanned = false;       // a right or middle drag since the view was last reset
     QTemporaryDir m_dir;
 };
 
@@ -243,10 +252,10 @@ void TestMonkey::initTestCase() {
     const QImage first = gyro::test::captureFrame(m_window->scene());
     QVERIFY(!first.isNull());
     const int pixels = spherePixelsInCentre(first);
-    first.save(qEnvironmentVariable("GYRO_TEST_PICTURES", QDir::tempPath()) + "/monkey-default-view.png");
+    first.save(picturePath("monkey-default-view.png"));
     qInfo("monkey: seed %u; %d sphere-coloured pixels in the centre of the default %dx%d view", m_seed, pixels,
           first.width(), first.height());
-    QVERIFY2(pixels > 400, "the sphere detector does not see the sphere in the default view");
+    QVERIFY2(pixels > 20 * kSpherePixels, "the sphere detector does not see the sphere in the default view");
     // ... and sees nothing in the top fifth, which shows only the floor and its grid.
     const int floor = spherePixels(first, QRect(0, 0, first.width(), first.height() / 5));
     QVERIFY2(floor < 50, qPrintable(QString("%1 sphere-coloured pixels on the bare floor").arg(floor)));
@@ -492,11 +501,14 @@ void TestMonkey::perform(const Action& x) {
             QTest::mouseMove(view, from + by * i / 8);
         }
         QTest::mouseRelease(view, button, {}, from + by);
+        m_viewPanned = m_viewPanned || button != Qt::LeftButton;
+        sphereStaysInView(x);
         break;
     }
     case Act::Zoom: {
         QWindow* view = view3D();
         wheelAt(nullptr, QPoint(view->width() / 2, view->height() / 2), x.a);
+        sphereStaysInView(x);
         break;
     }
     case Act::Play:
@@ -578,6 +590,28 @@ void TestMonkey::afterAction(const Action& x) {
                                                       .arg(preset->duration));
 }
 
+// From the default view, left drags orbit about the sphere and the wheel zooms within limits
+// (never so far that the sphere is a dot): until a right or middle drag pans, the sphere stays
+// in the middle of the frame.
+void TestMonkey::sphereStaysInView(const Action& x) {
+    if (m_viewPanned) return;
+    QTest::qWait(150);
+    const QImage frame = gyro::test::captureFrame(m_window->scene());
+    const int pixels = frame.isNull() ? 0 : spherePixelsInCentre(frame);
+    if (pixels < kSpherePixels) {
+        const QString picture = picturePath(QString("orbit-seed%1-episode%2.png").arg(m_seed).arg(m_episode));
+        frame.save(picture);
+        fail("left drags orbit about the sphere and the wheel zooms within limits",
+             QString("after %1 (no pan since the view was reset): %2 sphere-coloured pixels in the middle of the "
+                     "3D view (at least %3); frame saved as %4")
+                 .arg(describe(x))
+                 .arg(pixels)
+                 .arg(kSpherePixels)
+                 .arg(picture));
+        m_viewPanned = true;  // the view is lost now: a pan could not be told from it
+    }
+}
+
 void TestMonkey::resetView() {
     MainWindow& w = *m_window;
     QAction* reset = nullptr;
@@ -599,14 +633,17 @@ void TestMonkey::resetView() {
     QTest::qWait(400);
     const QImage frame = gyro::test::captureFrame(w.scene());
     const int pixels = frame.isNull() ? 0 : spherePixelsInCentre(frame);
-    if (pixels < 400) {
-        const QString picture = m_dir.filePath(QString("lost-view-seed%1-episode%2.png").arg(m_seed).arg(m_episode));
+    m_viewPanned = false;
+    if (pixels < kSpherePixels) {
+        const QString picture = picturePath(QString("lost-view-seed%1-episode%2.png").arg(m_seed).arg(m_episode));
         frame.save(picture);
         fail("Reset View puts the sphere in the frame",
-             QString("%1 sphere-coloured pixels in the middle of the 3D view after Reset View (at least 400); frame "
-                     "saved as %2")
+             QString("%1 sphere-coloured pixels in the middle of the 3D view after Reset View (at least %2); frame "
+                     "saved as %3")
                  .arg(pixels)
+                 .arg(kSpherePixels)
                  .arg(picture));
+        m_viewPanned = true;
     }
 }
 
@@ -714,9 +751,11 @@ void TestMonkey::randomEpisodes() {
                                    .arg(m_seed)
                                    .arg(m_episode);
         QString log = header;
+        QStringList soFar;
         for (const Action& x : actions) {
             log += QString("  %1   # %2\n").arg(toText(x), -28).arg(describe(x));
-            setCrashText(log);
+            soFar << toText(x);
+            setCrashText(log + QString("  GYRO_MONKEY_EPISODE=\"%1\"\n").arg(soFar.join("; ")));
             perform(x);
             m_done.push_back(x);
             ++m_actions;
