@@ -179,6 +179,11 @@ int spherePixelsInCentre(const QImage& image) {
     return spherePixels(image, QRect(image.width() / 4, image.height() / 4, image.width() / 2, image.height() / 2));
 }
 
+// The run's length in wall seconds (episodes start until it is over).
+double monkeySeconds() {
+    return qEnvironmentVariableIsSet("GYRO_MONKEY_SECONDS") ? qEnvironmentVariable("GYRO_MONKEY_SECONDS").toDouble() : 60;
+}
+
 // Frames of failures are kept where test_gui3d keeps its pictures.
 QString picturePath(const QString& name) { return qEnvironmentVariable("GYRO_TEST_PICTURES", QDir::tempPath()) + "/" + name; }
 
@@ -207,6 +212,7 @@ private:
     void endOfEpisode();
     void resetView();
     void sphereStaysInView(const Action& x);
+    bool sphereInFrame(const QString& property, const QString& when, const QString& pictureName);
     bool chooseFromPopup(QComboBox* combo, int index);
     QWindow* view3D() const;
     void press(Qt::Key key, Qt::KeyboardModifiers m = Qt::NoModifier);
@@ -596,20 +602,24 @@ void TestMonkey::afterAction(const Action& x) {
 void TestMonkey::sphereStaysInView(const Action& x) {
     if (m_viewPanned) return;
     QTest::qWait(150);
+    if (!sphereInFrame("left drags orbit about the sphere and the wheel zooms within limits",
+                       QString("after %1 (no pan since the view was reset)").arg(describe(x)), "orbit"))
+        m_viewPanned = true;  // the view is lost now: a pan could not be told from it
+}
+
+// Reads the next frame; a failure of property, with the frame kept, when the sphere is not in it.
+bool TestMonkey::sphereInFrame(const QString& property, const QString& when, const QString& pictureName) {
     const QImage frame = gyro::test::captureFrame(m_window->scene());
     const int pixels = frame.isNull() ? 0 : spherePixelsInCentre(frame);
-    if (pixels < kSpherePixels) {
-        const QString picture = picturePath(QString("orbit-seed%1-episode%2.png").arg(m_seed).arg(m_episode));
-        frame.save(picture);
-        fail("left drags orbit about the sphere and the wheel zooms within limits",
-             QString("after %1 (no pan since the view was reset): %2 sphere-coloured pixels in the middle of the "
-                     "3D view (at least %3); frame saved as %4")
-                 .arg(describe(x))
-                 .arg(pixels)
-                 .arg(kSpherePixels)
-                 .arg(picture));
-        m_viewPanned = true;  // the view is lost now: a pan could not be told from it
-    }
+    if (pixels >= kSpherePixels) return true;
+    const QString picture = picturePath(QString("%1-seed%2-episode%3.png").arg(pictureName).arg(m_seed).arg(m_episode));
+    frame.save(picture);
+    fail(property, QString("%1: %2 sphere-coloured pixels in the middle of the 3D view (at least %3); frame saved as %4")
+                       .arg(when)
+                       .arg(pixels)
+                       .arg(kSpherePixels)
+                       .arg(picture));
+    return false;
 }
 
 void TestMonkey::resetView() {
@@ -631,20 +641,7 @@ void TestMonkey::resetView() {
         reset->trigger();
     }
     QTest::qWait(400);
-    const QImage frame = gyro::test::captureFrame(w.scene());
-    const int pixels = frame.isNull() ? 0 : spherePixelsInCentre(frame);
-    m_viewPanned = false;
-    if (pixels < kSpherePixels) {
-        const QString picture = picturePath(QString("lost-view-seed%1-episode%2.png").arg(m_seed).arg(m_episode));
-        frame.save(picture);
-        fail("Reset View puts the sphere in the frame",
-             QString("%1 sphere-coloured pixels in the middle of the 3D view after Reset View (at least %2); frame "
-                     "saved as %3")
-                 .arg(pixels)
-                 .arg(kSpherePixels)
-                 .arg(picture));
-        m_viewPanned = true;
-    }
+    m_viewPanned = !sphereInFrame("Reset View puts the sphere in the frame", "after Reset View", "lost-view");
 }
 
 void TestMonkey::endOfEpisode() {
@@ -723,7 +720,7 @@ void TestMonkey::endOfEpisode() {
 }
 
 void TestMonkey::randomEpisodes() {
-    const double seconds = qEnvironmentVariableIsSet("GYRO_MONKEY_SECONDS") ? qEnvironmentVariable("GYRO_MONKEY_SECONDS").toDouble() : 60;
+    const double seconds = monkeySeconds();
     const QString scripted = qEnvironmentVariable("GYRO_MONKEY_EPISODE");
     MainWindow& w = *m_window;
     QElapsedTimer clock;
@@ -786,5 +783,16 @@ void TestMonkey::randomEpisodes() {
     QVERIFY2(m_failureCounts.empty(), qPrintable("failed properties (first failing episode of each above):\n" + summary.join('\n')));
 }
 
-QTEST_MAIN(TestMonkey)
+int main(int argc, char** argv) {
+    // QtTest ends a test function after 5 minutes; a long run gets its own length and margin.
+    const double seconds = monkeySeconds();
+    if (!qEnvironmentVariableIsSet("QTEST_FUNCTION_TIMEOUT"))
+        qputenv("QTEST_FUNCTION_TIMEOUT", QByteArray::number(static_cast<qint64>((1.5 * seconds + 300) * 1000)));
+    QApplication app(argc, argv);
+    app.setAttribute(Qt::AA_Use96Dpi, true);
+    TestMonkey test;
+    QTEST_SET_MAIN_SOURCE_PATH
+    return QTest::qExec(&test, argc, argv);
+}
+
 #include "test_monkey.moc"
