@@ -87,7 +87,8 @@ QString describe(const Action& x) {
     case Act::Preset: return QString("preset %1 from its popup").arg(kPresetNames[x.a]);
     case Act::Speed: return QString("speed item %1 from its popup").arg(x.a);
     case Act::Slider: return QString("drag slider #%1 to %2/1000").arg(x.a).arg(x.b);
-    case Act::WheelPanel: return QString("wheel %1 notches over the panel at (%2, %3)/1000").arg(x.c).arg(x.a).arg(x.b);
+    case Act::WheelPanel:
+        return QString("wheel %1 notches over the parameter panel at (%2, %3)/1000 of its shown part").arg(x.c).arg(x.a).arg(x.b);
     case Act::CameraDrag:
         return QString("%1 drag in the 3D view by (%2, %3)/500 of its half size")
             .arg(x.a == 0 ? "left" : x.a == 1 ? "right" : "middle")
@@ -216,7 +217,7 @@ private:
     bool chooseFromPopup(QComboBox* combo, int index);
     QWindow* view3D() const;
     void press(Qt::Key key, Qt::KeyboardModifiers m = Qt::NoModifier);
-    void wheelAt(QWidget* target, QPoint local, int notches);
+    std::vector<QWidget*> wheelAt(QWidget* target, QPoint local, int notches);
     int timelineCount(ChangeKind kind) const;
     QScrollArea* controlsArea() const;
 
@@ -296,9 +297,11 @@ int TestMonkey::timelineCount(ChangeKind kind) const {
 // A key typed on the window, routed as the window system routes it (focus, shortcuts).
 void TestMonkey::press(Qt::Key key, Qt::KeyboardModifiers m) { QTest::keyClick(m_window->windowHandle(), key, m); }
 
-// Wheel notches at a point of a widget (or of the 3D view's window when target is null),
-// delivered where the window system delivers them: the widget under the point, then its parents.
-void TestMonkey::wheelAt(QWidget* target, QPoint local, int notches) {
+// Wheel notches at a point of a widget (or of the 3D view's window when target is null), the
+// mouse held still: each notch goes where the window system delivers it, to the widget under
+// the point (which changes when the content scrolls), then to its parents. Returns those widgets.
+std::vector<QWidget*> TestMonkey::wheelAt(QWidget* target, QPoint local, int notches) {
+    std::vector<QWidget*> under;
     const int step = notches > 0 ? 120 : -120;
     for (int i = 0; i < std::abs(notches); ++i) {
         if (target == nullptr) {
@@ -308,16 +311,18 @@ void TestMonkey::wheelAt(QWidget* target, QPoint local, int notches) {
             QSpontaneKeyEvent::setSpontaneous(&e);
             QCoreApplication::sendEvent(view, &e);
         } else {
-            QWidget* under = target->childAt(local);
-            if (under == nullptr) under = target;
-            const QPoint at = under->mapFrom(target, local);
-            QWheelEvent e(QPointF(at), QPointF(under->mapToGlobal(at)), QPoint(), QPoint(0, step), Qt::NoButton,
+            QWidget* at = target->childAt(local);
+            if (at == nullptr) at = target;
+            under.push_back(at);
+            const QPoint p = at->mapFrom(target, local);
+            QWheelEvent e(QPointF(p), QPointF(at->mapToGlobal(p)), QPoint(), QPoint(0, step), Qt::NoButton,
                           Qt::NoModifier, Qt::NoScrollPhase, false);
             QSpontaneKeyEvent::setSpontaneous(&e);
-            QCoreApplication::sendEvent(under, &e);
+            QCoreApplication::sendEvent(at, &e);
         }
         QTest::qWait(40);
     }
+    return under;
 }
 
 // Opens the combo box's popup with a click and clicks the item, as a user does.
@@ -342,9 +347,9 @@ Action TestMonkey::randomAction() {
     // Weights: the things a lecturer does most (play, drive, drag, watch) more often.
     static const std::vector<std::pair<Act, int>> weights = {
         {Act::Hold, 14},  {Act::Kick, 5},  {Act::Controller, 7}, {Act::Preset, 3}, {Act::Speed, 6},
-        {Act::Slider, 9}, {Act::WheelPanel, 6}, {Act::CameraDrag, 7}, {Act::Zoom, 5}, {Act::Play, 10},
-        {Act::Step, 4},   {Act::Reset, 4}, {Act::Undo, 4},       {Act::Redo, 3},   {Act::Pin, 2},
-        {Act::Wait, 10}};
+        {Act::Slider, 9}, {Act::WheelPanel, 6}, {Act::CameraDrag, 7}, {Act::Zoom, 5}, {Act::Play, 6},
+        {Act::Step, 3},   {Act::Reset, 4}, {Act::Undo, 4},       {Act::Redo, 3},   {Act::Pin, 2},
+        {Act::Wait, 12}};
     int total = 0;
     for (const auto& [k, n] : weights) total += n;
     int pick = uniform(0, total - 1);
@@ -367,7 +372,7 @@ Action TestMonkey::randomAction() {
     case Act::Kick: case Act::Play: case Act::Reset: x.a = uniform(0, 1); break;
     case Act::Controller: x.a = uniform(0, 3) == 0 ? uniform(0, 2) : 3; break;  // manual drive most often
     case Act::Preset: x.a = uniform(0, 3); break;
-    case Act::Speed: x.a = uniform(0, 9); break;
+    case Act::Speed: x.a = uniform(0, 3) == 0 ? uniform(0, 3) : uniform(4, 9); break;  // slow motion now and then
     case Act::Slider: x.a = uniform(0, sliders - 1), x.b = uniform(0, 1000); break;
     case Act::WheelPanel: x.a = uniform(50, 950), x.b = uniform(50, 950), x.c = uniform(-4, 4); break;
     case Act::CameraDrag:
@@ -472,27 +477,29 @@ void TestMonkey::perform(const Action& x) {
     case Act::WheelPanel: {
         QScrollArea* area = controlsArea();
         QWidget* panel = w.parameterPanel();
-        // A point of the panel that shows in the scroll area's viewport.
-        const QRect shown = QRect(panel->mapFrom(area->viewport(), QPoint(0, 0)), area->viewport()->size()) & panel->rect();
+        QWidget* viewport = area->viewport();
+        // A point of the viewport where the parameter panel shows.
+        const QRect shown = QRect(panel->mapTo(viewport, QPoint(0, 0)), panel->size()) & viewport->rect();
         if (shown.isEmpty()) break;
         const QPoint at(shown.x() + shown.width() * x.a / 1000, shown.y() + shown.height() * x.b / 1000);
-        QWidget* under = panel->childAt(at);
-        QWidget* focus = QApplication::focusWidget();
-        bool focused = false;  // a control with focus takes the wheel; any other passes it on
-        for (QWidget* p = under; p && p != panel; p = p->parentWidget()) focused = focused || p == focus;
         const Parameters before = w.lastSnapshot().resetParameters;
-        const long editsBefore = w.undoStack()->count();
-        wheelAt(panel, at, x.c);
+        const int undoSteps = w.undoStack()->count();
+        QWidget* focus = QApplication::focusWidget();
+        const std::vector<QWidget*> under = wheelAt(viewport, at, x.c);
         QTest::qWait(150);
-        if (!focused) {
-            QStringList changed;
-            for (const auto& spec : parameterTable())
-                if (!sameParameter(before, w.lastSnapshot().resetParameters, spec)) changed << spec.name;
-            if (!changed.isEmpty() || w.undoStack()->count() != editsBefore)
-                fail("the wheel over an unfocused control changes nothing",
-                     QString("%1 over %2 '%3' changed %4").arg(describe(x), under ? under->metaObject()->className() : "nothing",
-                                                               under ? under->objectName() : "", changed.join(", ")));
+        bool focused = false;  // a control with focus takes the wheel; any other passes it on
+        QStringList names;
+        for (QWidget* u : under) {
+            names << QString("%1 '%2'").arg(u->metaObject()->className(), u->objectName());
+            for (QWidget* p = u; p && p != viewport; p = p->parentWidget()) focused = focused || p == focus;
         }
+        names.removeDuplicates();
+        QStringList changed;
+        for (const auto& spec : parameterTable())
+            if (!sameParameter(before, w.lastSnapshot().resetParameters, spec)) changed << spec.name;
+        if (!focused && (!changed.isEmpty() || w.undoStack()->count() != undoSteps))
+            fail("the wheel over an unfocused control changes nothing",
+                 QString("%1 over %2 changed %3").arg(describe(x), names.join(", "), changed.join(", ")));
         break;
     }
     case Act::CameraDrag: {
