@@ -543,10 +543,19 @@ void TestMonkey::perform(const Action& x) {
     case Act::Reset: {
         const int generation = w.lastSnapshot().generation;
         const int undoSteps = w.undoStack()->count();
+        // A spin box with focus takes R as typing (it gets focus from a click or, with Qt's
+        // default wheel focus, from the wheel).
+        QWidget* focus = QApplication::focusWidget();
+        const bool typing = focus && (focus->inherits("QAbstractSpinBox") || focus->inherits("QLineEdit"));
         if (x.a) press(Qt::Key_R);
         else QTest::mouseClick(w.findChild<QPushButton*>("reset"), Qt::LeftButton);
-        if (!QTest::qWaitFor([&] { return w.lastSnapshot().generation != generation; }, 5000))
-            fail("reset starts the run again", "no new run within 5 s of " + describe(x));
+        if (!QTest::qWaitFor([&] { return w.lastSnapshot().generation != generation; }, 5000)) {
+            if (!(x.a && typing))
+                fail("reset starts the run again",
+                     QString("no new run within 5 s of %1 (focus on %2 '%3')")
+                         .arg(describe(x), focus ? focus->metaObject()->className() : "nothing", focus ? focus->objectName() : ""));
+            break;
+        }
         QTest::qWait(50);
         if (w.undoStack()->count() != undoSteps)
             fail("undo and redo survive a reset",
