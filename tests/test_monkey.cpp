@@ -748,9 +748,9 @@ void TestMonkey::randomEpisodes() {
         // A long run makes every replay long: start again now and then, as a lecturer does.
         if (w.lastSnapshot().t > 40 || w.lastSnapshot().status != RunStatus::Running) {
             const int generation = w.lastSnapshot().generation;
-            press(Qt::Key_R);
+            QTest::mouseClick(w.findChild<QPushButton*>("reset"), Qt::LeftButton);  // R could be a spin box's
             if (!QTest::qWaitFor([&] { return w.lastSnapshot().generation != generation; }, 5000))
-                qWarning("monkey: R did not reset the run before episode %d", m_episode);
+                qWarning("monkey: Reset did not reset the run before episode %d", m_episode);
         }
         std::vector<Action> actions;
         if (!scripted.isEmpty()) {
