@@ -172,8 +172,9 @@ int spherePixels(const QImage& image, const QRect& area) {
 }
 
 // The sphere is in the frame when at least this many of its pixels show in the middle (a disc
-// of about 23 px across; the default view shows about 45,000).
-constexpr int kSpherePixels = 400;
+// of about 16 px across, farther than any zoom should go; the default view shows about 45,000,
+// a lost view none).
+constexpr int kSpherePixels = 200;
 
 // Sphere-coloured pixels in the middle half of the frame (each way).
 int spherePixelsInCentre(const QImage& image) {
