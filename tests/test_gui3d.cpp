@@ -7,6 +7,7 @@
 
 #include <Qt3DExtras/Qt3DWindow>
 #include <Qt3DRender/QCamera>
+#include "windowsupport.h"
 
 #include <qcustomplot.h>
 
@@ -40,17 +41,6 @@ double changedFraction(const QImage& a, const QImage& b) {
                 ++changed;
         }
     return static_cast<double>(changed) / static_cast<double>(total);
-}
-
-QImage capture(SceneView* scene) {
-    QImage result;
-    bool done = false;
-    scene->captureFrame([&](const QImage& image) {
-        result = image;
-        done = true;
-    });
-    if (!QTest::qWaitFor([&] { return done; }, 15000)) return QImage();  // no frame came
-    return result;
 }
 
 // The sphere in a frame: its rings, dot, rotor and arrows are the only saturated colours (the
@@ -138,8 +128,8 @@ bool showAndRender(MainWindow& w) {
 // A frame drawn after the camera's last move.
 QImage settledCapture(SceneView* scene) {
     QTest::qWait(300);
-    capture(scene);
-    return capture(scene);
+    test::captureFrame(scene);
+    return test::captureFrame(scene);
 }
 
 }  // namespace
@@ -309,7 +299,7 @@ void TestGui3D::pinnedReferenceShowsAsGhost() {
     w.simulation()->post([wk = w.worker()] { wk->runUntil(4.0); });
     QTRY_VERIFY_WITH_TIMEOUT(w.lastSnapshot().t >= 4.0 - 1e-9 && !w.lastSnapshot().running, 30000);
     QTest::qWait(300);
-    const int before = referencePixels(capture(w.scene()));
+    const int before = referencePixels(gyro::test::captureFrame(w.scene()));
     w.pinReference();
     QVERIFY(w.plots()->hasReference());
     // A new run from the start with a lower gain: the pinned run stays as a ghost.
@@ -318,7 +308,7 @@ void TestGui3D::pinnedReferenceShowsAsGhost() {
     w.simulation()->post([wk = w.worker()] { wk->reset(); wk->runUntil(2.0); });
     QTRY_VERIFY_WITH_TIMEOUT(w.lastSnapshot().t >= 2.0 - 1e-9 && !w.lastSnapshot().running && w.lastSnapshot().t < 3, 30000);
     QTest::qWait(500);
-    const int after = referencePixels(capture(w.scene()));
+    const int after = referencePixels(gyro::test::captureFrame(w.scene()));
     qInfo("reference-coloured pixels in the 3D view: %d before pinning, %d with the pinned path", before, after);
     QVERIFY(after > before + 100);
     // Every time plot carries the reference's curves over the new run's window.
@@ -345,7 +335,7 @@ void TestGui3D::viewRendersAndFollowsTheMotion() {
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     QVERIFY2(w.scene()->rendersPixels(), "no GL here: run this test under xvfb-run");
     QTRY_VERIFY_WITH_TIMEOUT(w.scene()->framesDrawn() > 3, 15000);
-    const QImage before = capture(w.scene());
+    const QImage before = gyro::test::captureFrame(w.scene());
     QVERIFY(!before.isNull());
     QVERIFY(before.width() > 200 && before.height() > 200);
     QVERIFY2(distinctColours(before, before.rect()) > 20, "the frame is nearly uniform");
@@ -354,7 +344,7 @@ void TestGui3D::viewRendersAndFollowsTheMotion() {
     w.simulation()->post([worker = w.worker()] { worker->runUntil(2.0); });
     QTRY_VERIFY_WITH_TIMEOUT(w.lastSnapshot().t >= 2.0 - 1e-9, 15000);
     QTest::qWait(500);
-    const QImage after = capture(w.scene());
+    const QImage after = gyro::test::captureFrame(w.scene());
     const double changed = changedFraction(before, after);
     qInfo("frame %dx%d, %d distinct colours; %.1f%% of the pixels changed over 2 s", before.width(), before.height(),
           distinctColours(before, before.rect()), 100 * changed);
