@@ -267,7 +267,7 @@ void TestReplay::exportEqualsReplay() {
         QTest::keyRelease(w.plots(), Qt::Key_Up);
         QTRY_COMPARE(w.worker()->currentParameters().w_d.y(), 0.0);
     }
-    pauseAndSettle(w);
+    QVERIFY(gyro::test::pauseAndSettle(w));
     QVERIFY(w.lastSnapshot().status == RunStatus::Running);
 
     QTemporaryDir dir;
