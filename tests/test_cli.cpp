@@ -139,7 +139,7 @@ void TestCli::refusesBadFiles_data() {
     row("summary-folder", {"--duration", "0.1", "--summary", "/tmp"}, {}, 2, {"option --summary: cannot write '/tmp': it is a folder"});
     row("csv-and-summary-both-stdout", {"--duration", "0.1", "--csv", "-", "--summary", "-"}, {}, 2,
         {"only one of them can be - (standard output)"});
-    row("resume-without-sweep", {"--duration", "0.1", "--resume"}, {}, 2, {"option --resume belongs to a sweep"});
+    row("resume-without-sweep", {"--duration", "0.1", "--resume"}, {}, 2, {"option --resume does not apply to a headless run: it belongs to a sweep"});
 }
 
 void TestCli::refusesBadFiles() {
@@ -234,12 +234,12 @@ void TestCli::writesThroughLinksAndToStandardOutput() {
 }
 
 void TestCli::signalRemovesPartialFiles() {
-    // A long run (rk4 at 10 us steps: seconds of wall time), stopped while its CSV is being written.
+    // A long run (rk4 at its smallest step, 0.1 ms: seconds of wall time), stopped while its CSV is being written.
     for (const int sig : {SIGINT, SIGTERM}) {
         QTemporaryDir dir;
         const QString csv = dir.filePath("run.csv");
         QProcess p;
-        p.start(GYROSPHERE_EXE, {"--headless", "--preset", "case3", "--duration", "60", "--stepper", "rk4", "--dt", "1e-5",
+        p.start(GYROSPHERE_EXE, {"--headless", "--preset", "case3", "--duration", "60", "--stepper", "rk4", "--dt", "1e-4",
                                  "--csv", csv});
         QVERIFY(p.waitForStarted());
         QTRY_VERIFY_WITH_TIMEOUT(QFileInfo::exists(csv + ".part"), 20000);
@@ -279,7 +279,7 @@ void TestCli::interruptedSweepResumes() {
     // Twelve runs of 20,000 rk4 steps each, two at a time.
     QTemporaryDir dir, whole;
     const auto sweep = [](const QString& out) {
-        return QStringList{"--headless", "--preset", "case3", "--duration", "1", "--stepper", "rk4", "--dt", "5e-5",
+        return QStringList{"--headless", "--preset", "case3", "--duration", "2", "--stepper", "rk4", "--dt", "1e-4",
                            "--sweep", "K1=0.5:2:12", "--jobs", "2", "--out-dir", out};
     };
     const auto rows = [](const QString& folder) {

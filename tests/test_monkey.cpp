@@ -590,7 +590,9 @@ void TestMonkey::afterAction(const Action& x) {
     const auto& plots = m_window->plots()->plots();
     const std::size_t timePlots = PlotPanel::timePlotSpecs().size();
     for (std::size_t k = 1; k < timePlots && k < plots.size(); ++k) {
-        const QCPRange a = plots[0]->xAxis->range(), b = plots[k]->xAxis->range();
+        // What the screen shows: a plot held back while its cycle is drawn keeps its last picture.
+        const auto shown = [&](std::size_t i) { const auto r = m_window->plots()->shownTimeRange(i); return QCPRange(r.first, r.second); };
+        const QCPRange a = shown(0), b = shown(k);
         if (std::abs(a.lower - b.lower) > 1e-9 || std::abs(a.upper - b.upper) > 1e-9) {
             fail("all time plots share one time range",
                  QString("after %1: plot 1 shows %2-%3 s, plot %4 shows %5-%6 s")

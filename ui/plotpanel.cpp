@@ -360,9 +360,22 @@ void PlotPanel::append(const std::vector<Sample>& samples, const Parameters& par
     }
 }
 
+void PlotPanel::revealTimePlots() {
+    m_shownRanges.resize(timePlotSpecs().size());
+    for (std::size_t k = 0; k < timePlotSpecs().size(); ++k) {
+        m_plots[k]->setUpdatesEnabled(true);
+        m_shownRanges[k] = {m_plots[k]->xAxis->range().lower, m_plots[k]->xAxis->range().upper};
+    }
+}
+
 void PlotPanel::showTimePlots() {
-    for (std::size_t k = 0; k < timePlotSpecs().size(); ++k) m_plots[k]->setUpdatesEnabled(true);
+    revealTimePlots();
     m_slot = 0;  // the next cycle starts afresh
+}
+
+std::pair<double, double> PlotPanel::shownTimeRange(std::size_t k) const {
+    if (!m_plots[k]->updatesEnabled() && k < m_shownRanges.size()) return m_shownRanges[k];
+    return {m_plots[k]->xAxis->range().lower, m_plots[k]->xAxis->range().upper};
 }
 
 void PlotPanel::refresh(double now, int steps) {
@@ -391,7 +404,7 @@ void PlotPanel::refresh(double now, int steps) {
             }
             draw(m_cycleNow - windowSeconds(), m_cycleNow, due);
             if (m_slot == timeSlots - 1) {
-                for (std::size_t k = 0; k < timePlots; ++k) m_plots[k]->setUpdatesEnabled(true);  // shown together
+                revealTimePlots();  // shown together
                 m_shownUntil = m_cycleNow;
             }
         } else {

@@ -8,6 +8,7 @@
 #include <QWidget>
 
 #include <deque>
+#include <utility>
 #include <vector>
 
 class QCustomPlot;
@@ -69,6 +70,9 @@ public:
     void refresh(double now, int steps = 1000);
     // The end of the time range every time plot shows on the screen, s.
     double shownUntil() const { return m_shownUntil; }
+    // The time range time plot k has on the screen: a plot held off the screen while its cycle
+    // is drawn still shows the picture, and so the range, it had when it was last shown.
+    std::pair<double, double> shownTimeRange(std::size_t k) const;  // s: lower, upper
     // Columns of the plot grid now (it reflows to the panel's width and scrolls vertically).
     int columns() const { return m_columns; }
     // Redraws every plot over the whole history up to now (for figures and exports).
@@ -119,10 +123,12 @@ private:
     void showReference();  // the ghosts from m_reference (hidden when it is empty)
     void reflow(int columns);
     void showTimePlots();  // every time plot's latest drawing on the screen; a new cycle next
+    void revealTimePlots();  // lets every time plot show its latest drawing (and records its range)
     double m_now = 0;
     int m_slot = 0;
     double m_cycleNow = 0;     // s: the time the time plots of this cycle are drawn for
     double m_shownUntil = 0;   // s: the time they show
+    std::vector<std::pair<double, double>> m_shownRanges;  // each time plot's range when it was last shown
     QScrollArea* m_scroll = nullptr;
     QGridLayout* m_grid = nullptr;
     int m_columns = 0;
