@@ -95,3 +95,8 @@ target_compile_definitions(test_monkey PRIVATE GYROSPHERE_EXE="$<TARGET_FILE:gyr
 add_dependencies(test_monkey gyrosphere)
 add_test(NAME test_monkey COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" $<TARGET_FILE:test_monkey>)
 set_tests_properties(test_monkey PROPERTIES TIMEOUT 400 ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+
+# The window fits a small screen: started on a 1024x700 virtual display, it is no larger.
+add_test(NAME window_small_screen COMMAND ${XVFB_RUN} -a -s "-screen 0 1024x700x24"
+  ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/small_screen_check.py $<TARGET_FILE:gyrosphere> 1024x700)
+set_tests_properties(window_small_screen PROPERTIES TIMEOUT 180 ENVIRONMENT "QT_QPA_PLATFORM=xcb")

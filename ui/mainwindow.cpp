@@ -194,7 +194,10 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
     m_frameTimer->setInterval(16);
     connect(m_frameTimer, &QTimer::timeout, this, &MainWindow::frame);
     m_frameTimer->start();
-    resize(1600, 980);
+    // 1600x980 where the screen has room; on a small screen (a 1024x768 projector) the whole of it.
+    QSize size(1600, 980);
+    if (const QScreen* screen = QGuiApplication::primaryScreen()) size = size.boundedTo(screen->availableGeometry().size());
+    resize(size);
     connect(m_plots, &PlotPanel::exportRequested, this, [this](std::size_t index, bool svg) {
         const QString path = askPath(true, svg ? tr("Save the plot as SVG") : tr("Save the plot as PNG"),
                                      QString("plot-%1.%2").arg(index + 1).arg(svg ? "svg" : "png"),
