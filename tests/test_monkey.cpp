@@ -340,7 +340,11 @@ bool TestMonkey::chooseFromPopup(QComboBox* combo, int index) {
     QTest::qWait(50);
     const QRect rect = list->visualRect(item);
     QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, rect.center());
-    return QTest::qWaitFor([&] { return !list->isVisible(); }, 2000);
+    if (!QTest::qWaitFor([&] { return !list->isVisible(); }, 2000)) return false;
+    // A window manager gives the main window the focus back when the popup closes; Xvfb alone
+    // does not, and the keys would go on to the closed popup's list.
+    m_window->activateWindow();
+    return QTest::qWaitForWindowActive(m_window.get());
 }
 
 Action TestMonkey::randomAction() {
@@ -527,13 +531,18 @@ void TestMonkey::perform(const Action& x) {
     }
     case Act::Play:
     case Act::Step: {
-        const Preset* preset = findPreset(w.lastSnapshot().presetName);
-        if (preset && w.lastSnapshot().t >= preset->duration - 1e-9) m_endPlayedGeneration = w.lastSnapshot().generation;
+        // Play or Step at the run's end goes on past it, as the user asked.
+        const auto noteEnd = [&] {
+            const Preset* preset = findPreset(w.lastSnapshot().presetName);
+            if (preset && w.lastSnapshot().t >= preset->duration - 1e-9) m_endPlayedGeneration = w.lastSnapshot().generation;
+        };
         if (x.kind == Act::Play) {
+            noteEnd();
             if (x.a) press(Qt::Key_Space);
             else QTest::mouseClick(w.findChild<QPushButton*>("play"), Qt::LeftButton);
         } else {
             for (int i = 0; i < x.b; ++i) {
+                noteEnd();  // each press: the run may reach its end between two
                 if (x.a) press(Qt::Key_Period);
                 else QTest::mouseClick(w.findChild<QPushButton*>("step"), Qt::LeftButton);
                 QTest::qWait(30);
