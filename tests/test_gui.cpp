@@ -7,6 +7,7 @@
 #include "core/sessionfile.h"
 #include "ui/mainwindow.h"
 #include "ui/parameterpanel.h"
+#include "windowsupport.h"
 
 #include <qcustomplot.h>
 
@@ -39,12 +40,7 @@ using namespace gyro::ui;
 
 namespace {
 
-WindowOptions options(const char* preset) {
-    WindowOptions o;
-    o.presetName = preset;
-    o.parameters = presetParameters(*findPreset(preset));
-    return o;
-}
+WindowOptions options(const char* preset) { return test::presetOptions(preset); }
 
 // Picks "manual drive" as a user would; the drive keys go to the active window only.
 bool chooseManualDrive(MainWindow& w) {

@@ -110,12 +110,7 @@ void wheel(QWindow* view, int notches) {
     }
 }
 
-WindowOptions presetOptions(const char* preset) {
-    WindowOptions o;
-    o.presetName = preset;
-    o.parameters = presetParameters(*findPreset(preset));
-    return o;
-}
+using gyro::test::presetOptions;
 
 // Shows w at 1600x980 and waits for its first 3D frames; false where nothing renders.
 bool showAndRender(MainWindow& w) {

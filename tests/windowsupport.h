@@ -3,6 +3,7 @@
 // tests/support.h, which the physics tests include without Qt's widgets.
 #pragma once
 
+#include "core/presets.h"
 #include "ui/mainwindow.h"
 
 #include <QElapsedTimer>
@@ -12,6 +13,14 @@
 #include <vector>
 
 namespace gyro::test {
+
+// The window's options for a preset, as --preset NAME gives them.
+inline ui::WindowOptions presetOptions(const char* preset) {
+    ui::WindowOptions o;
+    o.presetName = preset;
+    o.parameters = presetParameters(*findPreset(preset));
+    return o;
+}
 
 // The rows of a CSV written by --csv or Export Data; header gets its first line.
 inline std::vector<std::vector<double>> readCsv(const QString& path, QString& header) {
