@@ -120,6 +120,7 @@ private slots:
     void refusalDescribesTheValuesInForce();
     void tickLabelsAreDistinct();
     void timePlotsShareOneRange();
+    void clearedTimePlotsShareOneRange();
     void legendsStayOffTheData();
     void windowIsUsableFrom1024x700();
     void windowIsUsableFrom1024x700_data();
@@ -253,6 +254,25 @@ void TestGui::tickLabelsAreDistinct() {
 
 // Frame after frame, every time plot shows the same range, at any speed (here: a frame every
 // 0.13 s of simulated time, as at 8x).
+// A reset clears the plots in the middle of a drawing cycle: every time plot then shows one
+// range, the start of the new run's window (the monkey test found two held back on the old one).
+void TestGui::clearedTimePlotsShareOneRange() {
+    const std::vector<Sample> samples = case1Samples(12);
+    PlotPanel panel(nullptr, samples.size());
+    panel.resize(1000, 1200);
+    panel.show();
+    panel.append(samples, presetParameters(*findPreset("case1")));
+    panel.refresh(12, 1);  // the first slot of a cycle: two plots drawn for t = 12 s, held back
+    panel.clear();
+    panel.refresh(0, 1);   // a frame with no sample yet
+    for (std::size_t k = 0; k < PlotPanel::timePlotSpecs().size(); ++k) {
+        QVERIFY(panel.plots()[k]->updatesEnabled());
+        const auto [lower, upper] = panel.shownTimeRange(k);
+        QVERIFY2(lower == 0 && upper == panel.windowSeconds(),
+                 qPrintable(QString("plot %1 shows %2-%3 s").arg(k + 1).arg(lower).arg(upper)));
+    }
+}
+
 void TestGui::timePlotsShareOneRange() {
     const std::vector<Sample> samples = case1Samples(14);
     PlotPanel panel(nullptr, samples.size());

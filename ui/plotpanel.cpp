@@ -341,11 +341,17 @@ void PlotPanel::clear() {
     m_now = 0;
     // Empty at once: a run that starts paused (an opened session) has no sample to draw yet.
     // The pinned reference's ghosts stay.
-    for (std::size_t k = 0; k < timePlotSpecs().size(); ++k)
+    // Every time plot starts again at one range, shown at once: a cycle held half drawn would
+    // leave some plots on the old run's range.
+    for (std::size_t k = 0; k < timePlotSpecs().size(); ++k) {
         for (int g = 0; g < static_cast<int>(m_liveGraphs[k]); ++g) m_plots[k]->graph(g)->data()->clear();
+        m_plots[k]->xAxis->setRange(0, windowSeconds());
+    }
     m_pathCurve->data()->clear();
     m_axisCurve->data()->clear();
     for (QCustomPlot* plot : m_plots) plot->replot();
+    showTimePlots();
+    m_shownUntil = 0;
 }
 
 void PlotPanel::append(const std::vector<Sample>& samples, const Parameters& params) {
