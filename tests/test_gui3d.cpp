@@ -12,6 +12,9 @@
 #include <qcustomplot.h>
 
 #include <QAbstractSlider>
+#include <QAction>
+#include <QDoubleSpinBox>
+#include <QMap>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -133,6 +136,7 @@ class TestGui3D : public QObject {
     Q_OBJECT
 
 private slots:
+    void everyShortcutIsOneActionsAndRedoWorks();
     void viewRendersAndFollowsTheMotion();
     void screenshotHoldsTheWholeWindow();
     void pinnedReferenceShowsAsGhost();
@@ -360,6 +364,30 @@ void TestGui3D::screenshotHoldsTheWholeWindow() {
     // (a plain widget grab leaves a GL container one flat colour).
     const QRect view(image.width() * 27 / 100, image.height() / 4, image.width() / 5, image.height() / 2);
     QVERIFY2(distinctColours(image, view) > 20, "the 3D view area of the screenshot is flat");
+}
+
+// No two actions, and no action twice, take one key sequence: Qt calls such a key ambiguous and
+// does nothing (under X11 the platform's Redo keys include Ctrl+Shift+Z). Ctrl+Shift+Z redoes
+// what Ctrl+Z undid.
+void TestGui3D::everyShortcutIsOneActionsAndRedoWorks() {
+    MainWindow w(presetOptions("case2"));
+    QVERIFY(showAndRender(w));
+    w.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    QMap<QString, QString> owner;
+    for (QAction* a : w.findChildren<QAction*>())
+        for (const QKeySequence& key : a->shortcuts()) {
+            const QString text = key.toString();
+            QVERIFY2(!owner.contains(text), qPrintable(text + ": " + owner.value(text) + " and " + a->text()));
+            owner.insert(text, a->text());
+        }
+    w.findChild<QDoubleSpinBox*>("param-K1")->setValue(2.0);
+    QTRY_COMPARE(w.worker()->currentParameters().K1, 2.0);
+    w.setFocus();
+    QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier);
+    QTRY_COMPARE(w.worker()->currentParameters().K1, 1.0);
+    QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    QTRY_COMPARE(w.worker()->currentParameters().K1, 2.0);
 }
 
 QTEST_MAIN(TestGui3D)
