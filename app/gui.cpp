@@ -2,6 +2,7 @@
 
 #include "headless.h"
 #include "ui/mainwindow.h"
+#include "ui/translation.h"
 
 #include <QApplication>
 #include <QGuiApplication>
@@ -24,6 +25,7 @@ void keepNumbersInCLocale() {
 int runGui(int& argc, char** argv, const CommandLine& cl) {
     QApplication app(argc, argv);
     keepNumbersInCLocale();
+    ui::installTranslators(app);  // the system locale's language (LANG, LC_ALL, LC_MESSAGES)
     QApplication::setApplicationName("gyrosphere");
     QApplication::setOrganizationName("gyrosphere");
     QGuiApplication::setDesktopFileName(QStringLiteral("org.gyrosphere.gyrosphere"));

@@ -8,6 +8,8 @@ if(GYRO_ASAN OR GYRO_FUZZ)
        "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1")
 endif()
 
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
 # One QtTest executable per concept; all run on the offscreen platform.
 function(gyro_add_test name)
   add_executable(${name} ${name}.cpp)
@@ -76,6 +78,14 @@ target_compile_definitions(test_gui3d PRIVATE GYROSPHERE_EXE="$<TARGET_FILE:gyro
 add_dependencies(test_gui3d gyrosphere)
 add_test(NAME test_gui3d COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" $<TARGET_FILE:test_gui3d>)
 set_tests_properties(test_gui3d PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+
+# The window in German (LANG=de_DE.UTF-8), offscreen; then every text of the sources translated,
+# and the program itself opening a German window under that locale.
+gyro_add_test(test_translation gyrosphere_ui)
+set_tests_properties(test_translation PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANG=de_DE.UTF-8;LC_ALL=;LANGUAGE=")
+add_test(NAME translations COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" ${Python3_EXECUTABLE}
+  ${CMAKE_CURRENT_SOURCE_DIR}/translation_check.py ${CMAKE_SOURCE_DIR} $<TARGET_FILE:gyrosphere> ${GYRO_LUPDATE} ${GYRO_LUPDATE_ARGS})
+set_tests_properties(translations PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 
 # Numbers in files stay in the C locale under a locale that writes decimal commas.
 gyro_add_test(test_locale Qt6::Core)

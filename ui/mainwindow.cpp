@@ -4,6 +4,7 @@
 #include "figures.h"
 #include "parameterpanel.h"
 #include "scenekey.h"
+#include "translation.h"
 #include "wheelguard.h"
 
 #include "core/runsettings.h"
@@ -59,7 +60,7 @@ struct SpeedChoice {
 };
 const SpeedChoice kSpeeds[] = {{"1/16x", 1.0 / 16}, {"1/8x", 0.125}, {"1/4x", 0.25}, {"1/2x", 0.5},
                                {"1x", 1},           {"2x", 2},       {"4x", 4},      {"8x", 8},
-                               {"16x", 16},         {"as fast as possible", 0}};
+                               {"16x", 16},         {QT_TRANSLATE_NOOP("gyro::ui::MainWindow", "as fast as possible"), 0}};
 constexpr int kDefaultSpeed = 4;
 const double kTolerances[] = {1e-4, 1e-6, 1e-8, 1e-10, 1e-12};
 const double kSteps[] = {1e-2, 5e-3, 2e-3, 1e-3, 5e-4, 1e-4};
@@ -377,7 +378,7 @@ QWidget* MainWindow::buildControls() {
     connect(reset, &QPushButton::clicked, this, [this] { m_thread->post([w = worker()] { w->reset(); }); });
     m_speed = new QComboBox;
     m_speed->setObjectName("speed");
-    for (const auto& s : kSpeeds) m_speed->addItem(s.label);
+    for (const auto& s : kSpeeds) m_speed->addItem(tr(s.label));
     m_speed->setCurrentIndex(kDefaultSpeed);
     connect(m_speed, &QComboBox::currentIndexChanged, this, &MainWindow::setSpeedIndex);
     t->addRow(tr("Speed"), m_speed);
@@ -568,7 +569,7 @@ void MainWindow::rebuildPresetChoices() {
     m_preset->clear();
     m_presetMenu->clear();
     const auto add = [this](const Preset& p) {
-        const QString name = QString::fromStdString(p.name), title = QString::fromStdString(p.title);
+        const QString name = QString::fromStdString(p.name), title = presetTitle(p);
         m_preset->addItem(title, name);
         m_presetMenu->addAction(title, this, [this, name] { selectPreset(name); });
     };
@@ -625,7 +626,7 @@ void MainWindow::frame() {
         const Preset* preset = presetNamed(s.presetName);
         if (preset) {
             m_preset->setCurrentIndex(m_preset->findData(QString::fromStdString(preset->name)));
-            m_presetText->setText(QString::fromStdString(preset->lookFor));
+            m_presetText->setText(presetLookFor(*preset));
             m_parameters->setDefaults(presetParameters(*preset));
         }
     }
@@ -744,7 +745,7 @@ void MainWindow::showHelp() {
     QString presetsHtml;
     for (const auto& p : presets())
         presetsHtml += QString("<li><b>%1</b>: %2</li>")
-                           .arg(QString::fromStdString(p.title).toHtmlEscaped(), QString::fromStdString(p.lookFor).toHtmlEscaped());
+                           .arg(presetTitle(p).toHtmlEscaped(), presetLookFor(p).toHtmlEscaped());
     text->setHtml(tr(
         "<h2>gyrosphere</h2>"
         "<p>A sphere (the <b>shell</b>) carries a <b>gyro case</b> on a three-axis drive, and in the case a fast "
@@ -908,7 +909,7 @@ bool MainWindow::saveParameterSet(const QString& path, QString* error) {
     meta.name = QFileInfo(path).completeBaseName().toStdString();
     meta.title = meta.name;
     const Preset* from = presetNamed(m_last.presetName);
-    meta.lookFor = from ? "From " + from->title + ", changed in gyrosphere." : "";
+    meta.lookFor = from ? tr("From %1, changed in gyrosphere.").arg(presetTitle(*from)).toStdString() : "";
     meta.duration = from ? from->duration : 10.0;
     const Parameters p = m_parameters->shown();
     if (!writeFileAtomically(path, parameterSetToJson(meta, p), error)) return false;

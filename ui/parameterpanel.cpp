@@ -1,5 +1,8 @@
 #include "parameterpanel.h"
 
+#include "translation.h"
+
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -27,24 +30,25 @@ QString unitText(const char* unit) {
 
 // "velocity-error gain K<sub>1</sub>": the row's words and, where it has one, its symbol.
 QString wordsAndSymbol(const ParamSpec& spec) {
-    QString text = QString(spec.words).toHtmlEscaped();
+    QString text = parameterWords(spec).toHtmlEscaped();
     if (*spec.notation) text += QString(" %1").arg(spec.notation);
     return text;
 }
 
 QString tooltipFor(const ParamSpec& spec) {
     QString tip = QString("<b>%1</b>").arg(wordsAndSymbol(spec));
-    if (*spec.unit) tip += QString(" in %1").arg(unitText(spec.unit));
-    tip += QString("<br>%1").arg(QString(spec.description).toHtmlEscaped());
-    tip += QString("<br>allowed: %1").arg(QString::fromStdString(allowedText(spec)).toHtmlEscaped());
+    if (*spec.unit) tip += " " + ParameterPanel::tr("in %1").arg(unitText(spec.unit));
+    tip += QString("<br>%1").arg(parameterDescription(spec).toHtmlEscaped());
+    tip += "<br>" + ParameterPanel::tr("allowed: %1").arg(QString::fromStdString(allowedText(spec)).toHtmlEscaped());
     if (spec.kind != ParamKind::Switch && (spec.sliderMin > spec.min || spec.sliderMax < spec.max))
-        tip += QString("<br>The slider spans %1 to %2; type any allowed value into the box.")
-                   .arg(QString::fromStdString(formatNumber(spec.sliderMin)), QString::fromStdString(formatNumber(spec.sliderMax)));
-    tip += spec.applies == Applies::Live ? "<br>applies at once, while running" : "<br>applies on reset";
-    tip += QString("<br>on the command line and in files: <tt>%1</tt>").arg(spec.name);
+        tip += "<br>" + ParameterPanel::tr("The slider spans %1 to %2; type any allowed value into the box.")
+                            .arg(QString::fromStdString(formatNumber(spec.sliderMin)),
+                                 QString::fromStdString(formatNumber(spec.sliderMax)));
+    tip += "<br>" + (spec.applies == Applies::Live ? ParameterPanel::tr("applies at once, while running") : ParameterPanel::tr("applies on reset"));
+    tip += "<br>" + ParameterPanel::tr("on the command line and in files: %1").arg(QString("<tt>%1</tt>").arg(spec.name));
     if (std::string(spec.name) == "v_eps")
-        tip += "<br>The rolling-friction law &mu;<sub>r</sub> v/|v| (v the centre's velocity) is singular at rest; "
-               "|v| is taken as &radic;(|v|&sup2; + v<sub>&epsilon;</sub>&sup2;).";
+        tip += "<br>" + ParameterPanel::tr("The rolling-friction law &mu;<sub>r</sub> v/|v| (v the centre's velocity) is singular at rest; "
+                                "|v| is taken as &radic;(|v|&sup2; + v<sub>&epsilon;</sub>&sup2;).");
     return tip;
 }
 
@@ -93,7 +97,7 @@ void ParameterPanel::buildGroup(const char* group, const QString& title, QWidget
                                             : wordsAndSymbol(spec) + unit;
             QWidget* field;
             if (spec.kind == ParamKind::Switch) {
-                e.check = new QCheckBox(QString(spec.words));
+                e.check = new QCheckBox(parameterWords(spec));
                 e.check->setObjectName(QString("param-%1").arg(spec.name));
                 field = e.check;
             } else {

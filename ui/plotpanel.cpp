@@ -122,25 +122,25 @@ std::vector<std::pair<double, double>> decimate(const std::deque<double>& t, con
 
 const std::vector<TimePlotSpec>& PlotPanel::timePlotSpecs() {
     static const std::vector<TimePlotSpec> specs = {
-        {"Position of the centre", "m",
+        {QT_TRANSLATE_NOOP("gyro::ui::PlotPanel", "Position of the centre"), "m",
          {{"x", kRed, [](const Sample& s, const Parameters&) { return s.x[idx::r0]; }},
           {"y", kGreen, [](const Sample& s, const Parameters&) { return s.x[idx::r0 + 1]; }}}},
-        {"Gyro case rate \u03c9\u2082\u2080 (nutation)", "rad/s",
+        {QT_TRANSLATE_NOOP("gyro::ui::PlotPanel", "Gyro case rate \u03c9\u2082\u2080 (nutation)"), "rad/s",
          {{"\u03c9\u2082\u2080x", kRed, [](const Sample& s, const Parameters&) { return s.x[idx::w2]; }},
           {"\u03c9\u2082\u2080y", kGreen, [](const Sample& s, const Parameters&) { return s.x[idx::w2 + 1]; }},
           {"\u03c9\u2082\u2080z", kBlue, [](const Sample& s, const Parameters&) { return s.x[idx::w2 + 2]; }}}},
-        {"Tilt \u03b7 of the gyro axis", "deg",
+        {QT_TRANSLATE_NOOP("gyro::ui::PlotPanel", "Tilt \u03b7 of the gyro axis"), "deg",
          {{"\u03b7", kOrange, [](const Sample& s, const Parameters&) { return s.diagnostics.tilt * 180.0 / M_PI; }}}},
-        {"Angular momentum H about the contact", "kg m\u00b2/s",
+        {QT_TRANSLATE_NOOP("gyro::ui::PlotPanel", "Angular momentum H about the contact"), "kg m\u00b2/s",
          {{"Hx", kRed, [](const Sample& s, const Parameters&) { return s.diagnostics.angularMomentum.x(); }},
           {"Hy", kGreen, [](const Sample& s, const Parameters&) { return s.diagnostics.angularMomentum.y(); }},
           {"Hz", kBlue, [](const Sample& s, const Parameters&) { return s.diagnostics.angularMomentum.z(); }}}},
-        {"Mechanical energy", "J",
-         {{"energy", kBlue, [](const Sample& s, const Parameters&) { return s.diagnostics.energy; }}}},
-        {"Contact forces", "N",
-         {{"normal \u03bb\u03a6", kBlue, [](const Sample& s, const Parameters&) { return s.contact.normalForce; }},
-          {"|friction|", kRed, [](const Sample& s, const Parameters&) { return s.contact.frictionForce.norm(); }},
-          {"limit \u03bc\u03bb\u03a6", kGrey,
+        {QT_TRANSLATE_NOOP("gyro::ui::PlotPanel", "Mechanical energy"), "J",
+         {{QT_TRANSLATE_NOOP("gyro::ui::PlotPanel", "energy"), kBlue, [](const Sample& s, const Parameters&) { return s.diagnostics.energy; }}}},
+        {QT_TRANSLATE_NOOP("gyro::ui::PlotPanel", "Contact forces"), "N",
+         {{QT_TRANSLATE_NOOP("gyro::ui::PlotPanel", "normal \u03bb\u03a6"), kBlue, [](const Sample& s, const Parameters&) { return s.contact.normalForce; }},
+          {QT_TRANSLATE_NOOP("gyro::ui::PlotPanel", "|friction|"), kRed, [](const Sample& s, const Parameters&) { return s.contact.frictionForce.norm(); }},
+          {QT_TRANSLATE_NOOP("gyro::ui::PlotPanel", "limit \u03bc\u03bb\u03a6"), kGrey,
            [](const Sample& s, const Parameters& p) { return p.mu * s.contact.normalForce; }}}},
     };
     return specs;
@@ -181,12 +181,12 @@ PlotPanel::PlotPanel(QWidget* parent, std::size_t historyCapacity) : QWidget(par
         auto* plot = new QCustomPlot;
         // One curve: its name on the axis; several: the unit, and a legend names them.
         const QString unit = QString::fromUtf8(spec.unit);
-        styleAxes(plot, spec.title, tr("t (s)"),
-                  spec.series.size() == 1 ? QString("%1 (%2)").arg(spec.series.front().name, unit) : unit);
+        styleAxes(plot, tr(spec.title), tr("t (s)"),
+                  spec.series.size() == 1 ? QString("%1 (%2)").arg(tr(spec.series.front().name), unit) : unit);
         m_firstColumn.push_back(column);
         for (const auto& series : spec.series) {
             QCPGraph* g = plot->addGraph();
-            g->setName(series.name);
+            g->setName(tr(series.name));
             g->setPen(QPen(series.color, 1.5, series.color == kGrey ? Qt::DashLine : Qt::SolidLine));
             ++column;
         }
@@ -219,7 +219,7 @@ PlotPanel::PlotPanel(QWidget* parent, std::size_t historyCapacity) : QWidget(par
     m_pathCurve = new QCPCurve(m_path->xAxis, m_path->yAxis);
     m_pathCurve->setPen(QPen(kBlue, 1.5));
     m_axisTrace = new QCustomPlot;
-    styleAxes(m_axisTrace, tr("Gyro-axis tip on the floor plane"), "axis x", "axis y");
+    styleAxes(m_axisTrace, tr("Gyro-axis tip on the floor plane"), tr("axis x"), tr("axis y"));
     m_axisGhost = new QCPCurve(m_axisTrace->xAxis, m_axisTrace->yAxis);
     m_axisGhost->setPen(QPen(ghost, 2.0));
     m_axisGhost->setVisible(false);

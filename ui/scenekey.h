@@ -19,6 +19,8 @@ const SceneColours& sceneColours();
 
 // One line of coloured marks and words for what the view shows now.
 class SceneKey final : public QLabel {
+    Q_OBJECT
+
 public:
     explicit SceneKey(QWidget* parent = nullptr);
     void showItems(bool shellRate, bool momentum, bool reference);

@@ -1,0 +1,128 @@
+// The window in German: started with LANG=de_DE.UTF-8 (CTest sets it), the translators that
+// the program installs put every menu, control and plot title into German, and no English text
+// is left on the window that a German user reads.
+#include "windowsupport.h"
+
+#include "ui/parameterpanel.h"
+#include "ui/translation.h"
+
+#include <QAbstractButton>
+#include <QComboBox>
+#include <QGroupBox>
+#include <QLabel>
+#include <QMenuBar>
+#include <QRegularExpression>
+#include <QTranslator>
+#include <qcustomplot.h>
+
+#include <set>
+
+using namespace gyro;
+
+namespace {
+
+// Every text the window shows: menus and their items, labels, buttons, group titles, combo
+// box items and tooltips, and the plots' titles and axis labels.
+std::set<QString> shownTexts(ui::MainWindow& w) {
+    // Some texts (the preset's description, the status) come with the simulation's first frames.
+    if (!QTest::qWaitFor([&] { return w.framesHandled() >= 3; }, 10000)) return {};
+    std::set<QString> texts;
+    const auto add = [&](const QString& t) {
+        if (!t.trimmed().isEmpty()) texts.insert(t);
+    };
+    for (QAction* a : w.findChildren<QAction*>()) {
+        add(a->text());
+        add(a->toolTip() == QString(a->text()).remove('&') ? QString() : a->toolTip());
+    }
+    for (QLabel* l : w.findChildren<QLabel*>()) add(l->text());
+    for (QAbstractButton* b : w.findChildren<QAbstractButton*>()) add(b->text());
+    for (QGroupBox* g : w.findChildren<QGroupBox*>()) add(g->title());
+    for (QComboBox* c : w.findChildren<QComboBox*>())
+        for (int i = 0; i < c->count(); ++i) add(c->itemText(i));
+    for (QWidget* widget : w.findChildren<QWidget*>()) add(widget->toolTip());
+    for (QCustomPlot* plot : w.findChildren<QCustomPlot*>()) {
+        for (int i = 0; i < plot->plotLayout()->elementCount(); ++i)
+            if (auto* t = qobject_cast<QCPTextElement*>(plot->plotLayout()->elementAt(i))) add(t->text());
+        add(plot->xAxis->label());
+        add(plot->yAxis->label());
+        for (int i = 0; i < plot->graphCount(); ++i) add(plot->graph(i)->name());
+    }
+    add(w.windowTitle());
+    return texts;
+}
+
+// Words that are the same in both languages: symbols, names and units.
+bool sameInBothLanguages(const QString& text) {
+    static const QRegularExpression word(QStringLiteral("[A-Za-z]{4,}"));
+    QString t = text;
+    t.remove(QRegularExpression(QStringLiteral("<[^>]*>|&[a-z#0-9]+;")));  // markup and entities
+    for (const char* same : {"gyrosphere", "Simulation", "Pause", "Dormand", "Prince", "Cash", "Karp", "Runge",
+                             "Kutta", "Fehlberg", "Bulirsch", "Stoer", "rtol", "atol", "rk4", "rkck54", "dopri5", "Hz", "rad",
+                             "Integrator", "Export", "normal", "Reset", "SVG", "PNG", "CSV", "JSON"})
+        t.remove(QString::fromLatin1(same), Qt::CaseInsensitive);
+    return !word.match(t).hasMatch();
+}
+
+}  // namespace
+
+class TestTranslation : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void menusAreGerman();
+    void controlsAndPlotsAreGerman();
+    void noEnglishIsLeft();
+
+private:
+    std::set<QString> m_english;
+};
+
+void TestTranslation::initTestCase() {
+    QCOMPARE(QLocale().language(), QLocale::German);  // LANG=de_DE.UTF-8, from CTest
+    ui::MainWindow english(test::presetOptions("case1"));
+    m_english = shownTexts(english);
+    QVERIFY(m_english.count(QStringLiteral("&File")) == 1);  // the comparison below means something
+    QCOMPARE(ui::installTranslators(*QCoreApplication::instance()), QStringList{QStringLiteral("de_DE")});
+}
+
+void TestTranslation::menusAreGerman() {
+    ui::MainWindow w(test::presetOptions("case1"));
+    QStringList titles;
+    for (QAction* a : w.menuBar()->actions()) titles << a->text();
+    QCOMPARE(titles, (QStringList{"&Datei", "&Bearbeiten", "&Voreinstellungen", "&Simulation", "&Ansicht", "&Hilfe"}));
+    const auto texts = shownTexts(w);
+    for (const char* item : {"Sitzung öffnen...", "Daten exportieren: ganzer Lauf...", "Rückgängig", "Ansicht zurücksetzen",
+                             "Diesen Lauf als Referenz anheften", "Über gyrosphere"})
+        QVERIFY2(texts.count(QString::fromUtf8(item)) == 1, item);
+}
+
+void TestTranslation::controlsAndPlotsAreGerman() {
+    ui::MainWindow w(test::presetOptions("case1"));
+    const auto texts = shownTexts(w);
+    // A preset's title, a parameter's words, a plot's title and a legend entry: texts that come
+    // from the physics' tables and the shipped presets, not from the window's own code.
+    for (const char* t : {"Fall 1: Impuls, idealer Roboter", "Freies Spiel", "Lage des Mittelpunkts",
+                          "Neigung η der Kreiselachse", "Energie", "Geschwindigkeitsregelung (Regler 2)",
+                          "so schnell wie möglich", "Reibung"})
+        QVERIFY2(texts.count(QString::fromUtf8(t)) == 1, t);
+    const ParamSpec* mu = findParameter("mu");
+    QVERIFY(mu);
+    QCOMPARE(ui::parameterWords(*mu), QString::fromUtf8("Haftreibungskoeffizient"));
+    QVERIFY(ui::parameterDescription(*mu).startsWith(QString::fromUtf8("Haftreibungskoeffizient des Kontakts")));
+    bool labelled = false;
+    for (QLabel* l : w.findChildren<QLabel*>()) labelled = labelled || l->text().contains("Haftreibungskoeffizient");
+    QVERIFY2(labelled, "the parameter panel names mu in German");
+    for (const auto& preset : presets()) QVERIFY2(ui::presetLookFor(preset) != QString::fromStdString(preset.lookFor), preset.name.c_str());
+}
+
+void TestTranslation::noEnglishIsLeft() {
+    ui::MainWindow w(test::presetOptions("case1"));
+    QStringList left;
+    for (const QString& t : shownTexts(w))
+        if (m_english.count(t) && !sameInBothLanguages(t)) left << t;
+    QVERIFY2(left.isEmpty(), qPrintable("English on the German window: " + left.join(" | ")));
+}
+
+QTEST_MAIN(TestTranslation)
+#include "test_translation.moc"

@@ -1,0 +1,1193 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="de_DE">
+<context>
+    <name>About</name>
+    <message>
+        <location filename="../ui/aboutdialog.cpp" line="+25"/>
+        <source>built into the program (not installed)</source>
+        <translation>im Programm eingebaut (nicht installiert)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&lt;h3&gt;gyrosphere %1&lt;/h3&gt;&lt;p&gt;A real-time simulator of a spherical rolling robot driven by a gyro (a momentum wheel) inside its shell.&lt;/p&gt;&lt;p&gt;It implements the three-body model (shell, gyro case, rotor) of the paper &lt;i&gt;Dynamics and control of a spherical rolling robot equipped with a gyro&lt;/i&gt;: rolling contact that sticks and slips, rolling, spin and internal friction, gravity on offset mass centres, an impulse and a velocity-feedback controller. The conventions are in docs/model.md.&lt;/p&gt;&lt;p&gt;Free software under the GNU General Public License, version 3 or later. It comes with absolutely no warranty.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;gyrosphere %1&lt;/h3&gt;&lt;p&gt;Ein Echtzeit-Simulator eines kugelförmigen Rollroboters, der von einem Kreisel (einem Schwungrad) in seiner Schale angetrieben wird.&lt;/p&gt;&lt;p&gt;Er setzt das Dreikörpermodell (Schale, Kreiselgehäuse, Rotor) der Arbeit &lt;i&gt;Dynamics and control of a spherical rolling robot equipped with a gyro&lt;/i&gt; um: ein rollender Kontakt, der haftet und gleitet, Roll-, Bohr- und innere Reibung, Schwerkraft an versetzten Massenmittelpunkten, ein Impuls- und ein Geschwindigkeitsregler. Die Konventionen stehen in docs/model.md.&lt;/p&gt;&lt;p&gt;Freie Software unter der GNU General Public License, Version 3 oder später. Sie wird ohne jede Gewährleistung geliefert.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Your parameter sets</source>
+        <translation>Ihre Parametersätze</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Settings</source>
+        <translation>Einstellungen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Presets</source>
+        <translation>Voreinstellungen</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>About gyrosphere</source>
+        <translation>Über gyrosphere</translation>
+    </message>
+</context>
+<context>
+    <name>Parameters</name>
+    <message>
+        <location filename="../core/parameters.cpp" line="+29"/>
+        <source>shell mass</source>
+        <translation>Masse der Schale</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>gyro case mass</source>
+        <translation>Masse des Kreiselgehäuses</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>rotor mass</source>
+        <translation>Masse des Rotors</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>shell principal inertia, shell frame</source>
+        <translation>Hauptträgheitsmomente der Schale, Schalensystem</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>gyro case principal inertia, case frame</source>
+        <translation>Hauptträgheitsmomente des Kreiselgehäuses, Gehäusesystem</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>rotor principal inertia, rotor frame</source>
+        <translation>Hauptträgheitsmomente des Rotors, Rotorsystem</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+48"/>
+        <source>shell radius</source>
+        <translation>Radius der Schale</translation>
+    </message>
+    <message>
+        <location line="-47"/>
+        <source>gravity</source>
+        <translation>Schwerebeschleunigung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>shell mass-centre offset, shell frame</source>
+        <translation>Versatz des Massenmittelpunkts der Schale, Schalensystem</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>gyro case mass-centre offset, case frame</source>
+        <translation>Versatz des Massenmittelpunkts des Kreiselgehäuses, Gehäusesystem</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>rotor mass-centre offset, case frame</source>
+        <translation>Versatz des Massenmittelpunkts des Rotors, Gehäusesystem</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>static friction coefficient</source>
+        <translation>Haftreibungskoeffizient</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>kinetic friction coefficient</source>
+        <translation>Gleitreibungskoeffizient</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>rolling friction length</source>
+        <translation>Rollreibungslänge</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>spin friction coefficient</source>
+        <translation>Bohrreibungskoeffizient</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>internal drive friction</source>
+        <translation>innere Reibung des Antriebs</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>rolling friction&apos;s speed at rest</source>
+        <translation>Ruhegeschwindigkeit der Rollreibung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>motor controller</source>
+        <translation>Motorregler</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>velocity-error gain</source>
+        <translation>Verstärkung des Geschwindigkeitsfehlers</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>nutation damping gain</source>
+        <translation>Verstärkung der Nutationsdämpfung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>initial rotor rate, relative to the case</source>
+        <translation>anfängliche Rotordrehrate, relativ zum Gehäuse</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>desired shell angular velocity, floor frame</source>
+        <translation>Soll-Winkelgeschwindigkeit der Schale, Bodensystem</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>desired velocity ends at</source>
+        <translation>Sollgeschwindigkeit endet bei</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>kick torque, case frame</source>
+        <translation>Stoß-Drehmoment, Gehäusesystem</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>kick duration</source>
+        <translation>Stoßdauer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>kick start time</source>
+        <translation>Stoßbeginn</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>initial shell angular velocity, floor frame</source>
+        <translation>anfängliche Winkelgeschwindigkeit der Schale, Bodensystem</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>stick/slip friction at the contact</source>
+        <translation>Haft-/Gleitreibung am Kontakt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+76"/>
+        <source>rolling friction torque</source>
+        <translation>Rollreibungsmoment</translation>
+    </message>
+    <message>
+        <location line="-75"/>
+        <location line="+77"/>
+        <source>spin friction about the vertical</source>
+        <translation>Bohrreibung um die Senkrechte</translation>
+    </message>
+    <message>
+        <location line="-76"/>
+        <location line="+78"/>
+        <source>internal friction in the drive</source>
+        <translation>innere Reibung im Antrieb</translation>
+    </message>
+    <message>
+        <location line="-63"/>
+        <source>mass of the outer shell</source>
+        <translation>Masse der äußeren Schale</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>mass of the gyro case (gimbal merged in)</source>
+        <translation>Masse des Kreiselgehäuses (Kardanrahmen eingerechnet)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>mass of the gyro rotor</source>
+        <translation>Masse des Kreiselrotors</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>principal inertia of the shell about its mass centre, shell frame a^(1)</source>
+        <translation>Hauptträgheitsmomente der Schale um ihren Massenmittelpunkt, Schalensystem a^(1)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>principal inertia of the gyro case about its mass centre, case frame a^(2)</source>
+        <translation>Hauptträgheitsmomente des Kreiselgehäuses um seinen Massenmittelpunkt, Gehäusesystem a^(2)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>principal inertia of the rotor about its mass centre, rotor frame a^(3); z is the spin axis</source>
+        <translation>Hauptträgheitsmomente des Rotors um seinen Massenmittelpunkt, Rotorsystem a^(3); z ist die Drehachse</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>gravity, along -a3^(0)</source>
+        <translation>Schwerebeschleunigung, entlang -a3^(0)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>offset from the geometric centre to the shell&apos;s mass centre, shell frame a^(1)</source>
+        <translation>Versatz vom geometrischen Mittelpunkt zum Massenmittelpunkt der Schale, Schalensystem a^(1)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>offset from the geometric centre to the gyro case&apos;s mass centre, case frame a^(2)</source>
+        <translation>Versatz vom geometrischen Mittelpunkt zum Massenmittelpunkt des Kreiselgehäuses, Gehäusesystem a^(2)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>offset from the geometric centre to the rotor&apos;s mass centre, case frame a^(2)</source>
+        <translation>Versatz vom geometrischen Mittelpunkt zum Massenmittelpunkt des Rotors, Gehäusesystem a^(2)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>static friction coefficient of the contact</source>
+        <translation>Haftreibungskoeffizient des Kontakts</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>kinetic friction coefficient of the contact (at most mu)</source>
+        <translation>Gleitreibungskoeffizient des Kontakts (höchstens mu)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>rolling friction: torque (mu_r/|r0_dot|) r0_dot x [0,0,lambda_Phi] on the shell; a large mu_r needs a larger v_eps (see v_eps)</source>
+        <translation>Rollreibung: Drehmoment (mu_r/|r0_dot|) r0_dot x [0,0,lambda_Phi] auf die Schale; ein großes mu_r braucht ein größeres v_eps (siehe v_eps)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>spin friction: torque -mu_z lambda_Phi (vertical shell rate) about the vertical</source>
+        <translation>Bohrreibung: Drehmoment -mu_z lambda_Phi (senkrechte Drehrate der Schale) um die Senkrechte</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>internal drive friction: torque -mu_i omega_21 on the gyro case, opposite on the shell</source>
+        <translation>innere Antriebsreibung: Drehmoment -mu_i omega_21 auf das Kreiselgehäuse, entgegengesetzt auf die Schale</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>regularisation of the rolling friction at rest: |r0_dot| is taken as sqrt(|r0_dot|^2 + v_eps^2). Near rest the law damps on a time scale of about 0.017 v_eps/mu_r s; below about 1e-6 s (v_eps under about 6e-5 mu_r per s, so 6e-5 m/s at mu_r = 1) explicit steppers cannot follow it and the run stops as too stiff</source>
+        <translation>Regularisierung der Rollreibung in Ruhe: |r0_dot| wird als sqrt(|r0_dot|^2 + v_eps^2) genommen. Nahe der Ruhe dämpft das Gesetz auf einer Zeitskala von etwa 0.017 v_eps/mu_r s; unter etwa 1e-6 s (v_eps unter etwa 6e-5 mu_r pro s, also 6e-5 m/s bei mu_r = 1) können explizite Integratoren ihm nicht folgen, und der Lauf endet als zu steif</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>motor controller: none, impulse (controller 1) or feedback (controller 2)</source>
+        <translation>Motorregler: keiner, Impuls (Regler 1) oder Rückführung (Regler 2)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>controller 2 gain on the shell&apos;s angular velocity error; gains act on a time scale of about 0.02/K s, and near 1000 that is too fast for the steppers (the run stops with that reason)</source>
+        <translation>Verstärkung von Regler 2 auf den Fehler der Winkelgeschwindigkeit der Schale; die Verstärkungen wirken auf einer Zeitskala von etwa 0.02/K s, und nahe 1000 ist das zu schnell für die Integratoren (der Lauf endet mit diesem Grund)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>controller 2 gain damping the nutation of the inner subsystem</source>
+        <translation>Verstärkung von Regler 2, die die Nutation des inneren Teilsystems dämpft</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>initial rotor rate relative to the gyro case; the nutation period is about 25/|theta_dot0| s, so near 1e4 rad/s a tight rtol (1e-14) needs more steps than a run may take and it stops as too fast</source>
+        <translation>anfängliche Drehrate des Rotors relativ zum Kreiselgehäuse; die Nutationsperiode ist etwa 25/|theta_dot0| s, daher braucht nahe 1e4 rad/s eine enge rtol (1e-14) mehr Schritte, als ein Lauf machen darf, und er endet als zu schnell</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>desired shell angular velocity of controller 2 for t &lt; t_d, inertial a^(0); [0,w,0] rolls along +x at r w</source>
+        <translation>Soll-Winkelgeschwindigkeit der Schale für Regler 2 bei t &lt; t_d, inertial a^(0); [0,w,0] rollt entlang +x mit r w</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>time at which controller 2&apos;s desired velocity steps to zero</source>
+        <translation>Zeitpunkt, zu dem die Sollgeschwindigkeit von Regler 2 auf null springt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>motor torque of controller 1 while the impulse lasts, case frame a^(2); over the default 0.08 s, 100 N m still runs, 300 N m spins the bodies faster than the steppers follow and the run stops</source>
+        <translation>Motordrehmoment von Regler 1, solange der Impuls dauert, Gehäusesystem a^(2); über die voreingestellten 0.08 s läuft 100 N m noch, 300 N m dreht die Körper schneller, als die Integratoren folgen, und der Lauf endet</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>duration of controller 1&apos;s impulse</source>
+        <translation>Dauer des Impulses von Regler 1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>start time of controller 1&apos;s impulse</source>
+        <translation>Beginn des Impulses von Regler 1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>initial shell angular velocity, inertial; the centre starts with the matching rolling velocity</source>
+        <translation>anfängliche Winkelgeschwindigkeit der Schale, inertial; der Mittelpunkt beginnt mit der passenden Rollgeschwindigkeit</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>stick/slip friction at the contact (off: frictionless contact)</source>
+        <translation>Haft-/Gleitreibung am Kontakt (aus: reibungsfreier Kontakt)</translation>
+    </message>
+</context>
+<context>
+    <name>Presets</name>
+    <message>
+        <location filename="../ui/translation.cpp" line="+14"/>
+        <source>Case 1: impulse, ideal robot</source>
+        <translation>Fall 1: Impuls, idealer Roboter</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A 0.08 s motor impulse sets the shell rolling at a constant 0.098 m/s along -x while the gyro nutates like a dual-spin satellite; H about the contact point is conserved.</source>
+        <translation>Ein Motorimpuls von 0.08 s setzt die Schale mit konstant 0.098 m/s entlang -x ins Rollen, während der Kreisel wie ein Dual-Spin-Satellit nutiert; H um den Kontaktpunkt bleibt erhalten.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Case 2: velocity feedback, ideal robot</source>
+        <translation>Fall 2: Geschwindigkeitsregelung, idealer Roboter</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The feedback rolls the robot along +x and stops it a little after t = 5 s; a slow spin about the vertical remains and fades, and the gyro axis stays tilted (eta peaks near 5 s).</source>
+        <translation>Die Regelung rollt den Roboter entlang +x und hält ihn kurz nach t = 5 s an; eine langsame Drehung um die Senkrechte bleibt und klingt ab, und die Kreiselachse bleibt geneigt (eta ist nahe 5 s am größten).</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Case 3: velocity feedback, offset mass centres</source>
+        <translation>Fall 3: Geschwindigkeitsregelung, versetzte Massenmittelpunkte</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Gravity on the offset mass centres precesses the gyro like a spinning top: the tilt keeps growing and the shell cannot come to rest.</source>
+        <translation>Die Schwerkraft an den versetzten Massenmittelpunkten lässt den Kreisel wie einen Spielkreisel präzedieren: die Neigung wächst weiter, und die Schale kommt nicht zur Ruhe.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Free play</source>
+        <translation>Freies Spiel</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Velocity feedback with no set-point: steer the sphere yourself and watch the gyro axis tilt and nutate as the drive borrows its angular momentum.</source>
+        <translation>Geschwindigkeitsregelung ohne Sollwert: Steuern Sie die Kugel selbst und sehen Sie, wie die Kreiselachse kippt und nutiert, während der Antrieb ihren Drehimpuls borgt.</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <location filename="../ui/mainwindow.cpp" line="+96"/>
+        <source>change of %1</source>
+        <translation>Änderung von %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>change of %1 parameters</source>
+        <translation>Änderung von %1 Parametern</translation>
+    </message>
+    <message>
+        <location filename="../ui/qt3dscene.cpp" line="+218"/>
+        <source>&lt;b&gt;No 3D view&lt;/b&gt;&lt;br&gt;&lt;br&gt;%1&lt;br&gt;&lt;br&gt;The simulation, the plots and every control work as usual.</source>
+        <translation>&lt;b&gt;Keine 3D-Ansicht&lt;/b&gt;&lt;br&gt;&lt;br&gt;%1&lt;br&gt;&lt;br&gt;Die Simulation, die Diagramme und alle Bedienelemente arbeiten wie gewohnt.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>The &apos;%1&apos; platform has no OpenGL context, which Qt3D needs.</source>
+        <translation>Die Plattform &apos;%1&apos; hat keinen OpenGL-Kontext, den Qt3D braucht.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>No OpenGL context could be created on this display.</source>
+        <translation>Auf dieser Anzeige konnte kein OpenGL-Kontext erzeugt werden.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The OpenGL context could not be made current.</source>
+        <translation>Der OpenGL-Kontext konnte nicht aktiviert werden.</translation>
+    </message>
+</context>
+<context>
+    <name>gyro::ui::MainWindow</name>
+    <message>
+        <location filename="../ui/mainwindow.cpp" line="-34"/>
+        <location line="+608"/>
+        <source>as fast as possible</source>
+        <translation>so schnell wie möglich</translation>
+    </message>
+    <message>
+        <location line="-545"/>
+        <source>gyrosphere: a gyro-driven spherical robot</source>
+        <translation>gyrosphere: ein kreiselgetriebener Kugelroboter</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>The 3D view is switched off for this run.</source>
+        <translation>Die 3D-Ansicht ist für diesen Lauf abgeschaltet.</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>Controls</source>
+        <translation>Bedienelemente</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>Save the plot as SVG</source>
+        <translation>Das Diagramm als SVG speichern</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Save the plot as PNG</source>
+        <translation>Das Diagramm als PNG speichern</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>SVG pictures (*.svg)</source>
+        <translation>SVG-Bilder (*.svg)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+64"/>
+        <location line="+6"/>
+        <source>PNG pictures (*.png)</source>
+        <translation>PNG-Bilder (*.png)</translation>
+    </message>
+    <message>
+        <location line="-68"/>
+        <source>The plot was not saved.</source>
+        <translation>Das Diagramm wurde nicht gespeichert.</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>&amp;File</source>
+        <translation>&amp;Datei</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Open Session...</source>
+        <translation>Sitzung öffnen...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Open a session</source>
+        <translation>Eine Sitzung öffnen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+5"/>
+        <source>gyrosphere sessions (*.json)</source>
+        <translation>gyrosphere-Sitzungen (*.json)</translation>
+    </message>
+    <message>
+        <location line="-3"/>
+        <source>The session was not opened.</source>
+        <translation>Die Sitzung wurde nicht geöffnet.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Save Session...</source>
+        <translation>Sitzung speichern...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save the session</source>
+        <translation>Die Sitzung speichern</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The session was not saved.</source>
+        <translation>Die Sitzung wurde nicht gespeichert.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Export the whole run</source>
+        <translation>Den ganzen Lauf exportieren</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Export the plotted window</source>
+        <translation>Das gezeigte Zeitfenster exportieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>CSV tables (*.csv)</source>
+        <translation>CSV-Tabellen (*.csv)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The data was not exported; it is still here, so try another folder.</source>
+        <translation>Die Daten wurden nicht exportiert; sie sind noch da, versuchen Sie also einen anderen Ordner.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Export Data: Whole Run...</source>
+        <translation>Daten exportieren: ganzer Lauf...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Export Data: Plotted Window...</source>
+        <translation>Daten exportieren: gezeigtes Zeitfenster...</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Load Parameter Set...</source>
+        <translation>Parametersatz laden...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Load a parameter set</source>
+        <translation>Einen Parametersatz laden</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+8"/>
+        <source>gyrosphere parameter sets (*.json)</source>
+        <translation>gyrosphere-Parametersätze (*.json)</translation>
+    </message>
+    <message>
+        <location line="-6"/>
+        <source>The parameter set was not loaded.</source>
+        <translation>Der Parametersatz wurde nicht geladen.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Save Parameter Set...</source>
+        <translation>Parametersatz speichern...</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Save the parameter set</source>
+        <translation>Den Parametersatz speichern</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The parameter set was not saved.</source>
+        <translation>Der Parametersatz wurde nicht gespeichert.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Save Window Picture...</source>
+        <translation>Bild des Fensters speichern...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save a picture of the window</source>
+        <translation>Ein Bild des Fensters speichern</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+8"/>
+        <location line="+5"/>
+        <source>The picture was not saved.</source>
+        <translation>Das Bild wurde nicht gespeichert.</translation>
+    </message>
+    <message>
+        <location line="-11"/>
+        <source>Save 3D View Picture...</source>
+        <translation>Bild der 3D-Ansicht speichern...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save a picture of the 3D view</source>
+        <translation>Ein Bild der 3D-Ansicht speichern</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Quit</source>
+        <translation>Beenden</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Edit</source>
+        <translation>&amp;Bearbeiten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Undo</source>
+        <translation>Rückgängig</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Redo</source>
+        <translation>Wiederholen</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>&amp;Presets</source>
+        <translation>&amp;Voreinstellungen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Simulation</source>
+        <translation>&amp;Simulation</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Play / pause</source>
+        <translation>Abspielen / Pause</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Step one sample</source>
+        <translation>Einen Abtastschritt weiter</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Reset to the preset&apos;s start</source>
+        <translation>Auf den Anfang der Voreinstellung zurücksetzen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Kick (impulse now)</source>
+        <translation>Stoß (Impuls jetzt)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;View</source>
+        <translation>&amp;Ansicht</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Reset View</source>
+        <translation>Ansicht zurücksetzen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Camera</source>
+        <translation>Kamera</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Follow the sphere (the default view)</source>
+        <translation>Der Kugel folgen (die Standardansicht)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Top: straight down</source>
+        <translation>Oben: senkrecht nach unten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Side: level with the floor</source>
+        <translation>Seite: auf Höhe des Bodens</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Close-up on the gyro</source>
+        <translation>Nahaufnahme des Kreisels</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Camera follows the sphere</source>
+        <translation>Kamera folgt der Kugel</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Arrow: shell angular velocity</source>
+        <translation>Pfeil: Winkelgeschwindigkeit der Schale</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Arrow: angular momentum H</source>
+        <translation>Pfeil: Drehimpuls H</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Clear the trail</source>
+        <translation>Die Spur löschen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Pin This Run as Reference</source>
+        <translation>Diesen Lauf als Referenz anheften</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Clear the Reference</source>
+        <translation>Die Referenz entfernen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Help</source>
+        <translation>&amp;Hilfe</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Help</source>
+        <translation>Hilfe</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>About gyrosphere</source>
+        <translation>Über gyrosphere</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Run</source>
+        <translation>Lauf</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+294"/>
+        <source>Play</source>
+        <translation>Abspielen</translation>
+    </message>
+    <message>
+        <location line="-292"/>
+        <source>Play / pause (Space)</source>
+        <translation>Abspielen / Pause (Leertaste)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Step</source>
+        <translation>Schritt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Advance one sample interval (.); hold to repeat</source>
+        <translation>Ein Abtastintervall weiter (.); halten zum Wiederholen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Reset</source>
+        <translation>Zurücksetzen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Back to the preset&apos;s initial state (R)</source>
+        <translation>Zurück zum Anfangszustand der Voreinstellung (R)</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Speed</source>
+        <translation>Tempo</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Preset</source>
+        <translation>Voreinstellung</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Drive</source>
+        <translation>Antrieb</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>none</source>
+        <translation>keiner</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>impulse (controller 1)</source>
+        <translation>Impuls (Regler 1)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>velocity feedback (controller 2)</source>
+        <translation>Geschwindigkeitsregelung (Regler 2)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>manual drive (arrow keys / WASD)</source>
+        <translation>Handsteuerung (Pfeiltasten / WASD)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Manual drive: hold the arrow keys or W A S D to roll the sphere</source>
+        <translation>Handsteuerung: Pfeiltasten oder W A S D halten, um die Kugel zu rollen</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Controller</source>
+        <translation>Regler</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Kick: apply the impulse now (K)</source>
+        <translation>Stoß: den Impuls jetzt geben (K)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Manual drive: hold the arrow keys or W A S D to roll the sphere (desired shell rate %1 rad/s)</source>
+        <translation>Handsteuerung: Pfeiltasten oder W A S D halten, um die Kugel zu rollen (Soll-Drehrate der Schale %1 rad/s)</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Integrator (advanced)</source>
+        <translation>Integrator (für Fortgeschrittene)</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>Stepper</source>
+        <translation>Verfahren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>rtol</source>
+        <translation>rtol</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>atol</source>
+        <translation>atol</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>rk4 step / first step (s)</source>
+        <translation>rk4-Schritt / erster Schritt (s)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Watch the energy plot: rk4 with a coarse step drifts, dopri5 holds it.</source>
+        <translation>Beobachten Sie das Energiediagramm: rk4 mit grobem Schritt driftet, dopri5 hält sie.</translation>
+    </message>
+    <message>
+        <location line="+42"/>
+        <source>Integrator not changed: %1</source>
+        <translation>Integrator nicht geändert: %1</translation>
+    </message>
+    <message>
+        <location line="+58"/>
+        <source>Parameter sets skipped: %1</source>
+        <translation>Übersprungene Parametersätze: %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Your parameter sets</source>
+        <translation>Ihre Parametersätze</translation>
+    </message>
+    <message>
+        <location line="+79"/>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Stopped: %1. The data so far is kept; press Reset to start again.</source>
+        <translation>Angehalten: %1. Die bisherigen Daten bleiben erhalten; Zurücksetzen beginnt von vorn.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>t = %1 s</source>
+        <translation>t = %1 s</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>speed %1 (actual %2x)</source>
+        <translation>Tempo %1 (tatsächlich %2x)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>paused (speed %1)</source>
+        <translation>pausiert (Tempo %1)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1, normal force %2 N</source>
+        <translation>%1, Normalkraft %2 N</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&lt;b style=&apos;color:#c00&apos;&gt;SLIP&lt;/b&gt;</source>
+        <translation>&lt;b style=&apos;color:#c00&apos;&gt;GLEITEN&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>stick</source>
+        <translation>Haften</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>nutation period: theory %1 s, measured %2</source>
+        <translation>Nutationsperiode: Theorie %1 s, gemessen %2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>H change since start %1 (relative)</source>
+        <translation>Änderung von H seit dem Start %1 (relativ)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 steps/s, %2 evaluations/s</source>
+        <translation>%1 Schritte/s, %2 Auswertungen/s</translation>
+    </message>
+    <message>
+        <location line="+55"/>
+        <source>gyrosphere help</source>
+        <translation>gyrosphere-Hilfe</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&lt;h2&gt;gyrosphere&lt;/h2&gt;&lt;p&gt;A sphere (the &lt;b&gt;shell&lt;/b&gt;) carries a &lt;b&gt;gyro case&lt;/b&gt; on a three-axis drive, and in the case a fast &lt;b&gt;rotor&lt;/b&gt;. The motors twist the case against the shell; the spinning rotor turns that into a torque on the shell, and the shell rolls.&lt;/p&gt;&lt;h3&gt;Keys&lt;/h3&gt;&lt;table&gt;&lt;tr&gt;&lt;td&gt;Space&lt;/td&gt;&lt;td&gt;play / pause&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;.&lt;/td&gt;&lt;td&gt;one sample step (hold to repeat)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;R&lt;/td&gt;&lt;td&gt;reset to the preset&apos;s start&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;K&lt;/td&gt;&lt;td&gt;kick: the impulse now&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;arrows / WASD&lt;/td&gt;&lt;td&gt;manual drive (choose it under Drive)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Ctrl+O / Ctrl+S&lt;/td&gt;&lt;td&gt;open / save a session (the run&apos;s start and every change, replayable)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Ctrl+E / Ctrl+Shift+E&lt;/td&gt;&lt;td&gt;export the whole run / the plotted window as CSV with a JSON sidecar&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Ctrl+Z / Ctrl+Shift+Z&lt;/td&gt;&lt;td&gt;undo / redo a parameter change&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Ctrl+P&lt;/td&gt;&lt;td&gt;pin this run as a reference (ghost curves, violet path)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;right click on a plot&lt;/td&gt;&lt;td&gt;save it as PNG or SVG&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;F1&lt;/td&gt;&lt;td&gt;this help&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;left drag&lt;/td&gt;&lt;td&gt;3D view: orbit about the sphere (never below the floor)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;right or middle drag&lt;/td&gt;&lt;td&gt;3D view: pan over the floor&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;wheel&lt;/td&gt;&lt;td&gt;3D view: zoom, from a close-up to a few metres away&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Home&lt;/td&gt;&lt;td&gt;reset the view: the default camera on the sphere (View &amp;gt; Reset View); View &amp;gt; Camera has top, side and close-up views&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;&lt;p&gt;The wheel over the controls scrolls them; a slider or box takes the wheel once you click it.&lt;/p&gt;&lt;h3&gt;Symbols and frames&lt;/h3&gt;&lt;ul&gt;&lt;li&gt;a&lt;sup&gt;(0)&lt;/sup&gt;: the floor&apos;s frame, z up. a&lt;sup&gt;(1)&lt;/sup&gt;, a&lt;sup&gt;(2)&lt;/sup&gt;, a&lt;sup&gt;(3)&lt;/sup&gt;: frames fixed in shell, gyro case and rotor.&lt;/li&gt;&lt;li&gt;&amp;omega;&lt;sub&gt;10&lt;/sub&gt;: the shell&apos;s angular velocity; &amp;omega;&lt;sub&gt;20&lt;/sub&gt;: the gyro case&apos;s (its wobble is the nutation); &amp;theta;&amp;#775;: the rotor&apos;s rate relative to the case.&lt;/li&gt;&lt;li&gt;&amp;eta;: tilt of the gyro axis from the vertical. H: angular momentum about the contact point.&lt;/li&gt;&lt;li&gt;&amp;lambda;&lt;sub&gt;&amp;Phi;&lt;/sub&gt;: normal force. &amp;lambda;&lt;sub&gt;&amp;Psi;&lt;/sub&gt;: friction force while the contact sticks; it slips when |&amp;lambda;&lt;sub&gt;&amp;Psi;&lt;/sub&gt;| would exceed &amp;mu; &amp;lambda;&lt;sub&gt;&amp;Phi;&lt;/sub&gt;, and then the friction is &amp;mu;&amp;prime; &amp;lambda;&lt;sub&gt;&amp;Phi;&lt;/sub&gt; against the slip.&lt;/li&gt;&lt;li&gt;R&lt;sub&gt;1&lt;/sub&gt;, R&lt;sub&gt;2&lt;/sub&gt;, R&lt;sub&gt;3&lt;/sub&gt;: offsets of the three mass centres from the sphere&apos;s centre, in the shell&apos;s frame (R&lt;sub&gt;1&lt;/sub&gt;) and the case&apos;s (R&lt;sub&gt;2&lt;/sub&gt;, R&lt;sub&gt;3&lt;/sub&gt;). The kick torque &amp;tau;&lt;sub&gt;2&lt;/sub&gt; is in the case&apos;s frame, which turns with the gyro: a kick while rolling pushes along wherever the case points then.&lt;/li&gt;&lt;li&gt;v&lt;sub&gt;&amp;epsilon;&lt;/sub&gt;: the rolling friction is regularised at rest, |v| taken as &amp;radic;(|v|&amp;sup2; + v&lt;sub&gt;&amp;epsilon;&lt;/sub&gt;&amp;sup2;).&lt;/li&gt;&lt;/ul&gt;&lt;h3&gt;Presets&lt;/h3&gt;&lt;ul&gt;%1&lt;/ul&gt;&lt;h3&gt;In the 3D view&lt;/h3&gt;&lt;p&gt;The key under the view names each arrow and line. Orange arrow: the gyro axis. Teal arrow (View menu): the shell&apos;s angular velocity, drawn from the shell&apos;s surface. Near-black arrow (View menu): H, drawn from the floor beside the sphere. Coloured rings are fixed in the shell, so its rolling shows. Blue line: the path of the contact point; violet: a pinned run&apos;s path. A red ring at the contact and a reddish shell: the contact slips. The grid (a darker line every metre) goes where the sphere goes.&lt;/p&gt;</source>
+        <translation>&lt;h2&gt;gyrosphere&lt;/h2&gt;&lt;p&gt;Eine Kugel (die &lt;b&gt;Schale&lt;/b&gt;) trägt ein &lt;b&gt;Kreiselgehäuse&lt;/b&gt; an einem dreiachsigen Antrieb, und im Gehäuse einen schnellen &lt;b&gt;Rotor&lt;/b&gt;. Die Motoren verdrehen das Gehäuse gegen die Schale; der drehende Rotor macht daraus ein Drehmoment auf die Schale, und die Schale rollt.&lt;/p&gt;&lt;h3&gt;Tasten&lt;/h3&gt;&lt;table&gt;&lt;tr&gt;&lt;td&gt;Leertaste&lt;/td&gt;&lt;td&gt;Abspielen / Pause&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;.&lt;/td&gt;&lt;td&gt;ein Abtastschritt (halten zum Wiederholen)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;R&lt;/td&gt;&lt;td&gt;auf den Anfang der Voreinstellung zurücksetzen&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;K&lt;/td&gt;&lt;td&gt;Stoß: der Impuls jetzt&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Pfeile / WASD&lt;/td&gt;&lt;td&gt;Handsteuerung (unter Antrieb wählen)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Strg+O / Strg+S&lt;/td&gt;&lt;td&gt;eine Sitzung öffnen / speichern (der Start des Laufs und jede Änderung, wiederholbar)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Strg+E / Strg+Umschalt+E&lt;/td&gt;&lt;td&gt;den ganzen Lauf / das gezeigte Zeitfenster als CSV mit JSON-Begleitdatei exportieren&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Strg+Z / Strg+Umschalt+Z&lt;/td&gt;&lt;td&gt;eine Parameteränderung rückgängig machen / wiederholen&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Strg+P&lt;/td&gt;&lt;td&gt;diesen Lauf als Referenz anheften (blasse Kurven, violette Bahn)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Rechtsklick auf ein Diagramm&lt;/td&gt;&lt;td&gt;als PNG oder SVG speichern&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;F1&lt;/td&gt;&lt;td&gt;diese Hilfe&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Ziehen mit links&lt;/td&gt;&lt;td&gt;3D-Ansicht: um die Kugel kreisen (nie unter den Boden)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Ziehen mit rechts oder Mitte&lt;/td&gt;&lt;td&gt;3D-Ansicht: über den Boden schwenken&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Mausrad&lt;/td&gt;&lt;td&gt;3D-Ansicht: zoomen, von einer Nahaufnahme bis einige Meter entfernt&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Pos1&lt;/td&gt;&lt;td&gt;die Ansicht zurücksetzen: die Standardkamera auf der Kugel (Ansicht &amp;gt; Ansicht zurücksetzen); Ansicht &amp;gt; Kamera hat Ansichten von oben, von der Seite und aus der Nähe&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;&lt;p&gt;Das Mausrad über den Bedienelementen blättert sie; ein Schieberegler oder Feld nimmt das Rad, sobald Sie es anklicken.&lt;/p&gt;&lt;h3&gt;Symbole und Bezugssysteme&lt;/h3&gt;&lt;ul&gt;&lt;li&gt;a&lt;sup&gt;(0)&lt;/sup&gt;: das System des Bodens, z nach oben. a&lt;sup&gt;(1)&lt;/sup&gt;, a&lt;sup&gt;(2)&lt;/sup&gt;, a&lt;sup&gt;(3)&lt;/sup&gt;: Systeme fest in Schale, Kreiselgehäuse und Rotor.&lt;/li&gt;&lt;li&gt;&amp;omega;&lt;sub&gt;10&lt;/sub&gt;: die Winkelgeschwindigkeit der Schale; &amp;omega;&lt;sub&gt;20&lt;/sub&gt;: die des Kreiselgehäuses (sein Taumeln ist die Nutation); &amp;theta;&amp;#775;: die Drehrate des Rotors relativ zum Gehäuse.&lt;/li&gt;&lt;li&gt;&amp;eta;: Neigung der Kreiselachse gegen die Senkrechte. H: Drehimpuls um den Kontaktpunkt.&lt;/li&gt;&lt;li&gt;&amp;lambda;&lt;sub&gt;&amp;Phi;&lt;/sub&gt;: Normalkraft. &amp;lambda;&lt;sub&gt;&amp;Psi;&lt;/sub&gt;: Reibungskraft, solange der Kontakt haftet; er gleitet, wenn |&amp;lambda;&lt;sub&gt;&amp;Psi;&lt;/sub&gt;| &amp;mu; &amp;lambda;&lt;sub&gt;&amp;Phi;&lt;/sub&gt; überschreiten würde, und dann ist die Reibung &amp;mu;&amp;prime; &amp;lambda;&lt;sub&gt;&amp;Phi;&lt;/sub&gt; gegen das Gleiten.&lt;/li&gt;&lt;li&gt;R&lt;sub&gt;1&lt;/sub&gt;, R&lt;sub&gt;2&lt;/sub&gt;, R&lt;sub&gt;3&lt;/sub&gt;: Versatz der drei Massenmittelpunkte vom Mittelpunkt der Kugel, im System der Schale (R&lt;sub&gt;1&lt;/sub&gt;) und des Gehäuses (R&lt;sub&gt;2&lt;/sub&gt;, R&lt;sub&gt;3&lt;/sub&gt;). Das Stoß-Drehmoment &amp;tau;&lt;sub&gt;2&lt;/sub&gt; ist im System des Gehäuses, das sich mit dem Kreisel dreht: ein Stoß während des Rollens schiebt dorthin, wohin das Gehäuse gerade zeigt.&lt;/li&gt;&lt;li&gt;v&lt;sub&gt;&amp;epsilon;&lt;/sub&gt;: die Rollreibung ist in Ruhe regularisiert, |v| wird als &amp;radic;(|v|&amp;sup2; + v&lt;sub&gt;&amp;epsilon;&lt;/sub&gt;&amp;sup2;) genommen.&lt;/li&gt;&lt;/ul&gt;&lt;h3&gt;Voreinstellungen&lt;/h3&gt;&lt;ul&gt;%1&lt;/ul&gt;&lt;h3&gt;In der 3D-Ansicht&lt;/h3&gt;&lt;p&gt;Die Legende unter der Ansicht benennt jeden Pfeil und jede Linie. Oranger Pfeil: die Kreiselachse. Blaugrüner Pfeil (Menü Ansicht): die Winkelgeschwindigkeit der Schale, von der Oberfläche der Schale aus gezeichnet. Fast schwarzer Pfeil (Menü Ansicht): H, vom Boden neben der Kugel aus gezeichnet. Farbige Ringe sind fest in der Schale, so dass man ihr Rollen sieht. Blaue Linie: die Bahn des Kontaktpunkts; violett: die Bahn eines angehefteten Laufs. Ein roter Ring am Kontakt und eine rötliche Schale: der Kontakt gleitet. Das Gitter (jeden Meter eine dunklere Linie) geht mit der Kugel mit.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location line="+63"/>
+        <source>gyrosphere</source>
+        <translation>gyrosphere</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>Opened %1: %2 changes, %3 s; press Play to run it</source>
+        <translation>%1 geöffnet: %2 Änderungen, %3 s; Abspielen startet sie</translation>
+    </message>
+    <message>
+        <location line="+56"/>
+        <source>Replaying the run to export all of it...</source>
+        <translation>Der Lauf wird für den Export ganz wiederholt...</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>From %1, changed in gyrosphere.</source>
+        <translation>Aus %1, in gyrosphere geändert.</translation>
+    </message>
+    <message>
+        <location line="+41"/>
+        <source>Pinned: this run stays on the plots as pale curves and in the 3D view as a violet path</source>
+        <translation>Angeheftet: dieser Lauf bleibt in den Diagrammen als blasse Kurven und in der 3D-Ansicht als violette Bahn</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>The last-used parameters were not restored: %1</source>
+        <translation>Die zuletzt benutzten Parameter wurden nicht wiederhergestellt: %1</translation>
+    </message>
+</context>
+<context>
+    <name>gyro::ui::ParameterPanel</name>
+    <message>
+        <location filename="../ui/parameterpanel.cpp" line="+40"/>
+        <source>in %1</source>
+        <translation>in %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>allowed: %1</source>
+        <translation>erlaubt: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The slider spans %1 to %2; type any allowed value into the box.</source>
+        <translation>Der Schieberegler reicht von %1 bis %2; jeden erlaubten Wert können Sie in das Feld tippen.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>applies at once, while running</source>
+        <translation>wirkt sofort, auch während des Laufs</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>applies on reset</source>
+        <translation>wirkt beim Zurücksetzen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>on the command line and in files: %1</source>
+        <translation>auf der Befehlszeile und in Dateien: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The rolling-friction law &amp;mu;&lt;sub&gt;r&lt;/sub&gt; v/|v| (v the centre&apos;s velocity) is singular at rest; |v| is taken as &amp;radic;(|v|&amp;sup2; + v&lt;sub&gt;&amp;epsilon;&lt;/sub&gt;&amp;sup2;).</source>
+        <translation>Das Rollreibungsgesetz &amp;mu;&lt;sub&gt;r&lt;/sub&gt; v/|v| (v die Geschwindigkeit des Mittelpunkts) ist in Ruhe singulär; |v| wird als &amp;radic;(|v|&amp;sup2; + v&lt;sub&gt;&amp;epsilon;&lt;/sub&gt;&amp;sup2;) genommen.</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Controller</source>
+        <translation>Regler</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Mass-centre offsets</source>
+        <translation>Versatz der Massenmittelpunkte</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Friction</source>
+        <translation>Reibung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bodies and start (advanced: applies on reset)</source>
+        <translation>Körper und Start (für Fortgeschrittene: wirkt beim Zurücksetzen)</translation>
+    </message>
+    <message>
+        <location line="+81"/>
+        <source>Defaults</source>
+        <translation>Standardwerte</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Back to the current preset&apos;s values for this group</source>
+        <translation>Zurück zu den Werten der aktuellen Voreinstellung für diese Gruppe</translation>
+    </message>
+    <message>
+        <location line="+61"/>
+        <source>%1 = %2 was not applied (%3). %1 stays %4.</source>
+        <translation>%1 = %2 wurde nicht übernommen (%3). %1 bleibt %4.</translation>
+    </message>
+</context>
+<context>
+    <name>gyro::ui::PlotPanel</name>
+    <message>
+        <location filename="../ui/plotpanel.cpp" line="+125"/>
+        <source>Position of the centre</source>
+        <translation>Lage des Mittelpunkts</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Gyro case rate ω₂₀ (nutation)</source>
+        <translation>Drehrate ω₂₀ des Kreiselgehäuses (Nutation)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Tilt η of the gyro axis</source>
+        <translation>Neigung η der Kreiselachse</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Angular momentum H about the contact</source>
+        <translation>Drehimpuls H um den Kontaktpunkt</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Mechanical energy</source>
+        <translation>Mechanische Energie</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>energy</source>
+        <translation>Energie</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Contact forces</source>
+        <translation>Kontaktkräfte</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>normal λΦ</source>
+        <translation>normal λΦ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>|friction|</source>
+        <translation>|Reibung|</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>limit μλΦ</source>
+        <translation>Grenze μλΦ</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Freeze plots</source>
+        <translation>Diagramme anhalten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stop the scrolling: drag and zoom a plot to inspect the history</source>
+        <translation>Das Mitlaufen anhalten: ein Diagramm ziehen und zoomen, um den Verlauf anzusehen</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Length of the rolling time window</source>
+        <translation>Länge des mitlaufenden Zeitfensters</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Window</source>
+        <translation>Fenster</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>t (s)</source>
+        <translation>t (s)</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>pinned reference</source>
+        <translation>angeheftete Referenz</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Path of the contact (top view)</source>
+        <translation>Bahn des Kontaktpunkts (Draufsicht)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Gyro-axis tip on the floor plane</source>
+        <translation>Spitze der Kreiselachse in der Bodenebene</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>axis x</source>
+        <translation>Achse x</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>axis y</source>
+        <translation>Achse y</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Save this plot as PNG...</source>
+        <translation>Dieses Diagramm als PNG speichern...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save this plot as SVG...</source>
+        <translation>Dieses Diagramm als SVG speichern...</translation>
+    </message>
+</context>
+<context>
+    <name>gyro::ui::SceneKey</name>
+    <message>
+        <location filename="../ui/scenekey.cpp" line="+37"/>
+        <source> gyro axis</source>
+        <translation> Kreiselachse</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> shell&apos;s angular velocity ω&lt;sub&gt;10&lt;/sub&gt; (from its surface)</source>
+        <translation> Winkelgeschwindigkeit ω&lt;sub&gt;10&lt;/sub&gt; der Schale (von ihrer Oberfläche aus)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> angular momentum H about the contact (beside the sphere)</source>
+        <translation> Drehimpuls H um den Kontaktpunkt (neben der Kugel)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> path of the contact</source>
+        <translation> Bahn des Kontaktpunkts</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> pinned run&apos;s path</source>
+        <translation> Bahn des angehefteten Laufs</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> the contact slips</source>
+        <translation> der Kontakt gleitet</translation>
+    </message>
+</context>
+<context>
+    <name>gyro::ui::SimulationWorker</name>
+    <message>
+        <location filename="../ui/simulationworker.cpp" line="+120"/>
+        <source>the session</source>
+        <translation>die Sitzung</translation>
+    </message>
+    <message>
+        <location line="+54"/>
+        <source>a change of the opened session at t = %1 s was refused: %2</source>
+        <translation>eine Änderung der geöffneten Sitzung bei t = %1 s wurde abgelehnt: %2</translation>
+    </message>
+    <message>
+        <location line="+145"/>
+        <source>end of %1 (%2 s): Play continues</source>
+        <translation>Ende von %1 (%2 s): Abspielen setzt fort</translation>
+    </message>
+</context>
+</TS>
