@@ -6,9 +6,13 @@
 #include <QJsonDocument>
 #include <QJsonParseError>
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <initializer_list>
+#include <map>
+#include <string>
+#include <vector>
 
 namespace gyro {
 
@@ -66,6 +70,39 @@ void refuseControlCharacters(const QByteArray& bytes) {
     }
 }
 
+// JSON leaves a key given twice in one object to the reader; Qt keeps the last, so that
+// {"mu": 0.5, ..., "mu": 5} would run with 5 unseen. Refused here, naming the key and both places.
+// Keys are compared as written (an escape such as \u0061 for "a" is not decoded).
+void refuseDuplicateKeys(const QByteArray& bytes) {
+    struct Level {
+        bool object;
+        std::map<std::string, int> keys;  // key -> offset of its first appearance
+    };
+    std::vector<Level> levels;
+    for (int i = 0; i < bytes.size(); ++i) {
+        const char c = bytes[i];
+        if (c == '{' || c == '[') {
+            levels.push_back({c == '{', {}});
+        } else if (c == '}' || c == ']') {
+            if (!levels.empty()) levels.pop_back();
+        } else if (c == '"') {
+            const int start = i;
+            std::string text;
+            for (++i; i < bytes.size() && bytes[i] != '"'; ++i) {
+                if (bytes[i] == '\\' && i + 1 < bytes.size()) text += bytes[i++];
+                text += bytes[i];
+            }
+            int next = i + 1;
+            while (next < bytes.size() && std::isspace(static_cast<unsigned char>(bytes[next]))) ++next;
+            if (levels.empty() || !levels.back().object || next >= bytes.size() || bytes[next] != ':') continue;
+            const auto [first, isNew] = levels.back().keys.emplace(text, start);
+            if (!isNew)
+                throw InputError(position(bytes, start) + ": the key '" + text + "' is given twice in one object (first at " +
+                                 position(bytes, first->second) + "); give each key once");
+        }
+    }
+}
+
 QJsonObject parseObject(const QByteArray& bytes) {
     refuseControlCharacters(bytes);
     QJsonParseError error;
@@ -74,6 +111,7 @@ QJsonObject parseObject(const QByteArray& bytes) {
         throw InputError(position(bytes, error.offset) + ": " + str(error.errorString()) +
                          (error.offset >= bytes.size() - 1 ? " (is the file cut short?)" : ""));
     if (!doc.isObject()) throw InputError("line 1: the file must hold one JSON object { ... }");
+    refuseDuplicateKeys(bytes);  // after the parse: the text is well-formed JSON here
     return doc.object();
 }
 

@@ -233,6 +233,9 @@ void TestFiles::malformedSessionIsRefused_data() {
         << with([](QJsonObject& o) { o["integrator"] = QJsonObject{{"stepper", "dopri5"}, {"rtol", 1e-8}, {"atol", 1e-10}, {"dt", 1e-3}, {"order", 5}}; })
         << "integrator.order: unknown key (allowed: stepper, rtol, atol, dt)";
     QTest::newRow("unknown key of a change") << timelineWith(0, "when", 3.0) << "timeline[0].when: unknown key (allowed: t, kind, set, integrator)";
+    // Qt's parser keeps the last of a key given twice: the first value would go unseen.
+    QTest::newRow("key given twice") << QByteArray(full).replace("\"preset\": \"case3\"", "\"preset\": \"case3\", \"preset\": \"case1\"")
+                                     << "the key 'preset' is given twice in one object (first at line ";
     QTest::newRow("change makes the set unphysical") << timelineWith(0, "set", QJsonObject{{"mu", 0.1}})
                                                      << "timeline[0]: the set after this change is not allowed";
 }
@@ -259,6 +262,9 @@ void TestFiles::malformedParameterSetIsRefused_data() {
     };
     QTest::newRow("a session, not a set") << json(validSessionJson()) << "format: 'gyrosphere-session' is not a gyrosphere parameter set";
     QTest::newRow("no name") << with([](QJsonObject& o) { o.remove("name"); }) << "name: missing";
+    QTest::newRow("parameter given twice")
+        << QByteArray(json(base)).replace("\"mu\": 0.8", "\"mu\": 0.8, \"mu\": 5")
+        << "the key 'mu' is given twice in one object";
     QTest::newRow("empty name") << with([](QJsonObject& o) { o["name"] = ""; }) << "name: must not be empty";
     QTest::newRow("negative duration") << with([](QJsonObject& o) { o["duration"] = -1; })
                                        << "duration: duration = -1 is out of range (allowed: a time in s in [0, 1000000])";
