@@ -9,6 +9,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_AUTOMOC ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+include(GNUInstallDirs)
+# gyrosphere's own shared libraries are private to it: installed in lib/gyrosphere, found
+# through the run path relative to the program ($ORIGIN), never on the system's library path.
+set(GYRO_INSTALL_PRIVATE_LIBDIR ${CMAKE_INSTALL_LIBDIR}/gyrosphere)
+file(RELATIVE_PATH GYRO_INSTALL_BIN_TO_LIB /${CMAKE_INSTALL_BINDIR} /${GYRO_INSTALL_PRIVATE_LIBDIR})
+file(RELATIVE_PATH GYRO_BUILD_BIN_TO_LIB ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${CMAKE_LIBRARY_OUTPUT_DIRECTORY})
 add_compile_options(-Wall -Wextra)
 
 # ThreadSanitizer build for the threaded GUI tests: cmake -B build-tsan -DGYRO_TSAN=ON
@@ -39,34 +46,55 @@ find_package(Boost 1.74 REQUIRED)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL PrintSupport Svg 3DCore 3DRender 3DExtras 3DInput 3DLogic Test)
 find_package(QCustomPlotQt6 REQUIRED)
 
+# The program is split so that a headless run loads Qt Core alone:
+#   gyrosphere_core   libgyrosphere-core.so    the physics and the simulation (Eigen, odeint; no Qt)
+#   gyrosphere_files  libgyrosphere-files.so   session and parameter files, presets (Qt Core)
+#   gyrosphere_app    static, in the program   command line, headless runner, sweeps
+#   gyrosphere_ui     static, in the window    window, 3D view, plots, figures (Widgets, Qt3D, QCustomPlot)
+#   gyrosphere_window libgyrosphere-window.so  gyrosphere_ui and its entry points (app/windowlibrary.h),
+#                                              loaded with dlopen for a window, --screenshot or --figures
+# core and files are shared libraries so that the program and the window use one copy of them
+# (one parameter table, one list of temporary files to remove on a signal).
+
 # The physics and the simulation: Eigen and Boost.Odeint only, no Qt.
-add_library(gyrosphere_core STATIC
+add_library(gyrosphere_core SHARED
   core/parameters.cpp core/model.cpp core/steppers.cpp core/simulation.cpp core/export.cpp core/session.cpp
   core/runsettings.cpp)
 target_include_directories(gyrosphere_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(gyrosphere_core PUBLIC Eigen3::Eigen Boost::headers)
 
 # Session and parameter-set files (Qt Core's JSON) and the presets, shipped as such files.
-add_library(gyrosphere_files STATIC core/fileio.cpp core/sessionfile.cpp core/presets.cpp)
+add_library(gyrosphere_files SHARED core/fileio.cpp core/sessionfile.cpp core/presets.cpp)
 target_link_libraries(gyrosphere_files PUBLIC gyrosphere_core Qt6::Core)
 target_compile_definitions(gyrosphere_files PUBLIC GYROSPHERE_VERSION="${PROJECT_VERSION}")
 file(GLOB GYRO_PRESET_FILES RELATIVE ${CMAKE_SOURCE_DIR} CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/resources/presets/*.json)
 qt_add_resources(gyrosphere_files "presets" PREFIX "/presets" BASE resources/presets FILES ${GYRO_PRESET_FILES})
-
+set_target_properties(gyrosphere_core PROPERTIES OUTPUT_NAME gyrosphere-core)
+set_target_properties(gyrosphere_files PROPERTIES OUTPUT_NAME gyrosphere-files)
 
 # The window: 3D view, plots, sliders and the paced simulation thread.
 add_library(gyrosphere_ui STATIC
   ui/simulationworker.cpp ui/plotpanel.cpp ui/parameterpanel.cpp ui/qt3dscene.cpp ui/cameracontroller.cpp ui/scenekey.cpp ui/wheelguard.cpp ui/scenematerials.cpp ui/mainwindow.cpp ui/figures.cpp ui/aboutdialog.cpp)
 target_link_libraries(gyrosphere_ui PUBLIC gyrosphere_files Qt6::Widgets Qt6::Svg Qt6::OpenGL Qt6::3DCore Qt6::3DRender
   Qt6::3DExtras Qt6::3DInput Qt6::3DLogic QCustomPlotQt6::QCustomPlotQt6)
+set_target_properties(gyrosphere_ui PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into the window's library
 qt_add_resources(gyrosphere_ui "icons" PREFIX "/icons" BASE resources/icons FILES resources/icons/gyrosphere.svg)
 
-# The command line, the headless runner (figures drawn by the window's plots) and sweeps.
-add_library(gyrosphere_app STATIC app/cli.cpp app/headless.cpp app/sweep.cpp)
-target_link_libraries(gyrosphere_app PUBLIC gyrosphere_ui)
+# The command line, the headless runner and sweeps: Qt Core only. Figures and the window are
+# reached through the window's library (app/windowlibrary.h).
+add_library(gyrosphere_app STATIC app/cli.cpp app/headless.cpp app/sweep.cpp app/windowlibrary.cpp)
+target_link_libraries(gyrosphere_app PUBLIC gyrosphere_files ${CMAKE_DL_LIBS})
+target_compile_definitions(gyrosphere_app PRIVATE GYRO_WINDOW_LIBRARY_INSTALLED="${GYRO_INSTALL_BIN_TO_LIB}"
+  GYRO_WINDOW_LIBRARY_BUILD="${GYRO_BUILD_BIN_TO_LIB}")
 
-add_executable(gyrosphere app/main.cpp app/gui.cpp)
-target_link_libraries(gyrosphere PRIVATE gyrosphere_app gyrosphere_ui)
+# The window's library: the window, --run-for / --screenshot, and the figures.
+add_library(gyrosphere_window MODULE app/gui.cpp app/windowentry.cpp)
+target_link_libraries(gyrosphere_window PRIVATE gyrosphere_ui)
+set_target_properties(gyrosphere_window PROPERTIES OUTPUT_NAME gyrosphere-window PREFIX lib)
+
+add_executable(gyrosphere app/main.cpp)
+target_link_libraries(gyrosphere PRIVATE gyrosphere_app)
+add_dependencies(gyrosphere gyrosphere_window)  # building the program builds its window
 
 # cmake --install, the desktop entry, AppStream metadata, icons, the man page and the Debian package.
 include(cmake/install.cmake)

@@ -3,8 +3,8 @@
 #include "atomicfile.h"
 
 #include "sweep.h"
+#include "windowlibrary.h"
 #include "core/session.h"
-#include "ui/figures.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -59,7 +59,8 @@ int runHeadless(const CommandLine& cl, std::ostream& stdOut, std::ostream& err) 
 
     if (!cl.figuresDir.empty()) {
         std::string error;
-        if (!ui::prepareFigureFolder(cl.figuresDir, error)) throw InputError("option --figures: " + error);
+        // Loaded before the run: a missing window library stops it before any work is done.
+        if (!windowLibrary().prepareFigureFolder(cl.figuresDir, error)) throw InputError("option --figures: " + error);
     }
     std::vector<Sample> kept;  // for the figures
     bool haveFirst = false;
@@ -178,7 +179,7 @@ int runHeadless(const CommandLine& cl, std::ostream& stdOut, std::ostream& err) 
     WriteError error;
     if (!csv.commit(error)) failed("--csv", error);
     if (!cl.figuresDir.empty())
-        for (const WriteError& e : ui::writeFigures(kept, sim.parameters(), cl.figuresDir)) failed("--figures", e);
+        for (const WriteError& e : windowLibrary().writeFigures(kept, sim.parameters(), cl.figuresDir)) failed("--figures", e);
     if (!summary.commit(error)) failed("--summary", error);
     if (early) err << "gyrosphere: the run stopped early: " << sim.stopReason() << "\n";
     if (failure != kExitOk) return failure;

@@ -1,16 +1,13 @@
 // gyrosphere's entry point: the command line, the headless runner, sweeps and the window.
 #include "cli.h"
-#include "gui.h"
 #include "headless.h"
+#include "windowlibrary.h"
 #include "core/fileio.h"
-
-#include <QApplication>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <memory>
 #include <iostream>
 
 int main(int argc, char** argv) {
@@ -47,15 +44,12 @@ int main(int argc, char** argv) {
                          "--headless, under xvfb-run, or with QT_QPA_PLATFORM=offscreen\n";
             return app::kExitBadInput;
         }
-        return app::runGui(argc, argv, cl);
-    }
-    // Figures are drawn by the window's plotting code, which needs an application object; the
-    // offscreen platform needs no display.
-    std::unique_ptr<QApplication> figures;
-    if (!cl.figuresDir.empty()) {
-        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-        figures = std::make_unique<QApplication>(argc, argv);
-        app::keepNumbersInCLocale();
+        try {
+            return app::windowLibrary().runWindow(argc, argv, cl);
+        } catch (const IoError& e) {
+            std::cerr << "gyrosphere: error: " << e.what() << "\n";
+            return app::kExitIoFailure;
+        }
     }
     int code = app::kExitOk;
     try {

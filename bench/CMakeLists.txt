@@ -1,6 +1,9 @@
 # `cmake --build build --target bench` builds and runs the benchmark and prints its figures.
 add_executable(gyrosphere_bench bench.cpp)
 target_link_libraries(gyrosphere_bench PRIVATE gyrosphere_app)
+# The start-up and sweep figures start the program itself.
+target_compile_definitions(gyrosphere_bench PRIVATE GYROSPHERE_EXE="$<TARGET_FILE:gyrosphere>")
+add_dependencies(gyrosphere_bench gyrosphere)
 add_custom_target(bench COMMAND gyrosphere_bench DEPENDS gyrosphere_bench USES_TERMINAL)
 
 # `cmake --build build --target bench_gui` runs the window benchmark under a virtual display.

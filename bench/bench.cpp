@@ -1,5 +1,8 @@
-// gyrosphere's benchmark: nanoseconds per right-hand-side evaluation and the cost of each
-// reference case at rtol 1e-8. Medians over repeated runs (the machines are shared and noisy).
+// gyrosphere's benchmark: nanoseconds per right-hand-side evaluation, the cost of each reference
+// case at rtol 1e-8, the program's start-up as a process, and sweeps. Medians over repeated runs
+// (the machines are shared and noisy); each figure is printed beside its target.
+//
+// usage: gyrosphere_bench [--exe PATH]   (PATH: the program to start; default: this build's)
 #include "app/sweep.h"
 #include "core/presets.h"
 #include "core/simulation.h"
@@ -7,10 +10,19 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <sstream>
+#include <string>
 #include <thread>
 #include <vector>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char** environ;
 
 using namespace gyro;
 using Clock = std::chrono::steady_clock;
@@ -53,16 +65,52 @@ double nsPerEvaluation(ContactMode mode, const State& x, const Parameters& p) {
     return median(runs);
 }
 
+// Wall time of one start of the program, to its exit (output to /dev/null); -1 if it failed.
+double processMs(const std::string& exe, const std::vector<std::string>& args) {
+    std::vector<char*> argv{const_cast<char*>(exe.c_str())};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t files;
+    posix_spawn_file_actions_init(&files);
+    posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&files, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+    const auto start = Clock::now();
+    pid_t pid = 0;
+    const int spawned = posix_spawn(&pid, exe.c_str(), &files, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&files);
+    if (spawned != 0) return -1;
+    int status = 0;
+    if (waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return -1;
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// Median of n starts, after two that warm the page cache; -1 if any failed.
+double medianProcessMs(const std::string& exe, const std::vector<std::string>& args, int n) {
+    std::vector<double> runs;
+    for (int i = 0; i < n + 2; ++i) {
+        const double ms = processMs(exe, args);
+        if (ms < 0) return -1;
+        if (i >= 2) runs.push_back(ms);
+    }
+    return median(runs);
+}
+
+const char* verdict(double value, double target) { return value >= 0 && value < target ? "met" : "NOT met"; }
+
 }  // namespace
 
-int main() {
-    std::printf("gyrosphere benchmark (medians of 7 runs)\n\n");
+int main(int argc, char** argv) {
+    std::string exe = GYROSPHERE_EXE;
+    for (int i = 1; i + 1 < argc; ++i)
+        if (std::strcmp(argv[i], "--exe") == 0) exe = argv[i + 1];
+    std::printf("gyrosphere benchmark (medians of 7 runs unless said)\n\n");
     const Parameters p3 = presetParameters(*findPreset("case3"));
     const State x = case3State();
     std::printf("right-hand side, one evaluation (Case 3 state at t = 20 s):\n");
-    std::printf("  stick (13x13 contact system)      %8.0f ns\n", nsPerEvaluation(ContactMode::Stick, x, p3));
-    std::printf("  slip (11x11 contact system)       %8.0f ns\n", nsPerEvaluation(ContactMode::Slip, x, p3));
-    std::printf("  frictionless (11x11)              %8.0f ns\n\n", nsPerEvaluation(ContactMode::Frictionless, x, p3));
+    const double stick = nsPerEvaluation(ContactMode::Stick, x, p3), slip = nsPerEvaluation(ContactMode::Slip, x, p3);
+    std::printf("  stick                             %8.0f ns   target < 400 ns: %s\n", stick, verdict(stick, 400));
+    std::printf("  slip                              %8.0f ns   target < 400 ns: %s\n", slip, verdict(slip, 400));
+    std::printf("  frictionless                      %8.0f ns\n\n", nsPerEvaluation(ContactMode::Frictionless, x, p3));
 
     std::printf("reference cases, dopri5, rtol 1e-8, atol 1e-10:\n");
     std::printf("  %-6s %10s %12s %8s %14s %14s\n", "case", "simulated", "wall (ms)", "steps", "evaluations",
@@ -85,10 +133,41 @@ int main() {
             evaluations = sim.evaluations();
         }
         const double wall = median(walls);
-        std::printf("  %-6s %8.0f s %12.1f %8ld %14ld %14.0f\n", name, preset.duration, wall, steps, evaluations,
+        std::printf("  %-6s %8.0f s %12.1f %8ld %14ld %14.0f", name, preset.duration, wall, steps, evaluations,
                     wall * 1e6 / static_cast<double>(evaluations));
+        if (std::strcmp(name, "case3") == 0) std::printf("   target < 50 ms: %s", verdict(wall, 50));
+        std::printf("\n");
     }
-    std::printf("\ntargets: one evaluation under 2000 ns; case3 under 200 ms of wall time\n");
+
+    std::printf("\nthe program as a process (%s), medians of 21 starts:\n", exe.c_str());
+    const double version = medianProcessMs(exe, {"--version"}, 21);
+    const double headless = medianProcessMs(exe, {"--headless", "--preset", "case1", "--duration", "0.01"}, 21);
+    std::printf("  gyrosphere --version              %8.1f ms   target < 15 ms: %s\n", version, verdict(version, 15));
+    std::printf("  headless start (case1, 0.01 s)    %8.1f ms   target < 15 ms: %s\n", headless, verdict(headless, 15));
+    const double case3Process = medianProcessMs(exe, {"--headless", "--preset", "case3", "--rtol", "1e-8", "--atol", "1e-10"}, 5);
+    std::printf("  headless case3, rtol 1e-8         %8.1f ms   (median of 5)\n", case3Process);
+
+    // A sweep of 1,000 short runs (case1, 0.5 s, each with its CSV and session) in one command
+    // with two jobs, against 1,000 times one such run started as a process of its own.
+    {
+        const std::string dir = (std::filesystem::temp_directory_path() / "gyrosphere-bench-sweep1000").string();
+        const std::vector<std::string> single{"--headless", "--preset", "case1", "--duration", "0.5", "--csv",
+                                              dir + "-single.csv"};
+        const double one = medianProcessMs(exe, single, 21);
+        std::vector<double> sweeps;
+        for (int rep = 0; rep < 3; ++rep) {
+            std::filesystem::remove_all(dir);
+            sweeps.push_back(processMs(exe, {"--headless", "--preset", "case1", "--duration", "0.5", "--sweep",
+                                             "mu_k=0.1:0.6:1000", "--jobs", "2", "--out-dir", dir}) / 1000.0);
+        }
+        std::filesystem::remove_all(dir);
+        std::filesystem::remove(dir + "-single.csv");
+        const double sweep = median(sweeps);
+        if (one < 0 || *std::min_element(sweeps.begin(), sweeps.end()) < 0) std::printf("\nsweep of 1,000 runs: FAILED\n");
+        else std::printf("\nsweep of 1,000 case1 runs of 0.5 s, --jobs 2 (median of 3): %.2f s; 1,000 x one run as a "
+                    "process (%.1f ms): %.2f s; ratio %.2f\n",
+                    sweep, one, one, sweep / one);
+    }
 
     // A sweep of four Case 3 runs, one at a time and two at a time, alternated (medians of 3).
     const std::string dir = (std::filesystem::temp_directory_path() / "gyrosphere-bench-sweep").string();

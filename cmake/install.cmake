@@ -7,6 +7,12 @@ set(GYRO_APP_ID org.gyrosphere.gyrosphere)
 set(GYRO_PROJECT_URL "https://gyrosphere.org" CACHE STRING "The project's public address, for the AppStream metadata")
 
 install(TARGETS gyrosphere RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The private libraries (see CMakeLists.txt) in lib/gyrosphere: the program finds them, and the
+# window's library, relative to itself.
+install(TARGETS gyrosphere_core gyrosphere_files LIBRARY DESTINATION ${GYRO_INSTALL_PRIVATE_LIBDIR} NAMELINK_SKIP)
+install(TARGETS gyrosphere_window LIBRARY DESTINATION ${GYRO_INSTALL_PRIVATE_LIBDIR})
+set_target_properties(gyrosphere PROPERTIES INSTALL_RPATH "$ORIGIN/${GYRO_INSTALL_BIN_TO_LIB}")
+set_target_properties(gyrosphere_core gyrosphere_files gyrosphere_window PROPERTIES INSTALL_RPATH "$ORIGIN")
 # The presets as data: an installed program reads them from PREFIX/share/gyrosphere/presets.
 install(FILES ${GYRO_PRESET_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/gyrosphere/presets)
 install(FILES resources/desktop/${GYRO_APP_ID}.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
@@ -49,6 +55,9 @@ live plots and sliders for every parameter, exact session replay, export and swe
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# dpkg-shlibdeps reads the program and every library, the window's too; gyrosphere's own
+# libraries, which no other package provides, are found where they were built.
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS ${CMAKE_LIBRARY_OUTPUT_DIRECTORY})
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_MAINTAINER "The gyrosphere developers <gyrosphere@gyrosphere.org>")
 set(CPACK_DEBIAN_PACKAGE_HOMEPAGE ${GYRO_PROJECT_URL})

@@ -53,6 +53,12 @@ endif()
 
 gyro_add_test(test_files gyrosphere_app)
 
+# A headless run loads no window library; --figures loads libgyrosphere-window.so; without it the
+# window fails with exit 4 and a message.
+gyro_add_test(test_windowlibrary Qt6::Core)
+target_compile_definitions(test_windowlibrary PRIVATE GYROSPHERE_EXE="$<TARGET_FILE:gyrosphere>")
+add_dependencies(test_windowlibrary gyrosphere)
+
 # The window's run, saved and exported, against the headless replay of its session.
 gyro_add_test(test_replay gyrosphere_ui)
 target_compile_definitions(test_replay PRIVATE GYROSPHERE_EXE="$<TARGET_FILE:gyrosphere>")

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Installs gyrosphere into a scratch prefix and checks it like a distribution would: the files
 in their places, desktop-file-validate and appstreamcli on them, the man page against --help,
-an installed run that finds its presets; then the Debian package: built by cpack, unpacked with
+an installed run that finds its presets and loads no window library, the window's library found
+in lib/gyrosphere by --figures; then the Debian package: built by cpack, unpacked with
 dpkg -x, its dependencies computed from the binary, and a run from the unpacked tree.
 
 usage: install_check.py BUILD-DIR
@@ -67,9 +68,29 @@ def check_tree(root, label):
     out = run(["groff", "-man", "-Tutf8", "-ww", "-z", manpage])
     expect(out.returncode == 0 and not out.stderr.strip(), f"{label}: groff renders the man page without warnings {out.stderr.strip()}")
 
+    private = os.path.join(root, "lib", "gyrosphere")
+    for name in ("libgyrosphere-core.so", "libgyrosphere-files.so", "libgyrosphere-window.so"):
+        expect(os.path.isfile(os.path.join(private, name)), f"{label}: lib/gyrosphere/{name} installed")
+    for binary in (exe, os.path.join(private, "libgyrosphere-window.so")):
+        out = run(["ldd", binary])
+        missing = [l.strip() for l in out.stdout.splitlines() if "not found" in l]
+        expect(out.returncode == 0 and not missing, f"{label}: every library of {os.path.relpath(binary, root)} is found {missing}")
+
     with tempfile.TemporaryDirectory() as work:
-        out = run([exe, "--headless", "--preset", "case1", "--duration", "1", "--csv", os.path.join(work, "c.csv")], cwd=work)
+        env = dict(os.environ, LD_DEBUG="libs")
+        out = run([exe, "--headless", "--preset", "case1", "--duration", "1", "--csv", os.path.join(work, "c.csv")], cwd=work, env=env)
         expect(out.returncode == 0 and "finished at t = 1 s" in out.stdout, f"{label}: installed --headless --preset case1 runs")
+        loaded = re.findall(r"calling init: (\S+)", out.stderr)
+        window = [os.path.basename(l) for l in loaded if re.search(r"Qt6(Gui|Widgets|3D)|qcustomplot|gyrosphere-window", l)]
+        expect(any("libgyrosphere-core.so" in l for l in loaded) and not window,
+               f"{label}: the headless run loads its own libraries and no window library {window}")
+        env = dict(os.environ, QT_QPA_PLATFORM="offscreen", LD_DEBUG="libs")
+        figures = os.path.join(work, "figures")
+        out = run([exe, "--headless", "--preset", "case1", "--duration", "0.5", "--figures", figures], cwd=work, env=env)
+        pngs = sorted(f for f in os.listdir(figures) if f.endswith(".png")) if os.path.isdir(figures) else []
+        window = [os.path.realpath(l) for l in re.findall(r"calling init: (\S+)", out.stderr) if l.endswith("libgyrosphere-window.so")]
+        expect(out.returncode == 0 and len(pngs) >= 5 and window and window[0].startswith(os.path.realpath(private)),
+               f"{label}: --figures finds the window's library in lib/gyrosphere and draws {pngs} {window}")
         # A lab's own preset, dropped into the installed folder, is found by name.
         case1 = open(os.path.join(share, "gyrosphere", "presets", "case1.json"), encoding="utf-8").read()
         lab = re.sub(r'"name"\s*:\s*"case1"', '"name": "lab"', case1)
