@@ -15,6 +15,7 @@
 #include <QTranslator>
 #include <qcustomplot.h>
 
+#include <clocale>
 #include <set>
 
 using namespace gyro;
@@ -79,6 +80,9 @@ private:
 };
 
 void TestTranslation::initTestCase() {
+    // As the program does after making its application (app/gui.cpp, keepNumbersInCLocale): the
+    // application took LC_NUMERIC from LANG, and under de_DE strtod would stop at the point of 0.015.
+    std::setlocale(LC_NUMERIC, "C");
     QCOMPARE(QLocale().language(), QLocale::German);  // LANG=de_DE.UTF-8, from CTest
     ui::MainWindow english(test::presetOptions("case1"));
     m_english = shownTexts(english);
