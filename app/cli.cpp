@@ -89,7 +89,7 @@ CommandLine::SweepAxis parseSweep(const std::string& text) {
 }
 
 // What the program does with the options given; every option applies to some of these.
-enum Mode : unsigned { Window = 1, Run = 2, Replay = 4, Sweep = 8, Info = 16 };
+enum Mode : unsigned { Window = 1, Run = 2, Replay = 4, Sweep = 8, Info = 16, Merge = 32 };
 
 const char* modeName(unsigned mode) {
     switch (mode) {
@@ -97,6 +97,7 @@ const char* modeName(unsigned mode) {
     case Run: return "a headless run";
     case Replay: return "a headless replay of a session (--session)";
     case Sweep: return "a sweep (--sweep)";
+    case Merge: return "a merge of a sweep's runs (--merge)";
     default: return "--list-params and --version";
     }
 }
@@ -108,29 +109,32 @@ struct OptionRule {
 };
 
 const OptionRule kOptions[] = {
-    {"--headless", Run | Replay | Sweep | Info, false},
-    {"--help", Window | Run | Replay | Sweep | Info, false},
+    {"--headless", Run | Replay | Sweep | Merge | Info, false},
+    {"--help", Window | Run | Replay | Sweep | Merge | Info, false},
     {"--version", Info, false},
     {"--list-params", Info, false},
-    {"--preset", Window | Run | Sweep, true},
-    {"--params", Window | Run | Sweep, true},
-    {"--set", Window | Run | Sweep, true},
-    {"--duration", Run | Sweep, true},
-    {"--stepper", Window | Run | Sweep, true},
-    {"--rtol", Window | Run | Sweep, true},
-    {"--atol", Window | Run | Sweep, true},
-    {"--dt", Window | Run | Sweep, true},
-    {"--sample-dt", Window | Run | Sweep, true},
+    {"--preset", Window | Run | Sweep | Merge, true},
+    {"--params", Window | Run | Sweep | Merge, true},
+    {"--set", Window | Run | Sweep | Merge, true},
+    {"--duration", Run | Sweep | Merge, true},
+    {"--stepper", Window | Run | Sweep | Merge, true},
+    {"--rtol", Window | Run | Sweep | Merge, true},
+    {"--atol", Window | Run | Sweep | Merge, true},
+    {"--dt", Window | Run | Sweep | Merge, true},
+    {"--sample-dt", Window | Run | Sweep | Merge, true},
     {"--csv", Run | Replay, true},
     {"--summary", Run | Replay, true},
-    {"--figures", Run | Replay, true},
+    {"--figures", Run | Replay | Sweep | Merge, true},
     {"--run-for", Window, true},
     {"--screenshot", Window, true},
     {"--session", Window | Replay, true},
-    {"--sweep", Sweep, true},
-    {"--jobs", Sweep, true},
+    {"--sweep", Sweep | Merge, true},
+    {"--jobs", Sweep | Merge, true},
     {"--out-dir", Sweep, true},
-    {"--resume", Sweep, false},
+    {"--resume", Sweep | Merge, false},
+    {"--emit-jobs", Sweep, true},
+    {"--shard", Sweep, true},
+    {"--merge", Merge, true},
 };
 
 const OptionRule* findOption(const std::string& name) {
@@ -141,14 +145,19 @@ const OptionRule* findOption(const std::string& name) {
 
 // Why an option does not apply in a mode, where a plain "does not apply" would leave the user guessing.
 std::string hint(const std::string& option, unsigned mode) {
-    if (option == "--jobs" || option == "--out-dir" || option == "--resume")
+    if (mode == Merge && option == "--out-dir") return "--merge DIR names the sweep's folder";
+    if (mode == Merge && (option == "--emit-jobs" || option == "--shard"))
+        return "a merge gathers the runs that a sweep's shards or job list made; run those without --merge";
+    if (option == "--merge" && mode == Window) return "a merge needs --headless";
+    if (option == "--jobs" || option == "--out-dir" || option == "--resume" || option == "--emit-jobs" ||
+        option == "--shard")
         return "it belongs to a sweep: add --sweep NAME=...";
     if (option == "--run-for" || option == "--screenshot")
         return "it belongs to the window: leave out --headless (a headless run's length is --duration)";
     if (option == "--duration" && mode == Window) return "the window runs until paused: --run-for S runs it S seconds";
     if ((option == "--csv" || option == "--summary" || option == "--figures") && mode == Window)
         return "it belongs to --headless runs; the window exports from its File menu";
-    if ((option == "--csv" || option == "--summary" || option == "--figures") && mode == Sweep)
+    if ((option == "--csv" || option == "--summary") && (mode == Sweep || mode == Merge))
         return "a sweep writes each run's CSV and session, and sweep.csv, into --out-dir";
     if (mode == Replay) return "the session fixes the preset, parameters, integrator and duration";
     if (option == "--sweep") return "a sweep needs --headless";
@@ -196,10 +205,12 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
         if (rule == nullptr) throw InputError("unknown option '" + args[i] + "' (see --help)");
         if (hasInlineValue && !rule->takesValue) throw InputError("option " + arg + " takes no value");
         given.push_back(rule->name);
+        const std::size_t optionIndex = cl.options.size();
+        cl.options.emplace_back(rule->name, "");
         const auto next = [&]() -> std::string {
-            if (hasInlineValue) return value;
-            if (i + 1 >= args.size()) throw InputError("option " + arg + " needs a value (see --help)");
-            return args[++i];
+            if (!hasInlineValue && i + 1 >= args.size()) throw InputError("option " + arg + " needs a value (see --help)");
+            cl.options[optionIndex].second = hasInlineValue ? value : args[++i];
+            return cl.options[optionIndex].second;
         };
         const auto setting = [&](const char* name) {
             const std::string text = next();
@@ -239,11 +250,25 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
             cl.jobs = static_cast<int>(parseCount("option --jobs:", next(), 1, 256, "a whole number of parallel runs, 1 to 256"));
         else if (arg == "--out-dir") cl.outDir = next();
         else if (arg == "--resume") cl.resume = true;
+        else if (arg == "--emit-jobs") cl.emitJobsPath = next();
+        else if (arg == "--merge") cl.mergeDir = next();
+        else if (arg == "--shard") {
+            const std::string text = next();
+            const std::string where = "option --shard '" + text + "'";
+            const auto slash = text.find('/');
+            if (slash == std::string::npos)
+                throw InputError(where + ": expected K/N, slice K of N (1 <= K <= N), for example 2/3");
+            cl.shards = parseCount(where + ": N", text.substr(slash + 1), 1, kMaxSweepRuns,
+                                   "a whole number of slices from 1 to the sweep's number of runs");
+            const std::string allowed = "a whole number from 1 to N = " + std::to_string(cl.shards);
+            cl.shard = parseCount(where + ": K", text.substr(0, slash), 1, cl.shards, allowed.c_str());
+        }
     }
     if (cl.help) return cl;
     const unsigned mode = cl.listParams || cl.version ? Info
                           : !cl.headless             ? Window
                           : !cl.sessionPath.empty()  ? Replay
+                          : !cl.mergeDir.empty()     ? Merge
                           : !cl.sweepTexts.empty()   ? Sweep
                                                      : Run;
     checkOptionsApply(given, mode);
@@ -255,6 +280,20 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
                std::end(choosesRun);
     });
     const auto wasGiven = [&](const char* o) { return std::find(given.begin(), given.end(), o) != given.end(); };
+    if (!cl.emitJobsPath.empty())
+        for (const char* other : {"--shard", "--resume", "--jobs", "--figures"})
+            if (wasGiven(other))
+                throw InputError(std::string("option --emit-jobs: ") + other +
+                                 " cannot be given with it: it writes the plan and the runs' command lines and runs "
+                                 "nothing (the engine that runs the lines decides how many at a time; --merge draws "
+                                 "the figures)");
+    if (mode == Merge && cl.runGiven && cl.sweepTexts.empty())
+        throw InputError("option --merge: the options that choose the run (--preset, --params, --set, --duration, "
+                         "the integrator options) describe a sweep: give its --sweep too, or leave them out (the "
+                         "folder's plan.json holds the sweep)");
+    if (cl.shards > 0 && wasGiven("--figures"))
+        throw InputError("option --shard: --figures cannot be given with it: a slice has part of the results; "
+                         "--merge DIR --figures FIG draws the whole sweep");
     if (!cl.sessionPath.empty()) {
         if (wasGiven("--preset") || wasGiven("--params") || wasGiven("--set") || wasGiven("--duration") ||
             wasGiven("--stepper") || wasGiven("--rtol") || wasGiven("--atol") || wasGiven("--dt") ||
@@ -332,7 +371,16 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
                              "each with its own --out-dir)");
         }
     }
-    if (!cl.sweep.empty() && cl.outDir.empty()) throw InputError("option --sweep needs --out-dir DIR for the runs' files");
+    if (!cl.figuresDir.empty() && cl.sweep.size() > 2)
+        throw InputError("option --figures: a sweep over " + std::to_string(cl.sweep.size()) +
+                         " parameters has no figures (one swept parameter: each result against it; two: a heat map "
+                         "of each result)");
+    if (!cl.sweep.empty() && cl.outDir.empty() && mode == Sweep)
+        throw InputError("option --sweep needs --out-dir DIR for the runs' files");
+    if (cl.shards > 0 && static_cast<double>(cl.shards) > runs)
+        throw InputError("option --shard '" + std::to_string(cl.shard) + "/" + std::to_string(cl.shards) + "': N = " +
+                         std::to_string(cl.shards) + " slices of a sweep of " + formatNumber(runs) +
+                         " runs (allowed: N from 1 to " + formatNumber(runs) + ", at least one run a slice)");
     return cl;
 }
 
@@ -346,7 +394,9 @@ std::string helpText() {
          "             [--csv FILE] [--summary FILE] [--figures DIR] [--params FILE]\n"
          "  gyrosphere --headless --session FILE [--csv FILE] [--summary FILE] [--figures DIR]\n"
          "  gyrosphere --headless [--preset NAME] --sweep NAME=FROM:TO:COUNT|NAME=V1,V2,...\n"
-         "             [--sweep ...]... [--jobs N] --out-dir DIR [--resume]\n"
+         "             [--sweep ...]... [--jobs N] --out-dir DIR [--resume] [--figures DIR]\n"
+         "             [--shard K/N | --emit-jobs FILE]\n"
+         "  gyrosphere --headless --merge DIR [--resume [--jobs N]] [--figures DIR] [sweep options]\n"
          "  gyrosphere --list-params | --help | --version\n\n"
          "options:\n"
          "  --headless         run without a window and write the results\n"
@@ -363,13 +413,22 @@ std::string helpText() {
          "  --screenshot FILE  window: after --run-for, save a PNG of the whole window and exit\n"
          "  --params FILE      start from a parameter-set file (JSON) instead of a preset\n"
          "  --session FILE     replay a saved session exactly (headless), or open it (window)\n"
-         "  --figures DIR      PNG and SVG of the standard plots of the run\n"
+         "  --figures DIR      PNG and SVG of the standard plots of the run; of a sweep or a merge, each\n"
+         "                     result against the swept value, or its heat map over two swept values\n"
          "  --sweep SPEC       run every combination of the swept values (one scalar parameter\n"
          "                     a --sweep); each run's CSV and session, and sweep.csv, go to --out-dir\n"
          "  --jobs N           parallel runs of a sweep (default: one per core)\n"
          "  --out-dir DIR      the folder of a sweep's files (made if missing; one holding another\n"
          "                     sweep's files is refused)\n"
          "  --resume           finish the interrupted sweep in --out-dir: runs already written are kept\n"
+         "  --emit-jobs FILE   write the sweep's plan (--out-dir/plan.json) and into FILE one command\n"
+         "                     line a run, for GNU parallel, HTCondor or a Slurm array; runs nothing\n"
+         "  --shard K/N        run only slice K of N of the sweep (runs K, K+N, K+2N, ...; 1 <= K <= N,\n"
+         "                     N at most the sweep's runs); runs finished before are kept\n"
+         "  --merge DIR        write DIR/sweep.csv from the run files in DIR, checked against\n"
+         "                     DIR/plan.json; missing or unfinished runs are listed (exit 3), and with\n"
+         "                     --resume run again first\n"
+
          "  --list-params      the parameter table (name, symbol, unit, default, range, when it applies)\n"
          "                     and the run-settings table (stepper, rtol, atol, dt, sample_dt, duration)\n"
          "an option that does not apply to the mode (window, headless run, replay, sweep) is refused;\n"

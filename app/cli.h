@@ -37,6 +37,11 @@ struct CommandLine {
     int jobs = 0;                // sweep: parallel runs (0: one per core)
     std::string outDir;          // sweep: where run-NNN.csv, run-NNN.session.json and sweep.csv go
     bool resume = false;         // sweep: finish the interrupted sweep in outDir
+    std::string emitJobsPath;    // sweep: write the plan and one command line a run, run nothing
+    long shard = 0, shards = 0;  // sweep: run only slice `shard` (1-based) of `shards`; 0: every run
+    std::string mergeDir;        // merge: the sweep folder whose run files make its sweep.csv
+    // Every option given, as named in the option table, with its value ("" for a flag), in order.
+    std::vector<std::pair<std::string, std::string>> options;
 
     // Filled by resolve() for a sweep: each axis's parameter and values, in the given order.
     struct SweepAxis {

@@ -3,6 +3,7 @@
 #include "atomicfile.h"
 
 #include "sweep.h"
+#include "sweepmerge.h"
 #include "core/session.h"
 #include "ui/figures.h"
 
@@ -48,6 +49,7 @@ QJsonObject stateJson(const Sample& s) {
 }  // namespace
 
 int runHeadless(const CommandLine& cl, std::ostream& stdOut, std::ostream& err) {
+    if (!cl.mergeDir.empty()) return runMerge(cl, stdOut, err);
     if (!cl.sweep.empty()) return runSweep(cl, stdOut, err);
     if (cl.csvPath == "-" && cl.summaryPath == "-")
         throw InputError("options --csv and --summary: only one of them can be - (standard output)");

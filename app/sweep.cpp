@@ -1,11 +1,11 @@
 #include "sweep.h"
 
 #include "headless.h"
+#include "joblist.h"
+#include "sweepfolder.h"
 #include "core/export.h"
-#include "core/sessionfile.h"
-
-#include <QJsonDocument>
-#include <QJsonObject>
+#include "ui/figures.h"
+#include "ui/sweepfigures.h"
 
 #include <algorithm>
 #include <atomic>
@@ -40,11 +40,12 @@ extern "C" void onInterrupt(int sig) {
     g_interrupted = 1;
 }
 
-std::string runName(std::size_t index) {
-    char name[32];
-    std::snprintf(name, sizeof name, "run-%03zu", index + 1);
-    return name;
-}
+struct Outcome {
+    bool done = false;
+    bool kept = false;   // finished by an earlier invocation (--resume, or another of a folder's slices)
+    std::string row;     // its line of sweep.csv, without the newline
+    WriteError error;    // message empty: none
+};
 
 std::string clock(double seconds) {
     char text[32];
@@ -55,57 +56,6 @@ std::string clock(double seconds) {
     else
         std::snprintf(text, sizeof text, "%.0fs", seconds);
     return text;
-}
-
-struct Job {
-    std::string label;  // "K1=0.5 mu_i=0.05"
-    Parameters parameters;
-    std::vector<double> values;
-};
-
-struct Outcome {
-    bool done = false;
-    bool kept = false;   // finished by an earlier, interrupted invocation (--resume)
-    std::string row;     // its line of sweep.csv, without the newline
-    WriteError error;    // message empty: none
-};
-
-// The names a sweep writes into its folder: sweep.csv, run-NNN.csv, run-NNN.session.json;
-// index is NNN - 1, or -1 for sweep.csv.
-std::optional<long> sweepFileIndex(const std::string& name) {
-    if (name == "sweep.csv") return -1;
-    if (name.rfind("run-", 0) != 0) return std::nullopt;
-    std::size_t digits = 4;
-    while (digits < name.size() && std::isdigit(static_cast<unsigned char>(name[digits]))) ++digits;
-    const std::string rest = name.substr(digits);
-    if (digits < 7 || digits > 13 || (rest != ".csv" && rest != ".session.json")) return std::nullopt;
-    return std::stol(name.substr(4, digits - 4)) - 1;
-}
-
-// A session file's run, without the version of the program that wrote it.
-QJsonObject comparableSession(const QByteArray& bytes) {
-    QJsonObject o = QJsonDocument::fromJson(bytes).object();
-    o.remove("program");
-    return o;
-}
-
-// The time of the last row of a run's CSV, NaN when it has no data row.
-double lastCsvTime(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    in.seekg(0, std::ios::end);
-    const std::streamoff size = in.tellg();
-    if (!in || size <= 0) return NAN;
-    const std::streamoff from = std::max<std::streamoff>(0, size - 8192);
-    in.seekg(from);
-    std::string tail(static_cast<std::size_t>(size - from), '\0');
-    in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
-    if (tail.empty() || tail.back() != '\n') return NAN;
-    tail.pop_back();
-    const std::string last = tail.substr(tail.rfind('\n') == std::string::npos ? 0 : tail.rfind('\n') + 1);
-    if (last.rfind("t,", 0) == 0) return NAN;  // the header only
-    char* end = nullptr;
-    const double t = std::strtod(last.c_str(), &end);
-    return end != last.c_str() && *end == ',' ? t : NAN;
 }
 
 }  // namespace
@@ -148,111 +98,92 @@ RunHeadline HeadlineMeter::finish(const Simulation& sim) const {
     return h;
 }
 
-int runSweep(const CommandLine& cl, std::ostream& out, std::ostream& err) {
-    namespace fs = std::filesystem;
-
-    // Every combination, the first axis varying slowest; each checked before any runs.
-    std::vector<Job> jobs(1, Job{"", cl.parameters, {}});
-    for (const auto& axis : cl.sweep) {
-        std::vector<Job> next;
-        for (const Job& j : jobs)
-            for (double v : axis.values) {
-                Job k = j;
-                setParameter(k.parameters, axis.name, formatNumber(v));
-                k.values.push_back(v);
-                k.label += (k.label.empty() ? "" : " ") + axis.name + "=" + formatNumber(v);
-                next.push_back(std::move(k));
-            }
-        jobs = std::move(next);
-    }
-    for (std::size_t i = 0; i < jobs.size(); ++i) {
-        try {
-            validate(jobs[i].parameters);
-        } catch (const InputError& e) {
-            throw InputError("option --sweep: " + runName(i) + " (" + jobs[i].label + "): " + e.what());
-        }
-    }
-    const auto sessionOf = [&](std::size_t i) {
-        return sessionToJson(Session{cl.preset->name, jobs[i].parameters, cl.settings, cl.runDuration, {}}, GYROSPHERE_VERSION);
-    };
+std::string sweepTableHeader(const std::vector<CommandLine::SweepAxis>& axes) {
     std::string header = "run";
-    for (const auto& axis : cl.sweep) header += "," + axis.name;
+    for (const auto& axis : axes) header += "," + axis.name;
     header += ",status,end_time,final_x,final_y,peak_eta,H_drift_relative,slip_time,stop_time,wall_time_s";
+    return header;
+}
+
+int runSweep(const CommandLine& cl, std::ostream& out, std::ostream& err) {
+    const SweepPlan plan = planOf(cl);  // every run checked before anything is written
+    if (!cl.emitJobsPath.empty()) return emitJobList(cl, plan, out);
+    return runPlan(plan, SweepOptions{cl.outDir, cl.jobs, cl.resume, cl.shard, cl.shards, cl.figuresDir}, out, err);
+}
+
+int runPlan(const SweepPlan& plan, const SweepOptions& options, std::ostream& out, std::ostream& err) {
+    namespace fs = std::filesystem;
+    const auto& runs = plan.runs;
+    const std::string header = sweepTableHeader(plan.axes);
+    const bool sliced = options.shards > 0;
 
     // Only now, with every run allowed, the folder.
     std::error_code ec;
-    fs::create_directories(cl.outDir, ec);
-    if (ec || !fs::is_directory(cl.outDir))
-        throw InputError("option --out-dir: cannot make the folder '" + cl.outDir + "'" + (ec ? " (" + ec.message() + ")" : ""));
-    const fs::path dir(cl.outDir);
+    fs::create_directories(options.outDir, ec);
+    if (ec || !fs::is_directory(options.outDir))
+        throw InputError("option --out-dir: cannot make the folder '" + options.outDir + "'" + (ec ? " (" + ec.message() + ")" : ""));
+    const fs::path dir(options.outDir);
     const std::string table = (dir / "sweep.csv").string();
 
-    // What the folder holds already: another sweep's files are refused; with --resume, this
-    // sweep's finished runs are kept (CSV and session written whole, and a row in sweep.csv).
-    std::vector<Outcome> outcomes(jobs.size());
+    // The runs this invocation is for: a slice of the plan, or all of it.
+    std::vector<std::size_t> mine = sliced ? shardRuns(runs.size(), options.shard, options.shards) : shardRuns(runs.size(), 1, 1);
+    std::vector<bool> isMine(runs.size(), false);
+    for (std::size_t i : mine) isMine[i] = true;
+
+    // What the folder holds already: another sweep's files are refused; with --resume (and for
+    // a slice, whose folder the other slices share), this sweep's finished runs are kept.
     std::vector<std::string> found, stale;
     for (const auto& entry : fs::directory_iterator(dir, ec)) {
         const std::string name = entry.path().filename().string();
-        if (name.size() > 5 && name.ends_with(".part") && sweepFileIndex(name.substr(0, name.size() - 5)))
+        const auto partOf = name.size() > 5 && name.ends_with(".part") ? sweepFileIndex(name.substr(0, name.size() - 5)) : std::nullopt;
+        if (partOf && (*partOf < 0 ? !sliced : *partOf < static_cast<long>(runs.size()) && isMine[static_cast<std::size_t>(*partOf)]))
             stale.push_back(entry.path().string());
         else if (sweepFileIndex(name))
             found.push_back(name);
     }
     std::sort(found.begin(), found.end());
-    const std::string where = "option --out-dir: '" + cl.outDir + "' ";
-    if (!found.empty() && !cl.resume)
+    const std::string where = "option --out-dir: '" + options.outDir + "' ";
+    if (!found.empty() && !options.resume && !sliced)
         throw InputError(where + "holds a sweep's files already (" + found.front() + (found.size() > 1 ? ", ..." : "") +
                          "): give --resume to finish that sweep, or another folder");
+    const auto another = [&](const std::string& why) {
+        throw InputError(where + "holds another sweep's files (" + why + "): give another folder");
+    };
+    std::vector<Outcome> outcomes(runs.size());
     std::size_t keptRuns = 0;
-    if (cl.resume && !found.empty()) {
-        const auto another = [&](const std::string& why) {
-            throw InputError(where + "holds another sweep's files (" + why + "): give another folder");
-        };
-        std::map<long, std::string> oldRows;
+    if (!found.empty()) {
         if (fs::exists(table)) {
             std::ifstream in(table);
             std::string line;
             std::getline(in, line);
             if (line != header) another("its sweep.csv has the columns " + line);
-            while (std::getline(in, line)) {
-                const auto index = sweepFileIndex(line.substr(0, line.find(',')) + ".csv");
-                if (index && *index >= 0) oldRows[*index] = line;
-            }
         }
-        for (const std::string& name : found) {
-            const long index = *sweepFileIndex(name);
-            if (index >= static_cast<long>(jobs.size()))
-                another(name + " is beyond this sweep's " + std::to_string(jobs.size()) + " runs");
-            if (index >= 0 && name.ends_with(".session.json") &&
-                comparableSession(readFile(QString::fromStdString((dir / name).string()))) !=
-                    comparableSession(sessionOf(static_cast<std::size_t>(index))))
-                another(name + " is not this sweep's " + runName(static_cast<std::size_t>(index)) + ": " +
-                        jobs[static_cast<std::size_t>(index)].label);
-        }
-        // A run is kept when its row, its session and a CSV reaching the row's end time are all there.
-        const std::size_t endColumn = 2 + cl.sweep.size();
-        for (const auto& [index, row] : oldRows) {
-            const std::string base = (dir / runName(static_cast<std::size_t>(index))).string();
-            std::stringstream cells(row);
-            std::string cell;
-            for (std::size_t c = 0; c <= endColumn && std::getline(cells, cell, ','); ++c) {}
-            const double end = std::strtod(cell.c_str(), nullptr);
-            if (!fs::exists(base + ".session.json") || !(std::abs(lastCsvTime(base + ".csv") - end) <= 1e-9 * std::max(1.0, end)))
-                continue;
-            Outcome& o = outcomes[static_cast<std::size_t>(index)];
+        for (const std::string& name : found)
+            if (*sweepFileIndex(name) >= static_cast<long>(runs.size()))
+                another(name + " is beyond this sweep's " + std::to_string(runs.size()) + " runs");
+        for (std::size_t i = 0; i < runs.size(); ++i) {
+            const RunCheck check = checkRun(dir, plan, i);
+            if (check.state == RunCheck::Foreign) another(check.why);
+            if (check.state != RunCheck::Complete) continue;
+            if (check.header != header) another(runName(i) + ".row has the columns " + check.header);
+            Outcome& o = outcomes[i];
             o.done = o.kept = true;
-            o.row = row;
-            ++keptRuns;
+            o.row = check.row;
+            if (isMine[i]) ++keptRuns;
         }
     }
+    const std::optional<SweepPlan> before = folderPlan(dir);
+    if (before && !samePlan(*before, plan)) another("plan.json is the plan of another sweep");
+    if (!before) writePlan(dir, plan);
     for (const std::string& path : stale) fs::remove(path, ec);  // left by a sweep that was killed
 
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-    const std::size_t toRun = jobs.size() - keptRuns;
+    const std::size_t toRun = mine.size() - keptRuns;
     const std::size_t workers =
-        std::max<std::size_t>(1, std::min<std::size_t>(toRun, cl.jobs > 0 ? static_cast<std::size_t>(cl.jobs) : cores));
-    out << "gyrosphere sweep: " << jobs.size() << " runs of " << cl.runDuration << " s (" << cl.preset->name << "), "
-        << workers << " at a time, into " << cl.outDir;
+        std::max<std::size_t>(1, std::min<std::size_t>(toRun, options.jobs > 0 ? static_cast<std::size_t>(options.jobs) : cores));
+    out << "gyrosphere sweep: " << runs.size() << " runs of " << plan.duration << " s (" << plan.presetName << ")";
+    if (sliced) out << "; slice " << options.shard << " of " << options.shards << ": " << mine.size() << " runs";
+    out << ", " << workers << " at a time, into " << options.outDir;
     if (keptRuns > 0) out << "; " << keptRuns << " finished before are kept";
     out << "\n";
     out.flush();
@@ -271,33 +202,37 @@ int runSweep(const CommandLine& cl, std::ostream& out, std::ostream& err) {
     const auto start = std::chrono::steady_clock::now();
     const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
 
-    // sweep.csv: one row per finished run, in run order, replaced whole as each run finishes.
-    const auto writeTable = [&] {
+    // sweep.csv: one row per finished run, in run order, replaced whole as each run finishes
+    // (a slice leaves it to --merge: the slices of a folder run at the same time).
+    const auto tableText = [&] {
         std::string text = header + "\n";
         for (const Outcome& o : outcomes)
             if (o.done) text += o.row + "\n";
+        return text;
+    };
+    const auto writeTable = [&] {
         WriteError e;
-        if (!writeFileAtomically(QString::fromStdString(table), QByteArray::fromStdString(text), &e)) tableError = e;
+        if (!writeFileAtomically(QString::fromStdString(table), QByteArray::fromStdString(tableText()), &e)) tableError = e;
     };
     const auto report = [&](std::size_t index) {
         // Called with progressMutex held.
         const double t = elapsed();
         const std::size_t ranNow = finished - keptRuns;
-        const double eta = ranNow > 0 ? t / static_cast<double>(ranNow) * static_cast<double>(jobs.size() - finished) : 0;
+        const double eta = ranNow > 0 ? t / static_cast<double>(ranNow) * static_cast<double>(mine.size() - finished) : 0;
         if (terminal) {
-            const int width = 30, filled = static_cast<int>(width * finished / jobs.size());
+            const int width = 30, filled = static_cast<int>(width * finished / mine.size());
             std::fprintf(stderr, "\r[%s%s] %zu/%zu runs, %s elapsed, ETA %s   ", std::string(filled, '#').c_str(),
-                         std::string(width - filled, '.').c_str(), finished, jobs.size(), clock(t).c_str(),
+                         std::string(width - filled, '.').c_str(), finished, mine.size(), clock(t).c_str(),
                          clock(eta).c_str());
         } else {
             std::fprintf(stderr, "sweep: %s done (%s), %zu/%zu runs, %s elapsed, ETA %s\n", runName(index).c_str(),
-                         jobs[index].label.c_str(), finished, jobs.size(), clock(t).c_str(), clock(eta).c_str());
+                         runs[index].label.c_str(), finished, mine.size(), clock(t).c_str(), clock(eta).c_str());
         }
         std::fflush(stderr);
     };
     const auto headlineRow = [&](std::size_t i, const RunHeadline& h, double wall) {
         std::string row = runName(i);
-        for (double v : jobs[i].values) row.append(",").append(formatNumber(v));
+        for (double v : runs[i].values) row.append(",").append(formatNumber(v));
         char line[512];
         std::snprintf(line, sizeof line, ",%s,%.15g,%.15g,%.15g,%.15g,%.6g,%.15g,", runStatusName(h.status), h.endTime,
                       h.finalX + 0.0, h.finalY + 0.0, h.peakEta, h.hDriftRelative, h.slipTime);
@@ -307,7 +242,8 @@ int runSweep(const CommandLine& cl, std::ostream& out, std::ostream& err) {
     };
 
     const auto work = [&] {
-        for (std::size_t i = nextJob++; i < jobs.size() && !g_interrupted; i = nextJob++) {
+        for (std::size_t n = nextJob++; n < mine.size() && !g_interrupted; n = nextJob++) {
+            const std::size_t i = mine[n];
             Outcome& o = outcomes[i];
             if (o.kept) continue;
             const auto runStart = std::chrono::steady_clock::now();
@@ -316,29 +252,32 @@ int runSweep(const CommandLine& cl, std::ostream& out, std::ostream& err) {
             if (!csv.open(base + ".csv", &o.error)) continue;
             csv.stream() << csvHeader() << '\n';
             HeadlineMeter meter;
-            Simulation sim(jobs[i].parameters, cl.settings);
+            Simulation sim(runs[i].parameters, plan.settings);
             const auto sink = [&](const Sample& s) {
                 writeCsvRow(csv.stream(), s);
                 meter.add(s);
             };
             // In slices, to answer Ctrl+C; the steps are those of one uninterrupted run.
-            for (double t = 0; t < cl.runDuration && !g_interrupted && sim.status() == RunStatus::Running;) {
-                t = std::min(cl.runDuration, t + 0.5);
+            for (double t = 0; t < plan.duration && !g_interrupted && sim.status() == RunStatus::Running;) {
+                t = std::min(plan.duration, t + 0.5);
                 sim.advanceTo(t, sink, false);
             }
             if (g_interrupted) break;  // the unfinished CSV goes with csv
+            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - runStart).count();
+            const std::string row = headlineRow(i, meter.finish(sim), wall);
             // The CSV, then the session, then the row: a row always has both files whole.
             if (!csv.commit(&o.error) ||
-                !writeFileAtomically(QString::fromStdString(base + ".session.json"), sessionOf(i), &o.error)) {
+                !writeFileAtomically(QString::fromStdString(base + ".session.json"), runSessionJson(plan, i), &o.error) ||
+                !writeFileAtomically(QString::fromStdString(base + ".row"), QByteArray::fromStdString(header + "\n" + row + "\n"),
+                                     &o.error)) {
                 o.error.message = "cannot write the files of " + runName(i) + ": " + o.error.message;
                 continue;
             }
-            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - runStart).count();
             std::lock_guard lock(progressMutex);
-            o.row = headlineRow(i, meter.finish(sim), wall);
+            o.row = row;
             o.done = true;
             ++finished;
-            writeTable();
+            if (!sliced) writeTable();
             report(i);
         }
     };
@@ -356,9 +295,16 @@ int runSweep(const CommandLine& cl, std::ostream& out, std::ostream& err) {
     };
     for (const Outcome& o : outcomes)
         if (!o.error.message.empty()) failed(o.error);
-    writeTable();  // also when every run was kept, or none finished
-    if (!tableError.message.empty()) failed(WriteError{"option --out-dir: " + tableError.message, tableError.machine});
-    out << "sweep: " << finished << " of " << jobs.size() << " runs finished in " << clock(elapsed()) << "; " << table << "\n";
+    if (!sliced) {
+        writeTable();  // also when every run was kept, or none finished
+        if (!tableError.message.empty()) failed(WriteError{"option --out-dir: " + tableError.message, tableError.machine});
+        out << "sweep: " << finished << " of " << runs.size() << " runs finished in " << clock(elapsed()) << "; " << table << "\n";
+    } else {
+        out << "sweep: slice " << options.shard << " of " << options.shards << ": " << finished << " of " << mine.size()
+            << " runs finished in " << clock(elapsed()) << "; --merge " << options.outDir << " gathers the slices\n";
+    }
+    if (failure == kExitOk && !g_interrupted && !options.figuresDir.empty())
+        for (const WriteError& e : drawSweepFigures(tableText(), plan, options.figuresDir)) failed(e);
     if (failure != kExitOk) return failure;
     if (g_interrupted) {
         err << "gyrosphere: the sweep was interrupted: the " << finished
@@ -366,6 +312,16 @@ int runSweep(const CommandLine& cl, std::ostream& out, std::ostream& err) {
         return kExitStoppedEarly;
     }
     return kExitOk;
+}
+
+std::vector<WriteError> drawSweepFigures(const std::string& table, const SweepPlan& plan, const std::string& dir) {
+    std::string error;
+    if (!ui::prepareFigureFolder(dir, error)) return {WriteError{"option --figures: " + error, false}};
+    std::vector<std::string> axes;
+    for (const auto& axis : plan.axes) axes.push_back(axis.name);
+    auto failures = ui::writeSweepFigures(table, axes, dir);
+    for (auto& f : failures) f.message = "option --figures: " + f.message;
+    return failures;
 }
 
 }  // namespace gyro::app

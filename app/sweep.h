@@ -1,10 +1,15 @@
 // Batch sweeps: every combination of the swept values, run in parallel on all cores; for each
-// run its CSV and a session file that replays it, and one sweep.csv row of headline results.
+// run its CSV, a session file that replays it and its row of headline results, and sweep.csv
+// of all rows. A sweep may run as slices (--shard) in several processes on several machines.
 #pragma once
 
 #include "cli.h"
+#include "sweepplan.h"
+#include "core/fileio.h"
 
 #include <iosfwd>
+#include <string>
+#include <vector>
 
 namespace gyro::app {
 
@@ -35,6 +40,23 @@ private:
     bool m_everMoving = false;
 };
 
+// sweep.csv's header line: the run, the swept values, then the headline results.
+std::string sweepTableHeader(const std::vector<CommandLine::SweepAxis>& axes);
+
 int runSweep(const CommandLine& cl, std::ostream& out, std::ostream& err);
+
+struct SweepOptions {
+    std::string outDir;
+    int jobs = 0;         // parallel runs (0: one per core)
+    bool resume = false;  // keep this sweep's finished runs in outDir
+    long shard = 0, shards = 0;  // only slice `shard` of `shards` (1-based); 0: every run
+    std::string figuresDir;      // empty: no figures
+};
+
+// Runs the plan's runs (or a slice of them) into options.outDir; see README "Batch sweeps".
+int runPlan(const SweepPlan& plan, const SweepOptions& options, std::ostream& out, std::ostream& err);
+
+// The sweep figures of sweep.csv's text (see ui/sweepfigures.h); every failure named.
+std::vector<WriteError> drawSweepFigures(const std::string& table, const SweepPlan& plan, const std::string& dir);
 
 }  // namespace gyro::app

@@ -24,6 +24,25 @@ namespace {
 
 const QColor kRed(200, 40, 40), kGreen(30, 140, 60), kBlue(30, 80, 200), kGrey(110, 110, 110), kOrange(220, 120, 0);
 
+// Tick labels that differ from each other: the axis's default six significant digits print a
+// nearly constant energy as the same number at every tick; take as many as the ticks need.
+void distinctTickLabels(QCPAxis* axis) {
+    const QLocale locale = axis->parentPlot()->locale();
+    for (int precision = 6; precision <= 15; ++precision) {
+        QVector<double> ticks;
+        QVector<QString> labels;
+        axis->ticker()->generate(axis->range(), locale, 'g', precision, ticks, nullptr, &labels);
+        bool distinct = true;
+        for (int i = 1; i < labels.size() && distinct; ++i) distinct = labels[i] != labels[i - 1];
+        if (distinct || precision == 15) {
+            axis->setNumberPrecision(precision);
+            return;
+        }
+    }
+}
+
+}  // namespace
+
 void styleAxes(QCustomPlot* plot, const QString& title, const QString& xLabel, const QString& yLabel) {
     plot->plotLayout()->insertRow(0);
     auto* heading = new QCPTextElement(plot, title, QFont("Sans", 9, QFont::Bold));
@@ -49,25 +68,6 @@ void styleAxes(QCustomPlot* plot, const QString& title, const QString& xLabel, c
     plot->setNotAntialiasedElements(QCP::aePlottables | QCP::aeGrid | QCP::aeAxes);  // 3x cheaper replots
     plot->setMinimumSize(300, 190);
 }
-
-// Tick labels that differ from each other: the axis's default six significant digits print a
-// nearly constant energy as the same number at every tick; take as many as the ticks need.
-void distinctTickLabels(QCPAxis* axis) {
-    const QLocale locale = axis->parentPlot()->locale();
-    for (int precision = 6; precision <= 15; ++precision) {
-        QVector<double> ticks;
-        QVector<QString> labels;
-        axis->ticker()->generate(axis->range(), locale, 'g', precision, ticks, nullptr, &labels);
-        bool distinct = true;
-        for (int i = 1; i < labels.size() && distinct; ++i) distinct = labels[i] != labels[i - 1];
-        if (distinct || precision == 15) {
-            axis->setNumberPrecision(precision);
-            return;
-        }
-    }
-}
-
-}  // namespace
 
 void History::clear() {
     m_t.clear();

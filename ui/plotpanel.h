@@ -50,6 +50,10 @@ private:
     std::vector<std::deque<double>> m_columns;
 };
 
+// The look of every plot of the window and of the figures: a bold title, the legend in a row
+// under it, labelled axes, drag and zoom.
+void styleAxes(QCustomPlot* plot, const QString& title, const QString& xLabel, const QString& yLabel);
+
 // Points of y(t) over [from, to] reduced to at most two per pixel column (min and max).
 std::vector<std::pair<double, double>> decimate(const std::deque<double>& t, const std::deque<double>& y,
                                                 double from, double to, int pixels);

@@ -1,0 +1,16 @@
+// Gathering a sweep that ran as slices or as a job list: sweep.csv written from the run files
+// of the folder in plan order, after checking that every run file is the plan's.
+#pragma once
+
+#include "cli.h"
+
+#include <iosfwd>
+
+namespace gyro::app {
+
+// --merge DIR: exit 0 when every run is complete; 3 when some are missing or unfinished (they
+// are listed, and sweep.csv holds the complete ones); 2 when the folder holds another sweep's
+// files. With --resume the missing runs are run first (--jobs at a time).
+int runMerge(const CommandLine& cl, std::ostream& out, std::ostream& err);
+
+}  // namespace gyro::app

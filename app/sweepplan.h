@@ -1,0 +1,53 @@
+// A sweep's plan: every combination of the swept values, numbered run-001, run-002, ... (the
+// first axis varying slowest), each checked by the parameter table before anything runs. The
+// plan lies in the sweep's folder as plan.json, so that shards, job lists and merges that work
+// on the folder agree on what each run is.
+#pragma once
+
+#include "cli.h"
+
+#include <QByteArray>
+
+#include <string>
+#include <vector>
+
+namespace gyro::app {
+
+struct SweepRun {
+    std::string label;           // "K1=0.5 mu_i=0.05"
+    Parameters parameters;       // the base set with this run's values
+    std::vector<double> values;  // one per axis, in the axes' order
+};
+
+struct SweepPlan {
+    std::string presetName;
+    Parameters base;  // the preset (or --params) with every --set, before the swept values
+    SimulationSettings settings;
+    double duration = 0;  // s
+    std::vector<CommandLine::SweepAxis> axes;
+    std::vector<SweepRun> runs;
+};
+
+// The plan of the command line's sweep; throws InputError naming the first run the parameter
+// table refuses (a combination may be unphysical where each value alone is allowed).
+SweepPlan planOf(const CommandLine& cl);
+
+std::string runName(std::size_t index);  // "run-001" for index 0
+
+// The session that replays run `index` (the run's session file holds the same run).
+QByteArray runSessionJson(const SweepPlan& plan, std::size_t index);
+
+// plan.json: the base run as a session, the axes and the numbered runs.
+QByteArray planToJson(const SweepPlan& plan);
+// Reads plan.json back, every value through the parameter table again; throws InputError
+// naming `where` and the key that is wrong.
+SweepPlan planFromJson(const QByteArray& bytes, const std::string& where);
+// Two plans describe the same runs (the program versions that wrote them aside).
+bool samePlan(const SweepPlan& a, const SweepPlan& b);
+
+// The runs of slice `shard` (1-based) of `shards`: run k (1-based) belongs to slice
+// ((k - 1) mod shards) + 1, so that slices of a sweep whose runs grow longer along an axis
+// take about equal time. Indices are 0-based.
+std::vector<std::size_t> shardRuns(std::size_t runs, long shard, long shards);
+
+}  // namespace gyro::app
