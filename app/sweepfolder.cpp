@@ -112,8 +112,9 @@ RunCheck checkRun(const fs::path& dir, const SweepPlan& plan, std::size_t index)
     const double end = std::strtod(values[static_cast<std::size_t>(column - names.begin())].c_str(), nullptr);
     const double last = lastCsvTime(base + ".csv");
     if (!(std::abs(last - end) <= 1e-9 * std::max(1.0, end))) {
-        check.why = name + ".csv ends at t = " + (std::isfinite(last) ? formatNumber(last) + " s" : "no sample") +
-                    ", not at the run's end time " + formatNumber(end) + " s";
+        check.why = std::isfinite(last) ? name + ".csv ends at t = " + formatNumber(last) + " s, not at the run's end time " +
+                                              formatNumber(end) + " s"
+                                        : name + ".csv is cut short: its last line is not a whole sample";
         return check;
     }
     check.state = RunCheck::Complete;

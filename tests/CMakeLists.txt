@@ -53,6 +53,11 @@ endif()
 
 gyro_add_test(test_files gyrosphere_app)
 
+# Sweeps as slices and as a job list run by GNU parallel, merged; the sweep figures.
+gyro_add_test(test_sweep Qt6::Gui)
+target_compile_definitions(test_sweep PRIVATE GYROSPHERE_EXE="$<TARGET_FILE:gyrosphere>")
+add_dependencies(test_sweep gyrosphere)
+
 # The window's run, saved and exported, against the headless replay of its session.
 gyro_add_test(test_replay gyrosphere_ui)
 target_compile_definitions(test_replay PRIVATE GYROSPHERE_EXE="$<TARGET_FILE:gyrosphere>")

@@ -388,8 +388,8 @@ void TestCli::refusesBadInput_data() {
         {"option --sweep: 1000 x 1000 values make 1000000 runs; a sweep runs at most 10000", "use fewer values"});
     row("csv-with-sweep", {"--sweep", "K1=1,2", "--out-dir", out, "--csv", "x.csv"},
         {"option --csv does not apply to a sweep", "into --out-dir"});
-    row("summary-and-figures-with-sweep", {"--sweep", "K1=1,2", "--out-dir", out, "--summary", "s.json", "--figures", "f"},
-        {"options --summary, --figures do not apply to a sweep"});
+    row("summary-with-sweep", {"--sweep", "K1=1,2", "--out-dir", out, "--summary", "s.json", "--figures", "f"},
+        {"option --summary does not apply to a sweep"});
     row("jobs-and-out-dir-with-session", {"--session", "x.json", "--jobs", "2", "--out-dir", out},
         {"options --preset, --duration, --jobs, --out-dir do not apply to a headless replay of a session"});
     row("out-dir-without-sweep", {"--out-dir", out}, {"option --out-dir does not apply to a headless run", "add --sweep"});
