@@ -55,7 +55,8 @@ gyro_add_test(test_files gyrosphere_app)
 
 # Sweeps as slices and as a job list run by GNU parallel, merged; the sweep figures.
 gyro_add_test(test_sweep Qt6::Gui)
-target_compile_definitions(test_sweep PRIVATE GYROSPHERE_EXE="$<TARGET_FILE:gyrosphere>")
+target_compile_definitions(test_sweep PRIVATE GYROSPHERE_EXE="$<TARGET_FILE:gyrosphere>"
+  GYRO_SLURM_SCRIPT="${CMAKE_SOURCE_DIR}/scripts/slurm-sweep.sbatch")
 add_dependencies(test_sweep gyrosphere)
 
 # The window's run, saved and exported, against the headless replay of its session.

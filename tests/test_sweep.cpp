@@ -18,6 +18,7 @@ private slots:
     void initTestCase();
     void shardsMergeToTheSingleSweep();
     void jobListThroughGnuParallelMergesToTheSingleSweep();
+    void slurmArrayScriptRunsTheSlices();
     void mergeListsMissingRunsAndResumeRunsThem();
     void mergeRefusesAnotherSweepsFiles();
     void refusesBadShards_data();
@@ -133,6 +134,27 @@ void TestSweep::jobListThroughGnuParallelMergesToTheSingleSweep() {
     QCOMPARE(p.exitCode(), 0);
     const Result merged = run({"--headless", "--merge", dir.path()});
     QCOMPARE(merged.code, 0);
+    compareWithWhole(dir.path());
+}
+
+void TestSweep::slurmArrayScriptRunsTheSlices() {
+    // The shipped job script as Slurm would start it for tasks 1, 2 and 3 of --array=1-3.
+    QTemporaryDir dir;
+    for (int k = 1; k <= 3; ++k) {
+        QProcess p;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert("GYRO_SWEEP", sweep("").mid(1, sweep("").size() - 3).join(' '));  // without --headless and --out-dir
+        env.insert("GYRO_OUT", dir.path());
+        env.insert("GYRO_BIN", GYROSPHERE_EXE);
+        env.insert("SLURM_ARRAY_TASK_ID", QString::number(k));
+        env.insert("SLURM_ARRAY_TASK_COUNT", "3");
+        p.setProcessEnvironment(env);
+        p.start("bash", {GYRO_SLURM_SCRIPT});
+        QVERIFY(p.waitForFinished(240000));
+        QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+        QVERIFY2(p.readAllStandardOutput().contains(QString("slice %1 of 3").arg(k).toUtf8()), "the task runs its slice");
+    }
+    QCOMPARE(run({"--headless", "--merge", dir.path()}).code, 0);
     compareWithWhole(dir.path());
 }
 

@@ -66,13 +66,13 @@ std::vector<double> distinct(const std::vector<double>& column) {
     return out;
 }
 
-// Ticks at the cells of the grid, labelled with the swept values (a list of values need not be
-// evenly spaced); at most about eight labels.
+// Ticks at the cells of the grid, labelled with the swept values to six digits (a list of values
+// need not be evenly spaced); at most about eight labels.
 QSharedPointer<QCPAxisTickerText> valueTicker(const std::vector<double>& values) {
     auto ticker = QSharedPointer<QCPAxisTickerText>::create();
     const std::size_t stride = std::max<std::size_t>(1, (values.size() + 7) / 8);
     for (std::size_t i = 0; i < values.size(); i += stride)
-        ticker->addTick(static_cast<double>(i), QString::fromStdString(formatNumber(values[i])));
+        ticker->addTick(static_cast<double>(i), QString::number(values[i], 'g', 6));  // 0.6, not 0.6000000000000001
     return ticker;
 }
 
