@@ -431,14 +431,15 @@ std::string helpText() {
 
          "  --list-params      the parameter table (name, symbol, unit, default, range, when it applies)\n"
          "                     and the run-settings table (stepper, rtol, atol, dt, sample_dt, duration)\n"
-         "an option that does not apply to the mode (window, headless run, replay, sweep) is refused;\n"
+         "an option that does not apply to the mode (window, headless run, replay, sweep, merge) is refused;\n"
          "a sweep has at most " << kMaxSweepRuns << " runs\n\n"
          "presets:\n";
     for (const auto& p : presets()) o << "  " << p.name << "  " << p.title << ": " << p.lookFor << "\n";
     o << "\nfiles: FILE - is standard input (--session, --params) or standard output (--csv, --summary);\n"
          "       files read are regular files of at most 8 MiB\n"
          "\nexit codes: 0 success; 2 bad input (the message names the option or parameter);\n"
-         "            3 the run stopped early (lift-off, integrator failure): the data so far is written;\n"
+         "            3 the run stopped early (lift-off, integrator failure): the data so far is written,\n"
+         "              or a sweep was interrupted, or a merge found runs missing (it lists them);\n"
          "            4 the machine failed: a file could not be written or read (disk full, I/O error)\n";
     return o.str();
 }

@@ -30,6 +30,9 @@ EXAMPLES = [
      "gyrosphere --headless --session demo.session.json --figures figures"),
     ("Sweep the feedback gain over 7 values, two runs at a time:",
      "gyrosphere --headless --preset case2 --sweep K1=0.5:2.0:7 --jobs 2 --out-dir sweep"),
+    ("Hand the same sweep to GNU parallel, one command line a run, then gather it and draw it:",
+     "gyrosphere --headless --preset case2 --sweep K1=0.5:2.0:7 --out-dir sweep --emit-jobs jobs.txt; "
+     "parallel --jobs 2 < jobs.txt; gyrosphere --headless --merge sweep --figures sweep/figures"),
     ("Print the parameter table:", "gyrosphere --list-params"),
 ]
 
