@@ -182,7 +182,7 @@ int runPlan(const SweepPlan& plan, const SweepOptions& options, std::ostream& ou
     const std::size_t workers =
         std::max<std::size_t>(1, std::min<std::size_t>(toRun, options.jobs > 0 ? static_cast<std::size_t>(options.jobs) : cores));
     out << "gyrosphere sweep: " << runs.size() << " runs of " << plan.duration << " s (" << plan.presetName << ")";
-    if (sliced) out << "; slice " << options.shard << " of " << options.shards << ": " << mine.size() << " runs";
+    if (sliced) out << "; slice " << options.shard << " of " << options.shards << ": " << mine.size() << (mine.size() == 1 ? " run" : " runs");
     out << ", " << workers << " at a time, into " << options.outDir;
     if (keptRuns > 0) out << "; " << keptRuns << " finished before are kept";
     out << "\n";

@@ -46,7 +46,6 @@ QString quantityLabel(const std::string& column) {
         {"H_drift_relative", QT_TRANSLATE_NOOP("SweepFigures", "relative drift of H, max |H - H(0)| / |H(0)|")},
         {"slip_time", QT_TRANSLATE_NOOP("SweepFigures", "time slipping (s)")},
         {"stop_time", QT_TRANSLATE_NOOP("SweepFigures", "time it comes to rest (s)")},
-        {"precession_rate", QT_TRANSLATE_NOOP("SweepFigures", "precession rate (rad/s)")},
     };
     const auto it = known.find(column);
     return it != known.end() ? tr(it->second) : QString::fromStdString(column);
@@ -138,13 +137,20 @@ std::vector<WriteError> writeSweepFigures(const std::string& table, const std::v
             plot.legend->setVisible(false);
             const std::vector<double> xs = distinct(columns[axisColumn[0]]), ys = distinct(columns[axisColumn[1]]);
             auto* map = new QCPColorMap(plot.xAxis, plot.yAxis);
-            map->data()->setSize(static_cast<int>(xs.size()), static_cast<int>(ys.size()));
-            map->data()->setRange(QCPRange(0, static_cast<double>(xs.size()) - 1), QCPRange(0, static_cast<double>(ys.size()) - 1));
+            // Grid cell (i, j) spans [i - 1/2, i + 1/2] x [j - 1/2, j + 1/2], drawn as rep x rep
+            // pixels of the map's picture: an SVG viewer scales that picture smoothly, and a
+            // picture of a few hundred pixels keeps the cells' edges sharp there.
+            const int nx = static_cast<int>(xs.size()), ny = static_cast<int>(ys.size());
+            const int rep = std::max(1, 400 / std::max(nx, ny));
+            map->data()->setSize(nx * rep, ny * rep);
+            const double half = 0.5 / rep;
+            map->data()->setRange(QCPRange(-0.5 + half, nx - 0.5 - half), QCPRange(-0.5 + half, ny - 0.5 - half));
             map->data()->fill(NAN);  // a run not in the table (a merge with runs missing) stays blank
             for (std::size_t r = 0; r < values.size(); ++r) {
-                const auto ix = std::find(xs.begin(), xs.end(), columns[axisColumn[0]][r]) - xs.begin();
-                const auto iy = std::find(ys.begin(), ys.end(), columns[axisColumn[1]][r]) - ys.begin();
-                map->data()->setCell(static_cast<int>(ix), static_cast<int>(iy), values[r]);
+                const int ix = static_cast<int>(std::find(xs.begin(), xs.end(), columns[axisColumn[0]][r]) - xs.begin());
+                const int iy = static_cast<int>(std::find(ys.begin(), ys.end(), columns[axisColumn[1]][r]) - ys.begin());
+                for (int a = 0; a < rep; ++a)
+                    for (int b = 0; b < rep; ++b) map->data()->setCell(ix * rep + a, iy * rep + b, values[r]);
             }
             map->setInterpolate(false);
             auto* scale = new QCPColorScale(&plot);
