@@ -19,6 +19,7 @@ private slots:
     void shardsMergeToTheSingleSweep();
     void jobListThroughGnuParallelMergesToTheSingleSweep();
     void slurmArrayScriptRunsTheSlices();
+    void emitJobsChecksEveryRunFirst();
     void mergeListsMissingRunsAndResumeRunsThem();
     void mergeRefusesAnotherSweepsFiles();
     void refusesBadShards_data();
@@ -156,6 +157,27 @@ void TestSweep::slurmArrayScriptRunsTheSlices() {
     }
     QCOMPARE(run({"--headless", "--merge", dir.path()}).code, 0);
     compareWithWhole(dir.path());
+}
+
+void TestSweep::emitJobsChecksEveryRunFirst() {
+    QTemporaryDir parent;
+    const QString dir = parent.filePath("runs"), jobs = parent.filePath("jobs");
+    // mu_k = 0.9 exceeds Case 2's static coefficient mu = 0.8: run-002 is unphysical, so
+    // neither the plan nor the list is written.
+    Result r = run({"--headless", "--sweep", "mu_k=0.5,0.9", "--out-dir", dir, "--emit-jobs", jobs});
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains("option --sweep: run-002 (mu_k=0.9)"), qPrintable(r.err));
+    QVERIFY(!QFileInfo::exists(dir) && !QFileInfo::exists(jobs));
+    // A folder planned for another sweep is refused, by a list, a slice and a whole sweep alike.
+    QCOMPARE(run(sweep(dir) + QStringList{"--emit-jobs", jobs}).code, 0);
+    const QStringList other = {"--headless", "--preset", "case3", "--duration", "2", "--sweep", "K1=0.5:2:5", "--out-dir", dir};
+    for (const QStringList& extra : {QStringList{"--emit-jobs", jobs}, QStringList{"--shard", "1/2"}, QStringList{}}) {
+        r = run(other + extra);
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("holds another sweep's files (plan.json is the plan of another sweep)"), qPrintable(r.err));
+    }
+    QCOMPARE(QString(bytes(jobs)).count('\n'), kRuns);  // the first list stays
+    QVERIFY(QDir(dir).entryList({"run-*"}).isEmpty());
 }
 
 void TestSweep::mergeListsMissingRunsAndResumeRunsThem() {
