@@ -50,11 +50,11 @@ int emitJobList(const CommandLine& cl, const SweepPlan& plan, std::ostream& stdO
     fs::create_directories(dir, ec);
     if (ec || !fs::is_directory(dir))
         throw InputError("option --out-dir: cannot make the folder '" + cl.outDir + "'" + (ec ? " (" + ec.message() + ")" : ""));
-    const std::optional<SweepPlan> before = folderPlan(dir);
-    if (before && !samePlan(*before, plan))
+    const std::optional<bool> planned = folderHoldsPlan(dir, plan);
+    if (planned && !*planned)
         throw InputError("option --out-dir: '" + cl.outDir +
                          "' holds another sweep's files (plan.json is the plan of another sweep): give another folder");
-    if (!before)
+    if (!planned)
         for (const auto& entry : fs::directory_iterator(dir, ec))
             if (sweepFileIndex(entry.path().filename().string()))
                 throw InputError("option --out-dir: '" + cl.outDir + "' holds a sweep's files already (" +

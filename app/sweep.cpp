@@ -161,7 +161,10 @@ int runPlan(const SweepPlan& plan, const SweepOptions& options, std::ostream& ou
         for (const std::string& name : found)
             if (*sweepFileIndex(name) >= static_cast<long>(runs.size()))
                 another(name + " is beyond this sweep's " + std::to_string(runs.size()) + " runs");
+        // A slice reads only its own runs' files: a slice of a sweep of thousands of runs on a
+        // network file system should not read them all; --merge checks every run.
         for (std::size_t i = 0; i < runs.size(); ++i) {
+            if (!isMine[i]) continue;
             const RunCheck check = checkRun(dir, plan, i);
             if (check.state == RunCheck::Foreign) another(check.why);
             if (check.state != RunCheck::Complete) continue;
@@ -169,12 +172,12 @@ int runPlan(const SweepPlan& plan, const SweepOptions& options, std::ostream& ou
             Outcome& o = outcomes[i];
             o.done = o.kept = true;
             o.row = check.row;
-            if (isMine[i]) ++keptRuns;
+            ++keptRuns;
         }
     }
-    const std::optional<SweepPlan> before = folderPlan(dir);
-    if (before && !samePlan(*before, plan)) another("plan.json is the plan of another sweep");
-    if (!before) writePlan(dir, plan);
+    const std::optional<bool> planned = folderHoldsPlan(dir, plan);
+    if (planned && !*planned) another("plan.json is the plan of another sweep");
+    if (!planned) writePlan(dir, plan);
     for (const std::string& path : stale) fs::remove(path, ec);  // left by a sweep that was killed
 
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());

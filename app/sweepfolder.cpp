@@ -129,6 +129,12 @@ std::optional<SweepPlan> folderPlan(const fs::path& dir) {
     return planFromJson(readFile(QString::fromStdString(path.string())), path.string());
 }
 
+std::optional<bool> folderHoldsPlan(const fs::path& dir, const SweepPlan& plan) {
+    const fs::path path = dir / "plan.json";
+    if (!fs::exists(path)) return std::nullopt;
+    return planJsonIs(readFile(QString::fromStdString(path.string())), plan);
+}
+
 void writePlan(const fs::path& dir, const SweepPlan& plan) {
     // QSaveFile writes into a temporary file of its own name and renames it: shards that start
     // together each write the same plan whole, and a reader sees one of them, never a part.

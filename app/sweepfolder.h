@@ -28,6 +28,8 @@ RunCheck checkRun(const std::filesystem::path& dir, const SweepPlan& plan, std::
 
 // The plan in dir/plan.json, nullopt when there is none; InputError when it is unreadable.
 std::optional<SweepPlan> folderPlan(const std::filesystem::path& dir);
+// Whether dir/plan.json is this plan; nullopt when there is none.
+std::optional<bool> folderHoldsPlan(const std::filesystem::path& dir, const SweepPlan& plan);
 // Writes dir/plan.json whole; shards of one sweep may write it at the same moment.
 void writePlan(const std::filesystem::path& dir, const SweepPlan& plan);
 

@@ -21,7 +21,7 @@ int runMerge(const CommandLine& cl, std::ostream& out, std::ostream& err) {
     std::optional<SweepPlan> plan = folderPlan(dir);
     if (!cl.sweep.empty()) {
         const SweepPlan given = planOf(cl);
-        if (plan && !samePlan(*plan, given))
+        if (plan && !*folderHoldsPlan(dir, given))
             throw InputError(where + " holds another sweep: its plan.json is not the sweep of the options given");
         if (!plan) plan = given;
     }

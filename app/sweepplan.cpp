@@ -20,14 +20,18 @@ SweepPlan makePlan(std::string presetName, const Parameters& base, const Simulat
     SweepPlan plan{std::move(presetName), base, settings, duration, std::move(axes), {}};
     plan.runs.assign(1, SweepRun{"", base, {}});
     for (const auto& axis : plan.axes) {
+        // Each value's text once (the shortest that reads back to it): a plan has up to 10000 runs.
+        std::vector<std::string> texts;
+        for (double v : axis.values) texts.push_back(formatNumber(v));
         std::vector<SweepRun> next;
+        next.reserve(plan.runs.size() * axis.values.size());
         for (const SweepRun& r : plan.runs)
-            for (double v : axis.values) {
-                SweepRun k = r;
-                setParameter(k.parameters, axis.name, formatNumber(v));
-                k.values.push_back(v);
-                k.label += (k.label.empty() ? "" : " ") + axis.name + "=" + formatNumber(v);
-                next.push_back(std::move(k));
+            for (std::size_t k = 0; k < axis.values.size(); ++k) {
+                SweepRun run = r;
+                setParameter(run.parameters, axis.name, texts[k]);
+                run.values.push_back(axis.values[k]);
+                run.label += (run.label.empty() ? "" : " ") + axis.name + "=" + texts[k];
+                next.push_back(std::move(run));
             }
         plan.runs = std::move(next);
     }
@@ -64,21 +68,33 @@ QByteArray runSessionJson(const SweepPlan& plan, std::size_t index) {
                          GYROSPHERE_VERSION);
 }
 
-QByteArray planToJson(const SweepPlan& plan) {
-    QJsonObject o;
-    o["format"] = kPlanFormat;
-    o["version"] = kPlanFormatVersion;
-    o["program"] = "gyrosphere " GYROSPHERE_VERSION;
-    o["base"] = QJsonDocument::fromJson(
-                    sessionToJson(Session{plan.presetName, plan.base, plan.settings, plan.duration, {}}, GYROSPHERE_VERSION))
-                    .object();
+namespace {
+
+QJsonObject baseJson(const SweepPlan& plan) {
+    return QJsonDocument::fromJson(
+               sessionToJson(Session{plan.presetName, plan.base, plan.settings, plan.duration, {}}, GYROSPHERE_VERSION))
+        .object();
+}
+
+QJsonArray axesJson(const SweepPlan& plan) {
     QJsonArray axes;
     for (const auto& axis : plan.axes) {
         QJsonArray values;
         for (double v : axis.values) values.append(v);
         axes.append(QJsonObject{{"name", QString::fromStdString(axis.name)}, {"values", values}});
     }
-    o["axes"] = axes;
+    return axes;
+}
+
+}  // namespace
+
+QByteArray planToJson(const SweepPlan& plan) {
+    QJsonObject o;
+    o["format"] = kPlanFormat;
+    o["version"] = kPlanFormatVersion;
+    o["program"] = "gyrosphere " GYROSPHERE_VERSION;
+    o["base"] = baseJson(plan);
+    o["axes"] = axesJson(plan);
     QJsonArray runs;
     for (std::size_t i = 0; i < plan.runs.size(); ++i) {
         QJsonObject run{{"run", QString::fromStdString(runName(i))}};
@@ -146,10 +162,12 @@ SweepPlan planFromJson(const QByteArray& bytes, const std::string& where) {
     return plan;
 }
 
-bool samePlan(const SweepPlan& a, const SweepPlan& b) {
-    const QJsonObject ja = QJsonDocument::fromJson(planToJson(a)).object();
-    const QJsonObject jb = QJsonDocument::fromJson(planToJson(b)).object();
-    return withoutProgram(ja["base"].toObject()) == withoutProgram(jb["base"].toObject()) && ja["axes"] == jb["axes"];
+bool planJsonIs(const QByteArray& bytes, const SweepPlan& plan) {
+    // The runs follow from the base and the axes; the file's runs were checked against them when
+    // it was read, or are checked by planFromJson when it is read for a merge.
+    const QJsonObject o = QJsonDocument::fromJson(bytes).object();
+    return o["format"].toString() == kPlanFormat && o["version"].toInt(-1) == kPlanFormatVersion &&
+           withoutProgram(o["base"].toObject()) == withoutProgram(baseJson(plan)) && o["axes"].toArray() == axesJson(plan);
 }
 
 std::vector<std::size_t> shardRuns(std::size_t runs, long shard, long shards) {

@@ -42,8 +42,9 @@ QByteArray planToJson(const SweepPlan& plan);
 // Reads plan.json back, every value through the parameter table again; throws InputError
 // naming `where` and the key that is wrong.
 SweepPlan planFromJson(const QByteArray& bytes, const std::string& where);
-// Two plans describe the same runs (the program versions that wrote them aside).
-bool samePlan(const SweepPlan& a, const SweepPlan& b);
+// Whether plan.json's bytes describe this plan's runs (the program version that wrote it aside);
+// cheaper than reading it back, for a slice of a sweep of thousands of runs.
+bool planJsonIs(const QByteArray& bytes, const SweepPlan& plan);
 
 // The runs of slice `shard` (1-based) of `shards`: run k (1-based) belongs to slice
 // ((k - 1) mod shards) + 1, so that slices of a sweep whose runs grow longer along an axis
