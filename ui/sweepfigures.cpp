@@ -57,12 +57,11 @@ QString parameterLabel(const std::string& name) {
     return QString::fromStdString(name) + (unit.empty() ? QString() : QString(" (%1)").arg(QString::fromStdString(unit)));
 }
 
-// The swept values in order of first appearance (the plan's order along that axis).
-std::vector<double> distinct(const std::vector<double>& column) {
-    std::vector<double> out;
-    for (double v : column)
-        if (std::find(out.begin(), out.end(), v) == out.end()) out.push_back(v);
-    return out;
+// The swept values of an axis, ascending (a list may give them in any order).
+std::vector<double> distinct(std::vector<double> column) {
+    std::sort(column.begin(), column.end());
+    column.erase(std::unique(column.begin(), column.end()), column.end());
+    return column;
 }
 
 // Ticks at the cells of the grid, labelled with the swept values to six digits (a list of values
