@@ -74,7 +74,7 @@ set_target_properties(gyrosphere_files PROPERTIES OUTPUT_NAME gyrosphere-files)
 
 # The window: 3D view, plots, sliders and the paced simulation thread.
 add_library(gyrosphere_ui STATIC
-  ui/simulationworker.cpp ui/plotpanel.cpp ui/parameterpanel.cpp ui/qt3dscene.cpp ui/cameracontroller.cpp ui/scenekey.cpp ui/wheelguard.cpp ui/scenematerials.cpp ui/mainwindow.cpp ui/figures.cpp ui/aboutdialog.cpp ui/translation.cpp)
+  ui/simulationworker.cpp ui/plotpanel.cpp ui/parameterpanel.cpp ui/qt3dscene.cpp ui/cameracontroller.cpp ui/scenekey.cpp ui/wheelguard.cpp ui/scenematerials.cpp ui/mainwindow.cpp ui/figures.cpp ui/sweepfigures.cpp ui/aboutdialog.cpp ui/translation.cpp)
 target_link_libraries(gyrosphere_ui PUBLIC gyrosphere_files Qt6::Widgets Qt6::Svg Qt6::OpenGL Qt6::3DCore Qt6::3DRender
   Qt6::3DExtras Qt6::3DInput Qt6::3DLogic QCustomPlotQt6::QCustomPlotQt6)
 set_target_properties(gyrosphere_ui PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into the window's library
@@ -83,7 +83,8 @@ include(cmake/translations.cmake)
 
 # The command line, the headless runner and sweeps: Qt Core only. Figures and the window are
 # reached through the window's library (app/windowlibrary.h).
-add_library(gyrosphere_app STATIC app/cli.cpp app/headless.cpp app/sweep.cpp app/windowlibrary.cpp)
+add_library(gyrosphere_app STATIC app/cli.cpp app/headless.cpp app/sweep.cpp app/sweepplan.cpp app/sweepfolder.cpp
+  app/joblist.cpp app/sweepmerge.cpp app/windowlibrary.cpp)
 target_link_libraries(gyrosphere_app PUBLIC gyrosphere_files ${CMAKE_DL_LIBS})
 target_compile_definitions(gyrosphere_app PRIVATE GYRO_WINDOW_LIBRARY_INSTALLED="${GYRO_INSTALL_BIN_TO_LIB}"
   GYRO_WINDOW_LIBRARY_BUILD="${GYRO_BUILD_BIN_TO_LIB}")

@@ -2,6 +2,7 @@
 #include "gui.h"
 #include "windowlibrary.h"
 #include "ui/figures.h"
+#include "ui/sweepfigures.h"
 
 #include <QApplication>
 
@@ -11,23 +12,32 @@ namespace gyro::app {
 
 namespace {
 
+// The plots need an application object; the offscreen platform needs no display.
+std::unique_ptr<QApplication> applicationForFigures() {
+    if (QCoreApplication::instance()) return nullptr;
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+    static int argc = 1;
+    static char name[] = "gyrosphere";
+    static char* argv[] = {name, nullptr};
+    auto own = std::make_unique<QApplication>(argc, argv);
+    keepNumbersInCLocale();
+    return own;
+}
+
 std::vector<WriteError> writeFiguresOffscreen(const std::vector<Sample>& samples, const Parameters& params,
                                               const std::string& dir) {
-    // The plots need an application object; the offscreen platform needs no display.
-    std::unique_ptr<QApplication> own;
-    if (!QCoreApplication::instance()) {
-        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-        static int argc = 1;
-        static char name[] = "gyrosphere";
-        static char* argv[] = {name, nullptr};
-        own = std::make_unique<QApplication>(argc, argv);
-        keepNumbersInCLocale();
-    }
+    const auto own = applicationForFigures();
     return ui::writeFigures(samples, params, dir);
 }
 
+std::vector<WriteError> writeSweepFiguresOffscreen(const std::string& table, const std::vector<std::string>& axes,
+                                                   const std::string& dir) {
+    const auto own = applicationForFigures();
+    return ui::writeSweepFigures(table, axes, dir);
+}
+
 const WindowEntryPoints kEntryPoints{kWindowInterfaceVersion, sizeof(CommandLine), &runGui, &ui::prepareFigureFolder,
-                                     &writeFiguresOffscreen};
+                                     &writeFiguresOffscreen, &writeSweepFiguresOffscreen};
 
 }  // namespace
 

@@ -15,7 +15,7 @@ namespace gyro::app {
 
 // Changes whenever WindowEntryPoints or a type it passes changes: a library of another build is
 // refused rather than called.
-constexpr int kWindowInterfaceVersion = 1;
+constexpr int kWindowInterfaceVersion = 2;
 
 struct WindowEntryPoints {
     int interfaceVersion;
@@ -28,6 +28,10 @@ struct WindowEntryPoints {
     // application object of their own; every file that failed, each with its reason.
     std::vector<WriteError> (*writeFigures)(const std::vector<Sample>& samples, const Parameters& params,
                                             const std::string& dir);
+    // A sweep's figures from the text of its sweep.csv and its swept columns (ui/sweepfigures.h),
+    // drawn the same way; every file that failed.
+    std::vector<WriteError> (*writeSweepFigures)(const std::string& table, const std::vector<std::string>& axes,
+                                                 const std::string& dir);
 };
 
 // The C name of the library's one exported function, which returns its entry points.
