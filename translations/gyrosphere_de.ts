@@ -408,6 +408,62 @@
     </message>
 </context>
 <context>
+    <name>SweepFigures</name>
+    <message>
+        <location filename="../ui/sweepfigures.cpp" line="+42"/>
+        <source>end time (s)</source>
+        <translation>Endzeit (s)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>final x (m)</source>
+        <translation>End-x (m)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>final y (m)</source>
+        <translation>End-y (m)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>peak tilt η (rad)</source>
+        <translation>größte Neigung η (rad)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>relative drift of H, max |H - H(0)| / |H(0)|</source>
+        <translation>relative Drift von H, max |H - H(0)| / |H(0)|</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>time slipping (s)</source>
+        <translation>Zeit im Gleiten (s)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>time it comes to rest (s)</source>
+        <translation>Zeitpunkt der Ruhe (s)</translation>
+    </message>
+</context>
+<context>
+    <name>gyro::ui</name>
+    <message>
+        <location line="+68"/>
+        <source> against </source>
+        <translation> gegen </translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source> over </source>
+        <translation> über </translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source> and </source>
+        <translation> und </translation>
+    </message>
+</context>
+<context>
     <name>gyro::ui::MainWindow</name>
     <message>
         <location filename="../ui/mainwindow.cpp" line="-34"/>
