@@ -3,6 +3,7 @@
 #include "atomicfile.h"
 
 #include "sweep.h"
+#include "core/precession.h"
 #include "core/session.h"
 #include "ui/figures.h"
 
@@ -40,7 +41,7 @@ QJsonObject stateJson(const Sample& s) {
     o["angular_momentum"] = toJson(s.diagnostics.angularMomentum);
     o["energy"] = s.diagnostics.energy;
     QJsonArray raw;
-    for (double v : s.x) raw.append(v);
+    for (int k = 0; k < kPhysicsStateSize; ++k) raw.append(s.x[k]);  // xi and eta (MODEL.md section 2)
     o["state"] = raw;
     return o;
 }
@@ -65,6 +66,8 @@ int runHeadless(const CommandLine& cl, std::ostream& stdOut, std::ostream& err) 
     bool haveFirst = false;
     Sample first, last;
     double maxHDrift = 0, maxEnergyChange = 0;
+    double maxLedgerResidual = 0, largestLedgerEntry = 0;  // J
+    PrecessionMeter precession;
     const auto sink = [&](const Sample& s) {
         if (!haveFirst) {
             first = s;
@@ -73,6 +76,9 @@ int runHeadless(const CommandLine& cl, std::ostream& stdOut, std::ostream& err) 
         last = s;
         maxHDrift = std::max(maxHDrift, (s.diagnostics.angularMomentum - first.diagnostics.angularMomentum).norm());
         maxEnergyChange = std::max(maxEnergyChange, std::abs(s.diagnostics.energy - first.diagnostics.energy));
+        maxLedgerResidual = std::max(maxLedgerResidual, std::abs(s.ledger.residual));
+        largestLedgerEntry = std::max(largestLedgerEntry, s.ledger.largestEntry());
+        precession.add(s.t, s.diagnostics.spinAxis, precessionRateEstimate(cl.parameters, s.diagnostics));
         if (csv.active()) writeCsvRow(csv.stream(), s);
         if (!cl.figuresDir.empty()) kept.push_back(s);
     };
@@ -94,6 +100,8 @@ int runHeadless(const CommandLine& cl, std::ostream& stdOut, std::ostream& err) 
     const double e0 = std::abs(first.diagnostics.energy);
     const double energyDriftRelative = e0 > 0 ? maxEnergyChange / e0 : maxEnergyChange;
     const Diagnostics& endDiag = final.diagnostics;
+    const double ledgerResidualRelative = largestLedgerEntry > 0 ? maxLedgerResidual / largestLedgerEntry : maxLedgerResidual;
+    const double precessionRate = precession.measuredRate(), precessionEstimate = precession.estimatedRate();
 
     const auto& integ = cl.settings.integrator;
     if (summary.active()) {
@@ -129,6 +137,10 @@ int runHeadless(const CommandLine& cl, std::ostream& stdOut, std::ostream& err) 
         const auto finiteOrNull = [](double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); };
         o["nutation_period_estimate"] = finiteOrNull(nutationPeriodEstimate(cl.parameters));
         o["nutation_period_exact_final"] = finiteOrNull(nutationPeriodExact(cl.parameters, endDiag.innerMomentum.norm()));
+        o["ledger_residual_max"] = maxLedgerResidual;
+        o["ledger_residual_relative"] = ledgerResidualRelative;
+        o["precession_rate"] = finiteOrNull(precessionRate);
+        o["precession_rate_estimate"] = finiteOrNull(precessionEstimate);
         summary.stream() << QJsonDocument(o).toJson(QJsonDocument::Indented).toStdString();
     } else {
         char line[400];
@@ -156,6 +168,18 @@ int runHeadless(const CommandLine& cl, std::ostream& stdOut, std::ostream& err) 
         } else {
             out << "nutation period: none (theta_dot0 = 0: the rotor does not spin)\n";
         }
+        std::snprintf(line, sizeof line,
+                      "energy ledger: largest residual %.3e J (%.3e of the largest entry, %.6g J); motor work %.6g J, "
+                      "dissipated %.6g J\n",
+                      maxLedgerResidual, ledgerResidualRelative, largestLedgerEntry, last.ledger.workMotor,
+                      last.ledger.dissipated());
+        out << line;
+        if (std::isfinite(precessionRate))
+            std::snprintf(line, sizeof line, "precession of the gyro axis: measured %.6g rad/s, estimate %.6g rad/s\n",
+                          precessionRate, precessionEstimate);
+        else
+            std::snprintf(line, sizeof line, "precession of the gyro axis: none measured (the axis stayed vertical)\n");
+        out << line;
         int contactEvents = 0;
         for (const auto& e : sim.events()) {
             if (contactEvents++ < 20) {

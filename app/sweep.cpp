@@ -119,6 +119,7 @@ void HeadlineMeter::add(const Sample& s) {
     m_h.finalY = s.x[idx::r0 + 1];
     m_h.endTime = s.t;
     m_h.peakEta = std::max(m_h.peakEta, s.diagnostics.tilt);
+    m_precession.add(s.t, s.diagnostics.spinAxis, precessionRateEstimate(m_params, s.diagnostics));
     const double h0 = m_H0.norm();
     const double drift = (s.diagnostics.angularMomentum - m_H0).norm();
     m_h.hDriftRelative = std::max(m_h.hDriftRelative, h0 > 0 ? drift / h0 : drift);
@@ -145,6 +146,8 @@ RunHeadline HeadlineMeter::finish(const Simulation& sim) const {
         }
     }
     if (std::isfinite(slipStart)) h.slipTime += h.endTime - slipStart;
+    h.precessionRate = m_precession.measuredRate();
+    h.precessionRateEstimate = m_precession.estimatedRate();
     return h;
 }
 
@@ -177,7 +180,7 @@ int runSweep(const CommandLine& cl, std::ostream& out, std::ostream& err) {
     };
     std::string header = "run";
     for (const auto& axis : cl.sweep) header += "," + axis.name;
-    header += ",status,end_time,final_x,final_y,peak_eta,H_drift_relative,slip_time,stop_time,wall_time_s";
+    header += ",status,end_time,final_x,final_y,peak_eta,H_drift_relative,slip_time,stop_time,wall_time_s,precession_rate,precession_rate_estimate";
 
     // Only now, with every run allowed, the folder.
     std::error_code ec;
@@ -303,7 +306,9 @@ int runSweep(const CommandLine& cl, std::ostream& out, std::ostream& err) {
                       h.finalX + 0.0, h.finalY + 0.0, h.peakEta, h.hDriftRelative, h.slipTime);
         char stop[32] = "";
         if (std::isfinite(h.stopTime)) std::snprintf(stop, sizeof stop, "%.12g", h.stopTime);
-        return row + line + stop + "," + formatNumber(wall);
+        const auto orEmpty = [](double v) { return std::isfinite(v) ? formatNumber(v) : std::string(); };
+        return row + line + stop + "," + formatNumber(wall) + "," + orEmpty(h.precessionRate) + "," +
+               orEmpty(h.precessionRateEstimate);
     };
 
     const auto work = [&] {
@@ -315,7 +320,7 @@ int runSweep(const CommandLine& cl, std::ostream& out, std::ostream& err) {
             ReplacingFile csv;
             if (!csv.open(base + ".csv", &o.error)) continue;
             csv.stream() << csvHeader() << '\n';
-            HeadlineMeter meter;
+            HeadlineMeter meter(jobs[i].parameters);
             Simulation sim(jobs[i].parameters, cl.settings);
             const auto sink = [&](const Sample& s) {
                 writeCsvRow(csv.stream(), s);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "cli.h"
+#include "core/precession.h"
 
 #include <iosfwd>
 
@@ -17,6 +18,8 @@ struct RunHeadline {
     double stopTime = NAN;          // s: from here on the centre's speed stays below kRestSpeed; NaN if it never rests
     double endTime = 0;             // s
     RunStatus status = RunStatus::Finished;
+    double precessionRate = NAN;          // rad/s, measured over the run (core/precession.h); NaN: no azimuth
+    double precessionRateEstimate = NAN;  // rad/s, the gravity-torque estimate over the same samples
 };
 
 constexpr double kRestSpeed = 1e-3;  // m/s
@@ -24,6 +27,7 @@ constexpr double kRestSpeed = 1e-3;  // m/s
 // Accumulates the headline of a run from its samples and, at the end, its events.
 class HeadlineMeter {
 public:
+    explicit HeadlineMeter(const Parameters& p) : m_params(p) {}
     void add(const Sample& s);
     RunHeadline finish(const Simulation& sim) const;
 
@@ -33,6 +37,8 @@ private:
     RunHeadline m_h;
     double m_lastMoving = 0;  // time of the last sample at or above kRestSpeed
     bool m_everMoving = false;
+    Parameters m_params;
+    PrecessionMeter m_precession;
 };
 
 int runSweep(const CommandLine& cl, std::ostream& out, std::ostream& err);

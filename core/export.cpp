@@ -46,6 +46,15 @@ const std::array<CsvColumn, kCsvColumns>& csvColumns() {
         {"tau2_z", "N m", "motor torque on the gyro case, case frame"},
         {"theta", "rad", "rotor angle relative to the case"},
         {"slip_speed", "m/s", "speed |Psi| of the contact point"},
+        {"ke_shell", "J", "kinetic energy of the shell (translation and rotation)"},
+        {"ke_case", "J", "kinetic energy of the gyro case"},
+        {"ke_rotor", "J", "kinetic energy of the rotor"},
+        {"pe", "J", "potential energy of gravity (zero level: the floor); energy = ke_shell + ke_case + ke_rotor + pe"},
+        {"work_motor", "J", "work done by the motor torque on the gyro case against the shell since t = 0"},
+        {"dissipated_sliding", "J", "energy taken by kinetic slip friction since t = 0"},
+        {"dissipated_rolling", "J", "energy taken by rolling friction since t = 0"},
+        {"dissipated_spin", "J", "energy taken by spin friction since t = 0"},
+        {"dissipated_internal", "J", "energy taken by the internal drive friction since t = 0"},
     }};
     return columns;
 }
@@ -82,6 +91,10 @@ CsvRow csvRow(const Sample& s) {
     for (int i = 0; i < 3; ++i) put(s.contact.motorTorque[i]);
     put(s.x[idx::theta]);
     put(s.slipVelocity.norm());
+    const EnergyLedger& l = s.ledger;
+    for (double v : {l.keShell, l.keCase, l.keRotor, l.pe, l.workMotor, l.dissipatedSliding, l.dissipatedRolling,
+                     l.dissipatedSpin, l.dissipatedInternal})
+        put(v);
     return row;
 }
 

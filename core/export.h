@@ -15,7 +15,7 @@ struct CsvColumn {
     const char* description;
 };
 
-constexpr std::size_t kCsvColumns = 39;
+constexpr std::size_t kCsvColumns = 48;
 using CsvRow = std::array<double, kCsvColumns>;
 
 const std::array<CsvColumn, kCsvColumns>& csvColumns();

@@ -116,10 +116,11 @@ void Model::derivative(const State& x, State& dxdt, const SegmentContext& ctx, C
     rhs[9] = -f.e.dot(g3);
 
     // Torques on the shell per newton of normal force: rolling and spin friction (inertial).
-    Vec3 torquePerNormal = Vec3::Zero();
+    Vec3 rollingPerNormal = Vec3::Zero(), spinPerNormal = Vec3::Zero();
     if (p.friction_rolling)
-        torquePerNormal += p.mu_r / std::sqrt(f.v.squaredNorm() + p.v_eps * p.v_eps) * f.v.cross(kUp);
-    if (p.friction_spin) torquePerNormal += -p.mu_z * f.w1.z() * kUp;
+        rollingPerNormal = p.mu_r / std::sqrt(f.v.squaredNorm() + p.v_eps * p.v_eps) * f.v.cross(kUp);
+    if (p.friction_spin) spinPerNormal = -p.mu_z * f.w1.z() * kUp;
+    const Vec3 torquePerNormal = rollingPerNormal + spinPerNormal;
 
     Eigen::Matrix<double, 10, 1> acc;
     double normalForce = 0;
@@ -178,6 +179,10 @@ void Model::derivative(const State& x, State& dxdt, const SegmentContext& ctx, C
         out->normalForce = normalForce;
         out->frictionForce = friction;
         out->motorTorque = tau2;
+        out->motorTorqueInertial = f.C2 * tau2;
+        out->internalFrictionTorque = internal - out->motorTorqueInertial;
+        out->rollingTorque = normalForce * rollingPerNormal;
+        out->spinTorque = normalForce * spinPerNormal;
     }
 }
 
@@ -203,12 +208,12 @@ Diagnostics diagnose(const State& x, const Parameters& p) {
     // H about the contact point x_P = r0 + r_s: sum I_i w_i + m_i (c_i - x_P) x v_i.
     d.angularMomentum = f.I1 * f.w1 + f.I2 * f.w2 + f.I3 * f.w3 + p.m1 * (f.rho1 - rs).cross(v1) +
                         p.m2 * (f.rho2 - rs).cross(v2) + p.m3 * (f.rho3 - rs).cross(v3);
-    const double kinetic = 0.5 * (p.m1 * v1.squaredNorm() + p.m2 * v2.squaredNorm() + p.m3 * v3.squaredNorm() +
-                                  f.w1.dot(f.I1 * f.w1) + f.w2.dot(f.I2 * f.w2) + f.w3.dot(f.I3 * f.w3));
+    d.kineticShell = 0.5 * (p.m1 * v1.squaredNorm() + f.w1.dot(f.I1 * f.w1));
+    d.kineticCase = 0.5 * (p.m2 * v2.squaredNorm() + f.w2.dot(f.I2 * f.w2));
+    d.kineticRotor = 0.5 * (p.m3 * v3.squaredNorm() + f.w3.dot(f.I3 * f.w3));
     const double z0 = x[idx::r0 + 2];
-    const double potential =
-        p.g * (p.m1 * (z0 + f.rho1.z()) + p.m2 * (z0 + f.rho2.z()) + p.m3 * (z0 + f.rho3.z()));
-    d.energy = kinetic + potential;
+    d.potential = p.g * (p.m1 * (z0 + f.rho1.z()) + p.m2 * (z0 + f.rho2.z()) + p.m3 * (z0 + f.rho3.z()));
+    d.energy = d.kineticShell + d.kineticCase + d.kineticRotor + d.potential;
     d.spinAxis = f.e;
     d.tilt = std::acos(std::clamp(f.e.z(), -1.0, 1.0));
     d.innerMomentum = f.I2 * f.w2 + f.I3 * f.w3 + p.m2 * f.rho2.cross(f.w2.cross(f.rho2)) +

@@ -27,12 +27,16 @@
 
 namespace gyro {
 
-constexpr int kStateSize = 22;
+// The state: the physics (xi, eta: 22 numbers), then the energy ledger's quadratures
+// (core/ledger.h), which the physics never reads.
+constexpr int kPhysicsStateSize = 22;
+constexpr int kLedgerSize = 6;
+constexpr int kStateSize = kPhysicsStateSize + kLedgerSize;
 using State = std::array<double, kStateSize>;
 
 // Offsets of each block inside State.
 namespace idx {
-constexpr int r0 = 0, p = 3, q = 7, theta = 11, v = 12, w1 = 15, w2 = 18, thd = 21;
+constexpr int r0 = 0, p = 3, q = 7, theta = 11, v = 12, w1 = 15, w2 = 18, thd = 21, ledger = 22;
 }
 
 inline Vec3 vec3At(const State& x, int i) { return {x[i], x[i + 1], x[i + 2]}; }
@@ -69,6 +73,11 @@ struct ContactSolution {
     double normalForce = 0;             // N, lambda_Phi
     Vec3 frictionForce = Vec3::Zero();  // N, tangential contact force on the shell, inertial
     Vec3 motorTorque = Vec3::Zero();    // N m, tau2 in the case frame a^(2)
+    // The torques behind the accelerations, inertial, N m (for the energy ledger, core/ledger.h).
+    Vec3 motorTorqueInertial = Vec3::Zero();     // C2 tau2, on the case (the shell gets the opposite)
+    Vec3 internalFrictionTorque = Vec3::Zero();  // -mu_i omega_21, on the case (the shell: opposite)
+    Vec3 rollingTorque = Vec3::Zero();           // M_r, on the shell
+    Vec3 spinTorque = Vec3::Zero();              // M_z, on the shell
 };
 
 constexpr double kSlipSpeedFloor = 1e-13;  // m/s: below it the slip direction is undefined
@@ -91,7 +100,11 @@ public:
 // Diagnostics of one state (MODEL.md section 7).
 struct Diagnostics {
     Vec3 angularMomentum;  // kg m^2/s, H about the contact point, inertial
-    double energy;         // J, kinetic + gravitational (zero level: floor)
+    double energy;         // J, kinetic + gravitational (zero level: floor): the sum of the four below
+    double kineticShell;   // J, shell translation and rotation
+    double kineticCase;    // J, gyro case
+    double kineticRotor;   // J, rotor
+    double potential;      // J, gravity, zero level the floor
     Vec3 spinAxis;         // gyro axis a3^(3), inertial unit vector
     double tilt;           // rad, eta = arccos(a3^(0) . a3^(3))
     Vec3 innerMomentum;    // kg m^2/s, case + rotor about the geometric centre, relative to it

@@ -76,6 +76,7 @@ Sample makeSample(double t, const State& x, const SegmentContext& ctx) {
     s.diagnostics = diagnose(x, *ctx.params);
     s.slipVelocity = Model::contactSlipVelocity(x, *ctx.params);
     s.slipping = ctx.mode == ContactMode::Slip;
+    s.ledger = energyLedger(x, s.diagnostics);
     return s;
 }
 
@@ -101,7 +102,8 @@ void Simulation::reset() {
     m_eventsAtOneInstant = 0;
     m_windowSteps = 0;
     m_windowStart = 0;
-    const State x0 = Model::initialState(m_params);
+    State x0 = Model::initialState(m_params);
+    startLedger(x0, diagnose(x0, m_params).energy);
     updateControllerContext(0.0);
     chooseContactMode(x0, 0.0, true);
     restart(x0, 0.0);
@@ -229,7 +231,7 @@ double Simulation::nextBoundary(double t, double tEnd) const {
 Sample Simulation::sampleAt(double t) {
     State x;
     const double lo = m_stepper->previousTime(), hi = m_stepper->time();
-    const Rhs rhs{&m_context, &m_evaluations};
+    const Rhs rhs{&m_context, &m_evaluations, m_settings.energyLedger};
     m_stepper->stateAt(rhs, std::clamp(t, lo, hi), x);
     return makeSample(t, x, m_context);
 }
@@ -258,7 +260,7 @@ void Simulation::stop(RunStatus status, const std::string& reason, double t) {
 
 bool Simulation::handleEvents(const SampleSink& sink) {
     const double t0 = m_stepper->previousTime(), t1 = m_stepper->time();
-    const Rhs rhs{&m_context, &m_evaluations};
+    const Rhs rhs{&m_context, &m_evaluations, m_settings.energyLedger};
     double g1[kEventCount], g[kEventCount];
     eventValues(m_stepper->state(), g1);
     if (!std::all_of(g1, g1 + kEventCount, [](double g) { return std::isfinite(g); })) {
@@ -322,7 +324,7 @@ bool Simulation::handleEvents(const SampleSink& sink) {
     m_stepper->stateAt(rhs, tEvent, x);
     ContactSolution c;
     State dxdt;
-    Model::derivative(x, dxdt, m_context, &c);
+    stateDerivative(x, dxdt, m_context, m_settings.energyLedger, &c);  // the ledger is extrapolated too
     if (which == 2) {
         // |Psi| reached the floor: extrapolate linearly to |Psi| = 0 (second-order accurate in
         // the remaining time, which is below 1e-6 s), then treat it as the Psi = 0 event.
@@ -443,7 +445,7 @@ RunStatus Simulation::advance(double tEnd, const SampleSink& sink, Stop mode, do
         return m_status;
     }
     emitSamples(std::min(time(), tEnd), sink);
-    const Rhs rhs{&m_context, &m_evaluations};
+    const Rhs rhs{&m_context, &m_evaluations, m_settings.energyLedger};
     const double limit = mode == Stop::Exactly ? tEnd : INFINITY;
     while (time() < tEnd - timeSlack(tEnd)) {
         const double boundary = nextBoundary(time(), limit);
@@ -539,9 +541,13 @@ bool Simulation::setParameters(const Parameters& p, std::string* error) {
     const double t = time();
     // The samples inside the last step belong to the old set: their forces and torques too.
     holdPendingSamples(t);
+    State x = m_stepper->state();
+    // A live change of the mass centres changes the energy of the same state: the ledger's zero
+    // moves with it, so that the ledger keeps closing.
+    const double energyBefore = diagnose(x, m_params).energy;
     m_params = next;
     m_events.push_back({t, EventKind::ParameterChange, changes});
-    State x = m_stepper->state();
+    x[idx::ledger + ledger::origin] += diagnose(x, m_params).energy - energyBefore;
     chooseContactMode(x, t, m_context.mode == ContactMode::Stick);
     restart(x, t);
     return true;

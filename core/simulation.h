@@ -3,6 +3,7 @@
 // interval (MODEL.md sections 4 and 5).
 #pragma once
 
+#include "ledger.h"
 #include "model.h"
 #include "steppers.h"
 
@@ -22,6 +23,7 @@ struct Sample {
     Diagnostics diagnostics;   // H, energy, gyro axis, tilt
     Vec3 slipVelocity = Vec3::Zero();  // m/s, Psi, inertial
     bool slipping = false;
+    EnergyLedger ledger;       // where the energy is and where it went
 };
 
 enum class EventKind { StickToSlip, SlipToStick, LiftOff, ParameterChange, Failure };
@@ -43,6 +45,9 @@ const char* runStatusName(RunStatus status);
 struct SimulationSettings {
     IntegratorSettings integrator;
     double sampleInterval = 0.01;  // s
+    // Integrate the energy ledger's quadratures (core/ledger.h). Off, they stay zero and the
+    // physics is the same bit for bit (test_ledger checks it).
+    bool energyLedger = true;
 };
 
 class Simulation {

@@ -43,6 +43,17 @@ bool parseStepper(const std::string& name, StepperKind& out) {
 
 namespace {
 
+// odeint's algebra for State, whose error norm looks at the physics only: the ledger's
+// quadratures (core/ledger.h) never shorten or lengthen a step, so the trajectory is the same
+// bit for bit with and without them. Every other operation is odeint's own, element by element.
+struct PhysicsNormAlgebra : odeint::array_algebra {
+    static double norm_inf(const State& s) {
+        double m = 0;
+        for (int i = 0; i < kPhysicsStateSize; ++i) m = std::max(m, std::abs(s[i]));
+        return m;
+    }
+};
+
 constexpr int kMaxShrinks = 30;  // a trial step ending non-finite is shortened tenfold at most this often
 
 bool allFinite(const State& x) {
@@ -178,19 +189,19 @@ std::unique_ptr<StepperDriver> makeStepper(const IntegratorSettings& s, double m
     const double first = std::min(s.dt, maxStep);
     switch (s.stepper) {
     case StepperKind::Dopri5: {
-        auto dense = odeint::make_dense_output(s.atol, s.rtol, maxStep, odeint::runge_kutta_dopri5<State>());
+        auto dense = odeint::make_dense_output(s.atol, s.rtol, maxStep, odeint::runge_kutta_dopri5<State, double, State, double, PhysicsNormAlgebra>());
         return std::make_unique<DenseDriver<decltype(dense)>>(dense, first);
     }
     case StepperKind::BulirschStoer: {
-        odeint::bulirsch_stoer_dense_out<State> dense(s.atol, s.rtol, 1.0, 1.0, maxStep);
+        odeint::bulirsch_stoer_dense_out<State, double, State, double, PhysicsNormAlgebra> dense(s.atol, s.rtol, 1.0, 1.0, maxStep);
         return std::make_unique<DenseDriver<decltype(dense)>>(dense, first);
     }
     case StepperKind::Rkck54: {
-        auto controlled = odeint::make_controlled(s.atol, s.rtol, maxStep, odeint::runge_kutta_cash_karp54<State>());
+        auto controlled = odeint::make_controlled(s.atol, s.rtol, maxStep, odeint::runge_kutta_cash_karp54<State, double, State, double, PhysicsNormAlgebra>());
         return std::make_unique<ResteppingDriver<decltype(controlled), true>>(controlled, first);
     }
     case StepperKind::Rkf78: {
-        auto controlled = odeint::make_controlled(s.atol, s.rtol, maxStep, odeint::runge_kutta_fehlberg78<State>());
+        auto controlled = odeint::make_controlled(s.atol, s.rtol, maxStep, odeint::runge_kutta_fehlberg78<State, double, State, double, PhysicsNormAlgebra>());
         return std::make_unique<ResteppingDriver<decltype(controlled), true>>(controlled, first);
     }
     case StepperKind::Rk4:

@@ -3,6 +3,7 @@
 // last step (dense output) for sampling at exact times and for locating events.
 #pragma once
 
+#include "ledger.h"
 #include "model.h"
 
 #include <cmath>
@@ -25,13 +26,15 @@ const std::vector<std::pair<StepperKind, const char*>>& stepperNames();
 const char* stepperName(StepperKind kind);
 bool parseStepper(const std::string& name, StepperKind& out);
 
-// The right-hand side as odeint sees it: the model in one segment's context, counted.
+// The right-hand side as odeint sees it: the model in one segment's context, counted, with the
+// energy ledger's quadratures (core/ledger.h; zero rates when integrateLedger is false).
 struct Rhs {
     const SegmentContext* context;
     long* evaluations;
+    bool integrateLedger = true;
     void operator()(const State& x, State& dxdt, double /*t*/) const {
         ++*evaluations;
-        Model::derivative(x, dxdt, *context);
+        stateDerivative(x, dxdt, *context, integrateLedger);
     }
 };
 

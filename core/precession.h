@@ -1,0 +1,50 @@
+// The precession of the gyro axis: measured from the unwrapped azimuth of the axis, and
+// estimated from the gravity torque of the offset mass centres and the gyro's angular momentum
+// (docs/model.md, "Precession").
+//
+//   Omega_est = g (m2 R2 + m3 R3) . a3^(2) / h_axial      (rad/s, about a3^(0), counter-clockwise
+//                                                         seen from above)
+// with h_axial = a3^(2) . h the inner subsystem's angular momentum along its spin axis
+// (about J3z theta_dot for a fast rotor). It is the slow precession of a fast heavy top pivoted at
+// the geometric centre; it neglects the transverse inertia (a relative correction of about
+// (J2x + J3x) g l / h^2), the horizontal part of the offsets, the motor and friction torques and
+// the acceleration of the centre.
+#pragma once
+
+#include "model.h"
+
+#include <cmath>
+#include <cstddef>
+#include <deque>
+
+namespace gyro {
+
+// Azimuth atan2(axis_y, axis_x) of the gyro axis, rad in (-pi, pi].
+double axisAzimuth(const Vec3& axis);
+
+// The estimate above at one state (its diagnostics); NaN when h_axial is zero.
+double precessionRateEstimate(const Parameters& p, const Diagnostics& d);
+
+// Below this tilt (rad) the axis has no azimuth to speak of: such samples are left out.
+constexpr double kMinPrecessionTilt = 1e-3;
+
+// Samples of the axis over a moving window, and the mean precession rate over it: the slope of
+// the least-squares line through the unwrapped azimuth (insensitive to where the nutation is at
+// the window's ends), beside the mean of the estimate over the same samples.
+class PrecessionMeter {
+public:
+    void clear();
+    // One sample; samples must come in time order. The estimate is precessionRateEstimate().
+    void add(double t, const Vec3& axis, double estimate);
+    // Forgets samples older than from (s).
+    void dropBefore(double from);
+    // rad/s over the kept samples with t >= from; NaN with fewer than 3 samples of enough tilt.
+    double measuredRate(double from = -INFINITY) const;
+    double estimatedRate(double from = -INFINITY) const;
+    std::size_t size() const { return m_t.size(); }
+
+private:
+    std::deque<double> m_t, m_azimuth, m_estimate;  // m_azimuth unwrapped, rad
+};
+
+}  // namespace gyro
