@@ -2,6 +2,7 @@
 
 #include "core/runsettings.h"
 #include "core/sessionfile.h"
+#include "ui/plotexport.h"
 
 #include <algorithm>
 #include <cmath>
@@ -124,6 +125,7 @@ const OptionRule kOptions[] = {
     {"--csv", Run | Replay, true},
     {"--summary", Run | Replay, true},
     {"--figures", Run | Replay, true},
+    {"--figure-size", Run | Replay, true},  // WxH pixels, each side in [kMinPictureSide, kMaxPictureSide] (ui/plotexport.h)
     {"--run-for", Window, true},
     {"--screenshot", Window, true},
     {"--session", Window | Replay, true},
@@ -234,6 +236,15 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
         else if (arg == "--params") cl.paramsPath = next();
         else if (arg == "--session") cl.sessionPath = next();
         else if (arg == "--figures") cl.figuresDir = next();
+        else if (arg == "--figure-size") {
+            const std::string value = next();
+            QSize size;
+            QString error;
+            if (!ui::parsePictureSize(QString::fromStdString(value), size, &error))
+                throw InputError("option --figure-size: " + error.toStdString());
+            cl.figureWidth = size.width();
+            cl.figureHeight = size.height();
+        }
         else if (arg == "--sweep") cl.sweepTexts.push_back(next());
         else if (arg == "--jobs")
             cl.jobs = static_cast<int>(parseCount("option --jobs:", next(), 1, 256, "a whole number of parallel runs, 1 to 256"));
@@ -255,6 +266,8 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
                std::end(choosesRun);
     });
     const auto wasGiven = [&](const char* o) { return std::find(given.begin(), given.end(), o) != given.end(); };
+    if (wasGiven("--figure-size") && cl.figuresDir.empty())
+        throw InputError("option --figure-size: it sizes the pictures of --figures DIR, which was not given");
     if (!cl.sessionPath.empty()) {
         if (wasGiven("--preset") || wasGiven("--params") || wasGiven("--set") || wasGiven("--duration") ||
             wasGiven("--stepper") || wasGiven("--rtol") || wasGiven("--atol") || wasGiven("--dt") ||
@@ -343,8 +356,10 @@ std::string helpText() {
          "  gyrosphere [--preset NAME] [--set NAME=VALUE]... [--run-for S] [--screenshot FILE]\n"
          "  gyrosphere --headless [--preset NAME] [--duration S] [--set NAME=VALUE]...\n"
          "             [--stepper NAME] [--rtol X] [--atol X] [--dt S] [--sample-dt S]\n"
-         "             [--csv FILE] [--summary FILE] [--figures DIR] [--params FILE]\n"
+         "             [--csv FILE] [--summary FILE] [--figures DIR [--figure-size WxH]]\n"
+         "             [--params FILE]\n"
          "  gyrosphere --headless --session FILE [--csv FILE] [--summary FILE] [--figures DIR]\n"
+         "             [--figure-size WxH]\n"
          "  gyrosphere --headless [--preset NAME] --sweep NAME=FROM:TO:COUNT|NAME=V1,V2,...\n"
          "             [--sweep ...]... [--jobs N] --out-dir DIR [--resume]\n"
          "  gyrosphere --list-params | --help | --version\n\n"
@@ -364,6 +379,8 @@ std::string helpText() {
          "  --params FILE      start from a parameter-set file (JSON) instead of a preset\n"
          "  --session FILE     replay a saved session exactly (headless), or open it (window)\n"
          "  --figures DIR      PNG and SVG of the standard plots of the run\n"
+         "  --figure-size WxH  the pixel size of every --figures picture, each side 100 to 8000\n"
+         "                     (default 1000x560, the planar plots 800x800)\n"
          "  --sweep SPEC       run every combination of the swept values (one scalar parameter\n"
          "                     a --sweep); each run's CSV and session, and sweep.csv, go to --out-dir\n"
          "  --jobs N           parallel runs of a sweep (default: one per core)\n"

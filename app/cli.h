@@ -33,6 +33,7 @@ struct CommandLine {
     std::string paramsPath;      // a parameter-set file instead of a preset
     std::string sessionPath;     // replay this session (headless) or open it (window)
     std::string figuresDir;      // headless: PNG and SVG of the standard plots
+    int figureWidth = 0, figureHeight = 0;  // pixels, --figure-size; 0: each figure's own size
     std::vector<std::string> sweepTexts;  // headless: NAME=A:B:N or NAME=V1,V2,...
     int jobs = 0;                // sweep: parallel runs (0: one per core)
     std::string outDir;          // sweep: where run-NNN.csv, run-NNN.session.json and sweep.csv go

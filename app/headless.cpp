@@ -202,7 +202,7 @@ int runHeadless(const CommandLine& cl, std::ostream& stdOut, std::ostream& err) 
     WriteError error;
     if (!csv.commit(error)) failed("--csv", error);
     if (!cl.figuresDir.empty())
-        for (const WriteError& e : ui::writeFigures(kept, sim.parameters(), cl.figuresDir)) failed("--figures", e);
+        for (const WriteError& e : ui::writeFigures(kept, sim.parameters(), cl.figuresDir, QSize(cl.figureWidth, cl.figureHeight))) failed("--figures", e);
     if (!summary.commit(error)) failed("--summary", error);
     if (early) err << "gyrosphere: the run stopped early: " << sim.stopReason() << "\n";
     if (failure != kExitOk) return failure;

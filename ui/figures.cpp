@@ -69,7 +69,8 @@ bool savePlot(QCustomPlot* plot, const QString& path, int width, int height, boo
     return writeFileAtomically(path, bytes, error);
 }
 
-std::vector<WriteError> writeFigures(const std::vector<Sample>& samples, const Parameters& params, const std::string& dir) {
+std::vector<WriteError> writeFigures(const std::vector<Sample>& samples, const Parameters& params, const std::string& dir,
+                                     QSize chosen) {
     if (samples.empty()) return {WriteError{"the run has no samples to draw", false}};
     PlotPanel panel(nullptr, samples.size());
     panel.resize(1400, 1600);
@@ -77,7 +78,10 @@ std::vector<WriteError> writeFigures(const std::vector<Sample>& samples, const P
     panel.refreshWhole(samples.back().t);
     // The plots of PlotPanel, in its order: position, w20, eta, H, energy, forces, path, axis trace.
     const std::pair<int, const char*> wanted[] = {{1, "w20"}, {0, "position"}, {6, "path"}, {7, "axis-trace"}, {2, "eta"}};
-    const auto size = [](int index) { return index >= 6 ? QSize(800, 800) : QSize(1000, 560); };  // planar ones square
+    const auto size = [chosen](int index) {
+        if (chosen.isValid() && !chosen.isEmpty()) return chosen;
+        return index >= 6 ? QSize(800, 800) : QSize(1000, 560);  // planar ones square
+    };
     // Each plot at its figure size first (decimation follows the pixel width), then one redraw.
     for (const auto& [index, name] : wanted) {
         QCustomPlot* plot = panel.plots()[static_cast<std::size_t>(index)];

@@ -6,6 +6,8 @@
 #include "core/fileio.h"
 #include "core/simulation.h"
 
+#include <QSize>
+
 #include <string>
 #include <vector>
 
@@ -22,7 +24,9 @@ bool prepareFigureFolder(const std::string& dir, std::string& error);
 // Writes w20, position, path, axis-trace and eta as .png and .svg into dir. Needs a
 // QApplication (the offscreen platform will do). Returns every file that failed, each named
 // with its reason; empty when all were written.
-std::vector<WriteError> writeFigures(const std::vector<Sample>& samples, const Parameters& params, const std::string& dir);
+// Each at size when it is valid (--figure-size), else at its own (1000x560, the planar ones 800x800).
+std::vector<WriteError> writeFigures(const std::vector<Sample>& samples, const Parameters& params, const std::string& dir,
+                                     QSize size = QSize());
 
 // One plot as PNG or SVG (vector, for slides and papers), width x height in pixels, drawn in
 // memory and then written whole; false with the reason in error.

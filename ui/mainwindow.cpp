@@ -1,9 +1,12 @@
 #include "mainwindow.h"
 
 #include "aboutdialog.h"
+#include "energypanel.h"
 #include "figures.h"
+#include "instruments.h"
 #include "parameterpanel.h"
 #include "scenekey.h"
+#include "userplot.h"
 #include "wheelguard.h"
 
 #include "core/runsettings.h"
@@ -183,8 +186,12 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
     m_statusSpeed = new QLabel;
     m_statusContact = new QLabel;
     m_statusNutation = new QLabel;
+    m_statusPrecession = new QLabel;
+    m_statusPrecession->setObjectName("statusPrecession");
     m_statusDrift = new QLabel;
-    for (QLabel* l : {m_statusTime, m_statusSpeed, m_statusContact, m_statusNutation, m_statusDrift})
+    m_instruments = new Instruments(this);
+    connect(m_instruments, &Instruments::exportRequested, this, &MainWindow::exportPlotFile);
+    for (QLabel* l : {m_statusTime, m_statusSpeed, m_statusContact, m_statusNutation, m_statusPrecession, m_statusDrift})
         statusBar()->addPermanentWidget(l);
     buildMenus();
 
@@ -198,15 +205,10 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
     QSize size(1600, 980);
     if (const QScreen* screen = QGuiApplication::primaryScreen()) size = size.boundedTo(screen->availableGeometry().size());
     resize(size);
-    connect(m_plots, &PlotPanel::exportRequested, this, [this](std::size_t index, bool svg) {
-        const QString path = askPath(true, svg ? tr("Save the plot as SVG") : tr("Save the plot as PNG"),
-                                     QString("plot-%1.%2").arg(index + 1).arg(svg ? "svg" : "png"),
-                                     svg ? tr("SVG pictures (*.svg)") : tr("PNG pictures (*.png)"));
-        QString error;
-        if (!path.isEmpty() && !m_plots->exportPlot(index, path, svg, &error)) fileError(tr("The plot was not saved."), error);
-    });
+    connect(m_plots, &PlotPanel::exportRequested, this, &MainWindow::exportPlotFile);
     if (m_useSettings) {
         QSettings settings;
+        m_instruments->restoreUserPlots(settings.value("window/userPlots").toStringList());
         restoreGeometry(settings.value("window/geometry").toByteArray());
         restoreState(settings.value("window/state").toByteArray());
     }
@@ -329,6 +331,9 @@ void MainWindow::buildMenus() {
     QAction* home = view->addAction(tr("Reset View"), this, [this] { m_scene->applyCameraPreset(CameraPreset::Follow); });
     home->setObjectName("reset-view");
     home->setShortcut(Qt::Key_Home);
+    view->addAction(m_instruments->energyAction());
+    view->addAction(tr("New user plot (any column against any other, or its spectrum)"), this,
+                    [this] { m_instruments->addUserPlot(); });
     QMenu* cameras = view->addMenu(tr("Camera"));
     for (const auto& [preset, text] : {std::pair{CameraPreset::Follow, tr("Follow the sphere (the default view)")},
                                        std::pair{CameraPreset::Top, tr("Top: straight down")},
@@ -604,6 +609,7 @@ void MainWindow::frame() {
     if (s.generation != m_generation) {
         m_generation = s.generation;
         m_plots->clear();
+        m_instruments->clear();
         m_exportRows.clear();
         if (s.origin != m_origin) m_undo->clear();  // a reset keeps the undo history; another run does not
         m_origin = s.origin;
@@ -630,6 +636,7 @@ void MainWindow::frame() {
         }
     }
     m_plots->append(s.newSamples, s.parameters);
+    m_instruments->append(s.newSamples, s.parameters);
     for (const Sample& sample : s.newSamples) m_exportRows.push_back(csvRow(sample));
     while (m_exportRows.size() > m_exportCapacity) m_exportRows.pop_front();
     // The 3D view at 30 Hz: on software GL every scene change costs a full redraw, which would
@@ -643,6 +650,8 @@ void MainWindow::frame() {
         m_sceneGeneration = s.generation;
     }
     m_plots->refresh(s.t, 1);  // two plots a frame; every plot at 15 Hz, the time plots shown together
+    if (m_framesHandled % 2 == 1)  // the instruments at 30 Hz, over the window the time plots show
+        m_instruments->refresh(m_exportRows, m_plots->shownUntil() - m_plots->windowSeconds(), m_plots->shownUntil());
     if (s.editsApplied >= m_editsPosted) m_parameters->showParameters(shownParameters(s));
     updateStatus(s);
     m_last = std::move(s);
@@ -682,6 +691,11 @@ void MainWindow::updateStatus(const Snapshot& s) {
     m_statusNutation->setText(tr("nutation period: theory %1 s, measured %2")
                                   .arg(std::isfinite(theory) ? QString::number(theory, 'f', 4) : QString("-"),
                                        std::isfinite(measured) ? QString::number(measured, 'f', 4) + " s" : QString("-")));
+    const double from = m_plots->shownUntil() - m_plots->windowSeconds();
+    const double precession = m_instruments->measuredPrecession(from), estimate = m_instruments->estimatedPrecession(from);
+    m_statusPrecession->setText(tr("precession: measured %1, estimate %2")
+                                    .arg(std::isfinite(precession) ? QString::number(precession, 'f', 3) + " rad/s" : QString("-"),
+                                         std::isfinite(estimate) ? QString::number(estimate, 'f', 3) + " rad/s" : QString("-")));
     m_statusDrift->setText(tr("H change since start %1 (relative)").arg(s.hDriftRelative, 0, 'e', 1));
     m_integratorRates->setText(tr("%1 steps/s, %2 evaluations/s")
                                    .arg(s.stepsPerSecond, 0, 'f', 0)
@@ -972,11 +986,30 @@ bool MainWindow::restoreLastUsed(WindowOptions& options, QString* note) {
     }
 }
 
+void MainWindow::exportPlotFile(QCustomPlot* plot, PlotExportKind kind) {
+    const QString name = plot->objectName().isEmpty() ? QString("plot") : plot->objectName();
+    QString error;
+    if (kind == PlotExportKind::Csv) {
+        const QString path = askPath(true, tr("Export the plot's data as CSV"), name + ".csv", tr("CSV files (*.csv)"));
+        if (!path.isEmpty() && !writeFileAtomically(path, plotDataCsv(plot), &error))
+            fileError(tr("The plot's data was not exported."), error);
+        return;
+    }
+    QSize size(std::max(400, plot->width()), std::max(300, plot->height()));
+    if (!askPictureSize(this, size)) return;
+    const bool svg = kind == PlotExportKind::Svg;
+    const QString path = askPath(true, svg ? tr("Save the plot as SVG") : tr("Save the plot as PNG"),
+                                 name + (svg ? ".svg" : ".png"), svg ? tr("SVG pictures (*.svg)") : tr("PNG pictures (*.png)"));
+    if (!path.isEmpty() && !savePlot(plot, path, size.width(), size.height(), svg, &error))
+        fileError(tr("The plot was not saved."), error);
+}
+
 void MainWindow::saveSettings() {
     if (!m_useSettings) return;
     QSettings settings;
     settings.setValue("window/geometry", saveGeometry());
     settings.setValue("window/state", saveState());
+    settings.setValue("window/userPlots", m_instruments->userPlotChoices());
     settings.setValue("files/lastFolder", m_lastFolder);
     Preset meta{m_last.presetName, m_last.presetName, "", 10.0, {}};
     if (const Preset* p = presetNamed(m_last.presetName)) meta = *p;

@@ -28,6 +28,7 @@ class QUndoStack;
 
 namespace gyro::ui {
 
+class Instruments;
 class ParameterPanel;
 class SceneKey;
 
@@ -53,6 +54,7 @@ public:
     SimulationWorker* worker() const { return m_thread->worker(); }
     SimulationThread* simulation() const { return m_thread.get(); }
     PlotPanel* plots() const { return m_plots; }
+    Instruments* instruments() const { return m_instruments; }
     SceneView* scene() const { return m_scene.get(); }
     ParameterPanel* parameterPanel() const { return m_parameters; }
     const Snapshot& lastSnapshot() const { return m_last; }
@@ -114,12 +116,15 @@ private:
     const Preset* presetNamed(const std::string& name) const;
     void startSet(const Preset& set);
     void saveSettings();
+    // A plot's context menu: its data as CSV, or its picture at a size the user chooses.
+    void exportPlotFile(QCustomPlot* plot, PlotExportKind kind);
     bool writeRows(const QString& csvPath, const std::deque<CsvRow>& rows, const Session& session, bool wholeRun,
                    QString* error);
 
     std::unique_ptr<SimulationThread> m_thread;
     std::unique_ptr<SceneView> m_scene;
     PlotPanel* m_plots = nullptr;
+    Instruments* m_instruments = nullptr;
     ParameterPanel* m_parameters = nullptr;
     SceneKey* m_sceneKey = nullptr;
     QTimer* m_frameTimer = nullptr;
@@ -147,6 +152,7 @@ private:
     QLabel* m_statusSpeed = nullptr;
     QLabel* m_statusContact = nullptr;
     QLabel* m_statusNutation = nullptr;
+    QLabel* m_statusPrecession = nullptr;
     QLabel* m_statusDrift = nullptr;
     QComboBox* m_stepper = nullptr;
     QComboBox* m_rtol = nullptr;

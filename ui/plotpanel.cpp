@@ -1,6 +1,7 @@
 #include "plotpanel.h"
 
 #include "figures.h"
+#include "plotexport.h"
 #include "scenekey.h"
 
 #include <qcustomplot.h>
@@ -23,6 +24,8 @@ namespace gyro::ui {
 namespace {
 
 const QColor kRed(200, 40, 40), kGreen(30, 140, 60), kBlue(30, 80, 200), kGrey(110, 110, 110), kOrange(220, 120, 0);
+
+}  // namespace
 
 void styleAxes(QCustomPlot* plot, const QString& title, const QString& xLabel, const QString& yLabel) {
     plot->plotLayout()->insertRow(0);
@@ -49,6 +52,8 @@ void styleAxes(QCustomPlot* plot, const QString& title, const QString& xLabel, c
     plot->setNotAntialiasedElements(QCP::aePlottables | QCP::aeGrid | QCP::aeAxes);  // 3x cheaper replots
     plot->setMinimumSize(300, 190);
 }
+
+namespace {
 
 // Tick labels that differ from each other: the axis's default six significant digits print a
 // nearly constant energy as the same number at every tick; take as many as the ticks need.
@@ -231,10 +236,9 @@ PlotPanel::PlotPanel(QWidget* parent, std::size_t historyCapacity) : QWidget(par
     for (std::size_t i = 0; i < m_plots.size(); ++i) {
         QCustomPlot* plot = m_plots[i];
         plot->setContextMenuPolicy(Qt::CustomContextMenu);
-        connect(plot, &QWidget::customContextMenuRequested, this, [this, plot, i](const QPoint& at) {
+        connect(plot, &QWidget::customContextMenuRequested, this, [this, plot](const QPoint& at) {
             QMenu menu;
-            menu.addAction(tr("Save this plot as PNG..."), this, [this, i] { emit exportRequested(i, false); });
-            menu.addAction(tr("Save this plot as SVG..."), this, [this, i] { emit exportRequested(i, true); });
+            addPlotExportActions(menu, [this, plot](PlotExportKind kind) { emit exportRequested(plot, kind); });
             menu.exec(plot->mapToGlobal(at));
         });
     }

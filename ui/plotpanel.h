@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/simulation.h"
+#include "plotexport.h"
 
 #include <QWidget>
 
@@ -49,6 +50,9 @@ private:
     std::deque<double> m_t;
     std::vector<std::deque<double>> m_columns;
 };
+
+// The look every plot shares: a bold title, the legend in a row under it, labelled axes, drag and zoom.
+void styleAxes(QCustomPlot* plot, const QString& title, const QString& xLabel, const QString& yLabel);
 
 // Points of y(t) over [from, to] reduced to at most two per pixel column (min and max).
 std::vector<std::pair<double, double>> decimate(const std::deque<double>& t, const std::deque<double>& y,
@@ -101,8 +105,8 @@ protected:
     void resizeEvent(QResizeEvent* event) override;
 
 signals:
-    // The user asked for a plot's picture (its context menu).
-    void exportRequested(std::size_t index, bool svg);
+    // The user asked for a plot's data or picture (its context menu).
+    void exportRequested(QCustomPlot* plot, gyro::ui::PlotExportKind kind);
 
 private:
     std::vector<QCustomPlot*> m_plots;
