@@ -1,0 +1,208 @@
+// The window's instruments, offscreen (no 3D view): the energy panel shows the ledger of the
+// samples it is given, user plots draw any column against any other and the spectrum with the
+// nutation peak, their choice survives a restart with the layout, and every plot's data and
+// picture export writes what it shows; --figure-size sizes the figures.
+#include "windowsupport.h"
+
+#include "core/export.h"
+#include "ui/energypanel.h"
+#include "ui/figures.h"
+#include "ui/instruments.h"
+#include "ui/plotexport.h"
+#include "ui/userplot.h"
+
+#include <QDockWidget>
+#include <QImage>
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace gyro;
+using namespace gyro::ui;
+
+class TestInstruments : public QObject {
+    Q_OBJECT
+
+private slots:
+    void energyPanelShowsTheLedger();
+    void userPlotDrawsThePhasePortraitAndTheSpectrum();
+    void userPlotsAreKeptWithTheLayout();
+    void plotDataExportIsWhatThePlotShows();
+    void pictureSizeRule_data();
+    void pictureSizeRule();
+    void figuresAtAChosenSize();
+};
+
+namespace {
+
+std::vector<Sample> run(const char* preset, double duration) {
+    Simulation sim(presetParameters(*findPreset(preset)), {});
+    std::vector<Sample> out;
+    sim.advanceTo(duration, [&](const Sample& s) { out.push_back(s); });
+    return out;
+}
+
+std::deque<CsvRow> rowsOf(const std::vector<Sample>& samples) {
+    std::deque<CsvRow> rows;
+    for (const Sample& s : samples) rows.push_back(csvRow(s));
+    return rows;
+}
+
+}  // namespace
+
+void TestInstruments::energyPanelShowsTheLedger() {
+    const std::vector<Sample> samples = run("case2", 6.0);
+    EnergyPanel panel;
+    panel.resize(500, 700);
+    panel.append(samples);
+    panel.refresh(0, 6);
+    const EnergyLedger& l = samples.back().ledger;
+    const auto shown = panel.shownValues();
+    const double expected[] = {l.keShell, l.keCase, l.keRotor, l.pe, l.workMotor, l.dissipatedSliding,
+                               l.dissipatedRolling, l.dissipatedSpin, l.dissipatedInternal};
+    for (int i = 0; i < EnergyPanel::kBars; ++i) QCOMPARE(shown[i], expected[i]);
+    // Case 2: the rotor holds almost all the energy; the internal friction took most of the motor's work.
+    QVERIFY(shown[2] > 25 && shown[8] > 0.5 * shown[4]);
+    double residual = 0;
+    for (const Sample& s : samples) residual = std::max(residual, std::abs(s.ledger.residual));
+    QCOMPARE(panel.largestResidual(), residual);
+    // The ledger plot: E - E(0) and work - dissipated lie on each other, sample by sample.
+    QCustomPlot* plot = panel.ledgerPlot();
+    QCOMPARE(plot->graphCount(), 7);
+    const auto change = plot->graph(0)->data(), balance = plot->graph(6)->data();
+    QCOMPARE(change->size(), balance->size());
+    QVERIFY(change->size() > 100);
+    for (int i = 0; i < change->size(); ++i) QVERIFY(std::abs(change->at(i)->value - balance->at(i)->value) < 1e-9);
+    panel.clear();
+    QCOMPARE(panel.shownValues()[2], 0.0);
+}
+
+void TestInstruments::userPlotDrawsThePhasePortraitAndTheSpectrum() {
+    // Case 1: w20y against w20x is the nutation's circle about the origin; the spectrum of w20x
+    // over the shown window peaks at the free dual-spin nutation frequency (MODEL.md section 7).
+    const std::vector<Sample> samples = run("case1", 10.0);
+    const std::deque<CsvRow> rows = rowsOf(samples);
+    UserPlot plot;
+    plot.resize(600, 450);
+    QVERIFY(plot.setAxes("w20x", "w20y", UserPlot::Mode::Curve));
+    plot.refresh(rows, 2.0, 10.0);
+    QCOMPARE(plot.pointsShown(), 801);
+    const QCPRange x = plot.plot()->xAxis->range(), y = plot.plot()->yAxis->range();
+    QVERIFY(x.lower < -2.5 && x.upper > 2.5 && y.lower < -2.5 && y.upper > 2.5);  // |w20| ~ 3 rad/s
+    QVERIFY(std::isnan(plot.peakFrequency()));
+    QVERIFY(plot.setAxes("t", "w20x", UserPlot::Mode::Spectrum));
+    plot.refresh(rows, 0.1, 10.0);
+    const Parameters p = presetParameters(*findPreset("case1"));
+    const double theory = 1.0 / nutationPeriodExact(p, samples.back().diagnostics.innerMomentum.norm());
+    qInfo("spectrum peak %.4f Hz, nutation %.4f Hz", plot.peakFrequency(), theory);
+    QVERIFY(std::abs(plot.peakFrequency() - theory) < 0.01);  // a tenth of the 0.1 Hz bin
+    QVERIFY(!plot.setAxes("nosuch", "w20x", UserPlot::Mode::Curve));
+    QCOMPARE(plot.yColumn(), QString("w20x"));  // unchanged
+}
+
+void TestInstruments::userPlotsAreKeptWithTheLayout() {
+    QCoreApplication::setOrganizationName("gyrosphere-test");
+    QCoreApplication::setApplicationName(QString("instruments-%1").arg(QCoreApplication::applicationPid()));
+    QSettings().clear();
+    {
+        WindowOptions o = test::presetOptions("case1");
+        o.allow3D = false;
+        o.useSettings = true;
+        MainWindow w(o);
+        w.show();
+        QTRY_VERIFY(w.framesHandled() > 2);
+        w.instruments()->addUserPlot("x=w20x;y=w20y;mode=curve");
+        w.instruments()->addUserPlot("x=t;y=eta;mode=spectrum");
+        w.instruments()->energyDock()->show();
+        w.close();
+    }
+    QCOMPARE(QSettings().value("window/userPlots").toStringList(),
+             QStringList({"x=w20x;y=w20y;mode=curve", "x=t;y=eta;mode=spectrum"}));
+    {
+        WindowOptions o = test::presetOptions("case1");
+        o.allow3D = false;
+        o.useSettings = true;
+        MainWindow w(o);
+        w.show();
+        QTRY_VERIFY(w.framesHandled() > 2);
+        const auto& plots = w.instruments()->userPlots();
+        QCOMPARE(plots.size(), std::size_t(2));
+        QCOMPARE(plots[1]->yColumn(), QString("eta"));
+        QVERIFY(plots[1]->mode() == UserPlot::Mode::Spectrum);
+        QVERIFY(w.instruments()->energyDock()->isVisible());
+        // Closing a user plot's dock removes it from the layout.
+        auto* dock = qobject_cast<QDockWidget*>(plots[0]->parentWidget());
+        QVERIFY(dock != nullptr);
+        dock->close();
+        QTRY_COMPARE(w.instruments()->userPlots().size(), std::size_t(1));
+        w.close();
+    }
+    QCOMPARE(QSettings().value("window/userPlots").toStringList(), QStringList({"x=t;y=eta;mode=spectrum"}));
+    QSettings().clear();
+    QFile::remove(QSettings().fileName());
+}
+
+void TestInstruments::plotDataExportIsWhatThePlotShows() {
+    const std::vector<Sample> samples = run("case1", 3.0);
+    UserPlot plot;
+    plot.resize(600, 450);
+    QVERIFY(plot.setAxes("t", "eta", UserPlot::Mode::Curve));
+    plot.refresh(rowsOf(samples), 1.0, 2.0);
+    const QList<QByteArray> lines = plotDataCsv(plot.plot()).trimmed().split('\n');
+    QCOMPARE(lines.front(), QByteArray("series,t (s),eta (rad)"));
+    QCOMPARE(lines.size(), 1 + 101);  // t = 1.00 ... 2.00
+    const QList<QByteArray> first = lines[1].split(',');
+    QCOMPARE(first[1].toDouble(), 1.0);
+    QCOMPARE(first[2].toDouble(), samples[100].diagnostics.tilt);
+    // The energy panel's bars export by name.
+    EnergyPanel panel;
+    panel.append(samples);
+    panel.refresh(0, 3);
+    const QByteArray bars = plotDataCsv(panel.barChart());
+    QVERIFY2(bars.contains(QString(",rotor,%1").arg(samples.back().ledger.keRotor, 0, 'g', 15).toUtf8()), bars.constData());
+    // A picture at the chosen size.
+    QTemporaryDir dir;
+    QString error;
+    QVERIFY2(savePlot(plot.plot(), dir.filePath("eta.png"), 900, 350, false, &error), qPrintable(error));
+    QCOMPARE(QImage(dir.filePath("eta.png")).size(), QSize(900, 350));
+}
+
+void TestInstruments::pictureSizeRule_data() {
+    QTest::addColumn<QString>("text");
+    QTest::addColumn<bool>("ok");
+    QTest::newRow("1200x800") << "1200x800" << true;
+    QTest::newRow("smallest") << "100X100" << true;
+    QTest::newRow("largest") << "8000x8000" << true;
+    QTest::newRow("too small") << "99x800" << false;
+    QTest::newRow("too large") << "1200x8001" << false;
+    QTest::newRow("one number") << "1200" << false;
+    QTest::newRow("negative") << "-5x100" << false;
+    QTest::newRow("words") << "bigxsmall" << false;
+}
+
+void TestInstruments::pictureSizeRule() {
+    QFETCH(QString, text);
+    QFETCH(bool, ok);
+    QSize size;
+    QString error;
+    QCOMPARE(parsePictureSize(text, size, &error), ok);
+    if (!ok) {
+        QVERIFY2(error.contains("'" + text + "'") && error.contains("100 to 8000"), qPrintable(error));
+    } else {
+        QVERIFY(size.width() >= kMinPictureSide && size.height() <= kMaxPictureSide);
+    }
+}
+
+void TestInstruments::figuresAtAChosenSize() {
+    const std::vector<Sample> samples = run("case1", 1.0);
+    const Parameters p = presetParameters(*findPreset("case1"));
+    QTemporaryDir dir;
+    QVERIFY(writeFigures(samples, p, dir.path().toStdString(), QSize(640, 480)).empty());
+    QCOMPARE(QImage(dir.filePath("w20.png")).size(), QSize(640, 480));
+    QCOMPARE(QImage(dir.filePath("path.png")).size(), QSize(640, 480));
+    QVERIFY(writeFigures(samples, p, dir.path().toStdString()).empty());
+    QCOMPARE(QImage(dir.filePath("path.png")).size(), QSize(800, 800));  // each figure's own size
+}
+
+QTEST_MAIN(TestInstruments)
+#include "test_instruments.moc"
