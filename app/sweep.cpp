@@ -180,7 +180,7 @@ int runSweep(const CommandLine& cl, std::ostream& out, std::ostream& err) {
     };
     std::string header = "run";
     for (const auto& axis : cl.sweep) header += "," + axis.name;
-    header += ",status,end_time,final_x,final_y,peak_eta,H_drift_relative,slip_time,stop_time,wall_time_s,precession_rate,precession_rate_estimate";
+    header += ",status,end_time,final_x,final_y,peak_eta,H_drift_relative,slip_time,stop_time,precession_rate,precession_rate_estimate,wall_time_s";
 
     // Only now, with every run allowed, the folder.
     std::error_code ec;
@@ -307,8 +307,8 @@ int runSweep(const CommandLine& cl, std::ostream& out, std::ostream& err) {
         char stop[32] = "";
         if (std::isfinite(h.stopTime)) std::snprintf(stop, sizeof stop, "%.12g", h.stopTime);
         const auto orEmpty = [](double v) { return std::isfinite(v) ? formatNumber(v) : std::string(); };
-        return row + line + stop + "," + formatNumber(wall) + "," + orEmpty(h.precessionRate) + "," +
-               orEmpty(h.precessionRateEstimate);
+        return row + line + stop + "," + orEmpty(h.precessionRate) + "," + orEmpty(h.precessionRateEstimate) + "," +
+               formatNumber(wall);
     };
 
     const auto work = [&] {

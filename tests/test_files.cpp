@@ -3,6 +3,7 @@
 // shipped as files, and a sweep's table against its own runs.
 #include "app/sweep.h"
 #include "core/export.h"
+#include "core/precession.h"
 #include "core/sessionfile.h"
 
 #include <QDir>
@@ -427,12 +428,13 @@ void TestFiles::sweepTableMatchesItsRuns() {
     QFile table(dir.filePath("sweep.csv"));
     QVERIFY(table.open(QIODevice::ReadOnly));
     header = QString::fromUtf8(table.readLine()).trimmed();
-    QCOMPARE(header, QString("run,K1,mu_i,status,end_time,final_x,final_y,peak_eta,H_drift_relative,slip_time,stop_time,wall_time_s"));
+    QCOMPARE(header, QString("run,K1,mu_i,status,end_time,final_x,final_y,peak_eta,H_drift_relative,slip_time,stop_time,"
+                             "precession_rate,precession_rate_estimate,wall_time_s"));
     const std::vector<std::pair<double, double>> combos = {{0.5, 0.05}, {0.5, 0.2}, {2, 0.05}, {2, 0.2}};
     int rows = 0;
     while (!table.atEnd()) {
         const QStringList cells = QString::fromUtf8(table.readLine()).trimmed().split(',');
-        QCOMPARE(cells.size(), 12);
+        QCOMPARE(cells.size(), 14);
         const int k = rows++;
         QCOMPARE(cells[0], QString("run-%1").arg(k + 1, 3, 10, QChar('0')));
         QCOMPARE(cells[1].toDouble(), combos[k].first);
@@ -444,10 +446,15 @@ void TestFiles::sweepTableMatchesItsRuns() {
         QCOMPARE(QString::fromUtf8(csv.readLine()).trimmed(), QString::fromStdString(csvHeader()));
         QStringList last;
         double peakEta = 0;
+        PrecessionMeter precession;  // from the CSV's axis columns
         while (!csv.atEnd()) {
             last = QString::fromUtf8(csv.readLine()).trimmed().split(',');
             peakEta = std::max(peakEta, last[25].toDouble());
+            precession.add(last[0].toDouble(), Vec3(last[22].toDouble(), last[23].toDouble(), last[24].toDouble()), 0);
         }
+        // precession_rate is the slope of the unwrapped azimuth over the run (15-digit CSV values).
+        QVERIFY(std::abs(cells[11].toDouble() - precession.measuredRate()) < 1e-9 * std::abs(precession.measuredRate()));
+        QVERIFY(std::isfinite(cells[12].toDouble()));
         QCOMPARE(last[0].toDouble(), 3.0);
         QCOMPARE(cells[5].toDouble(), last[1].toDouble());
         QCOMPARE(cells[6].toDouble(), last[2].toDouble());

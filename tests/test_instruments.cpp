@@ -104,10 +104,10 @@ void TestInstruments::userPlotsAreKeptWithTheLayout() {
     QCoreApplication::setOrganizationName("gyrosphere-test");
     QCoreApplication::setApplicationName(QString("instruments-%1").arg(QCoreApplication::applicationPid()));
     QSettings().clear();
+    WindowOptions o = test::presetOptions("case1");
+    o.allow3D = false;
+    o.useSettings = true;  // this test's own store (above)
     {
-        WindowOptions o = test::presetOptions("case1");
-        o.allow3D = false;
-        o.useSettings = true;
         MainWindow w(o);
         w.show();
         QTRY_VERIFY(w.framesHandled() > 2);
@@ -119,10 +119,7 @@ void TestInstruments::userPlotsAreKeptWithTheLayout() {
     QCOMPARE(QSettings().value("window/userPlots").toStringList(),
              QStringList({"x=w20x;y=w20y;mode=curve", "x=t;y=eta;mode=spectrum"}));
     {
-        WindowOptions o = test::presetOptions("case1");
-        o.allow3D = false;
-        o.useSettings = true;
-        MainWindow w(o);
+        MainWindow w(o);  // a restart: the same layout
         w.show();
         QTRY_VERIFY(w.framesHandled() > 2);
         const auto& plots = w.instruments()->userPlots();

@@ -140,7 +140,11 @@ void EnergyPanel::refresh(double from, double to) {
         gained << (i == 4 ? magnitude : 0.0);
         taken << (i > 4 ? magnitude : 0.0);
         m_labels[i]->position->setCoords(i + 1, std::max(magnitude, kLowestBar));
-        m_labels[i]->setText(m_haveLatest ? QString::number(m_shown[i], 'g', 3) : QString());
+        // Below the axis there is no bar to label: "0" when it is nothing at all, else "~0".
+        const QString text = magnitude >= kLowestBar ? QString::number(m_shown[i], 'g', 3)
+                             : magnitude == 0       ? QString("0")
+                                                    : QString("~0");
+        m_labels[i]->setText(m_haveLatest ? text : QString());
     }
     m_stored->setData(keys, stored, true);
     m_gained->setData(keys, gained, true);

@@ -191,7 +191,14 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
     m_statusDrift = new QLabel;
     m_instruments = new Instruments(this);
     connect(m_instruments, &Instruments::exportRequested, this, &MainWindow::exportPlotFile);
-    for (QLabel* l : {m_statusTime, m_statusSpeed, m_statusContact, m_statusNutation, m_statusPrecession, m_statusDrift})
+    // Nutation and precession one above the other: side by side they would not fit 1024 px.
+    auto* gyroStatus = new QWidget;
+    auto* gyroLines = new QVBoxLayout(gyroStatus);
+    gyroLines->setContentsMargins(0, 0, 0, 0);
+    gyroLines->setSpacing(0);
+    gyroLines->addWidget(m_statusNutation);
+    gyroLines->addWidget(m_statusPrecession);
+    for (QWidget* l : std::initializer_list<QWidget*>{m_statusTime, m_statusSpeed, m_statusContact, gyroStatus, m_statusDrift})
         statusBar()->addPermanentWidget(l);
     buildMenus();
 
@@ -693,9 +700,9 @@ void MainWindow::updateStatus(const Snapshot& s) {
                                        std::isfinite(measured) ? QString::number(measured, 'f', 4) + " s" : QString("-")));
     const double from = m_plots->shownUntil() - m_plots->windowSeconds();
     const double precession = m_instruments->measuredPrecession(from), estimate = m_instruments->estimatedPrecession(from);
-    m_statusPrecession->setText(tr("precession: measured %1, estimate %2")
-                                    .arg(std::isfinite(precession) ? QString::number(precession, 'f', 3) + " rad/s" : QString("-"),
-                                         std::isfinite(estimate) ? QString::number(estimate, 'f', 3) + " rad/s" : QString("-")));
+    m_statusPrecession->setText(tr("precession %1 rad/s (estimate %2)")
+                                    .arg(std::isfinite(precession) ? QString::number(precession, 'f', 3) : QString("-"),
+                                         std::isfinite(estimate) ? QString::number(estimate, 'f', 3) : QString("-")));
     m_statusDrift->setText(tr("H change since start %1 (relative)").arg(s.hDriftRelative, 0, 'e', 1));
     m_integratorRates->setText(tr("%1 steps/s, %2 evaluations/s")
                                    .arg(s.stepsPerSecond, 0, 'f', 0)
