@@ -125,6 +125,7 @@ const OptionRule kOptions[] = {
     {"--csv", Run | Replay, true},
     {"--summary", Run | Replay, true},
     {"--figures", Run | Replay | Sweep | Merge, true},
+    {"--figure-size", Run | Replay, true},  // WxH pixels, each side in [kMinPictureSide, kMaxPictureSide] (core/runsettings.h)
     {"--run-for", Window, true},
     {"--screenshot", Window, true},
     {"--session", Window | Replay, true},
@@ -245,6 +246,11 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
         else if (arg == "--params") cl.paramsPath = next();
         else if (arg == "--session") cl.sessionPath = next();
         else if (arg == "--figures") cl.figuresDir = next();
+        else if (arg == "--figure-size") {
+            std::string error;
+            if (!parsePictureSize(next(), cl.figureWidth, cl.figureHeight, &error))
+                throw InputError("option --figure-size: " + error);
+        }
         else if (arg == "--sweep") cl.sweepTexts.push_back(next());
         else if (arg == "--jobs")
             cl.jobs = static_cast<int>(parseCount("option --jobs:", next(), 1, 256, "a whole number of parallel runs, 1 to 256"));
@@ -294,6 +300,8 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
     if (cl.shards > 0 && wasGiven("--figures"))
         throw InputError("option --shard: --figures cannot be given with it: a slice has part of the results; "
                          "--merge DIR --figures FIG draws the whole sweep");
+    if (wasGiven("--figure-size") && cl.figuresDir.empty())
+        throw InputError("option --figure-size: it sizes the pictures of --figures DIR, which was not given");
     if (!cl.sessionPath.empty()) {
         if (wasGiven("--preset") || wasGiven("--params") || wasGiven("--set") || wasGiven("--duration") ||
             wasGiven("--stepper") || wasGiven("--rtol") || wasGiven("--atol") || wasGiven("--dt") ||
@@ -391,8 +399,10 @@ std::string helpText() {
          "  gyrosphere [--preset NAME] [--set NAME=VALUE]... [--run-for S] [--screenshot FILE]\n"
          "  gyrosphere --headless [--preset NAME] [--duration S] [--set NAME=VALUE]...\n"
          "             [--stepper NAME] [--rtol X] [--atol X] [--dt S] [--sample-dt S]\n"
-         "             [--csv FILE] [--summary FILE] [--figures DIR] [--params FILE]\n"
+         "             [--csv FILE] [--summary FILE] [--figures DIR [--figure-size WxH]]\n"
+         "             [--params FILE]\n"
          "  gyrosphere --headless --session FILE [--csv FILE] [--summary FILE] [--figures DIR]\n"
+         "             [--figure-size WxH]\n"
          "  gyrosphere --headless [--preset NAME] --sweep NAME=FROM:TO:COUNT|NAME=V1,V2,...\n"
          "             [--sweep ...]... [--jobs N] --out-dir DIR [--resume] [--figures DIR]\n"
          "             [--shard K/N | --emit-jobs FILE]\n"
@@ -415,6 +425,8 @@ std::string helpText() {
          "  --session FILE     replay a saved session exactly (headless), or open it (window)\n"
          "  --figures DIR      PNG and SVG of the standard plots of the run; of a sweep or a merge, each\n"
          "                     result against the swept value, or its heat map over two swept values\n"
+         "  --figure-size WxH  the pixel size of every --figures picture of a run, each side 100 to 8000\n"
+         "                     (default 1000x560, the planar plots 800x800)\n"
          "  --sweep SPEC       run every combination of the swept values (one scalar parameter\n"
          "                     a --sweep); each run's CSV and session, and sweep.csv, go to --out-dir\n"
          "  --jobs N           parallel runs of a sweep (default: one per core)\n"

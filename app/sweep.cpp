@@ -68,6 +68,7 @@ void HeadlineMeter::add(const Sample& s) {
     m_h.finalY = s.x[idx::r0 + 1];
     m_h.endTime = s.t;
     m_h.peakEta = std::max(m_h.peakEta, s.diagnostics.tilt);
+    m_precession.add(s.t, s.diagnostics.spinAxis, precessionRateEstimate(m_params, s.diagnostics));
     const double h0 = m_H0.norm();
     const double drift = (s.diagnostics.angularMomentum - m_H0).norm();
     m_h.hDriftRelative = std::max(m_h.hDriftRelative, h0 > 0 ? drift / h0 : drift);
@@ -94,13 +95,16 @@ RunHeadline HeadlineMeter::finish(const Simulation& sim) const {
         }
     }
     if (std::isfinite(slipStart)) h.slipTime += h.endTime - slipStart;
+    h.precessionRate = m_precession.measuredRate();
+    h.precessionRateEstimate = m_precession.estimatedRate();
     return h;
 }
 
 std::string sweepTableHeader(const std::vector<CommandLine::SweepAxis>& axes) {
     std::string header = "run";
     for (const auto& axis : axes) header += "," + axis.name;
-    header += ",status,end_time,final_x,final_y,peak_eta,H_drift_relative,slip_time,stop_time,wall_time_s";
+    header += ",status,end_time,final_x,final_y,peak_eta,H_drift_relative,slip_time,stop_time,precession_rate,"
+              "precession_rate_estimate,wall_time_s";
     return header;
 }
 
@@ -240,7 +244,9 @@ int runPlan(const SweepPlan& plan, const SweepOptions& options, std::ostream& ou
                       h.finalX + 0.0, h.finalY + 0.0, h.peakEta, h.hDriftRelative, h.slipTime);
         char stop[32] = "";
         if (std::isfinite(h.stopTime)) std::snprintf(stop, sizeof stop, "%.12g", h.stopTime);
-        return row + line + stop + "," + formatNumber(wall);
+        const auto orEmpty = [](double v) { return std::isfinite(v) ? formatNumber(v) : std::string(); };
+        return row + line + stop + "," + orEmpty(h.precessionRate) + "," + orEmpty(h.precessionRateEstimate) + "," +
+               formatNumber(wall);
     };
 
     const auto work = [&] {
@@ -253,7 +259,7 @@ int runPlan(const SweepPlan& plan, const SweepOptions& options, std::ostream& ou
             ReplacingFile csv;
             if (!csv.open(base + ".csv", &o.error)) continue;
             csv.stream() << csvHeader() << '\n';
-            HeadlineMeter meter;
+            HeadlineMeter meter(runs[i].parameters);
             Simulation sim(runs[i].parameters, plan.settings);
             const auto sink = [&](const Sample& s) {
                 writeCsvRow(csv.stream(), s);

@@ -6,6 +6,7 @@
 #include "cli.h"
 #include "sweepplan.h"
 #include "core/fileio.h"
+#include "core/precession.h"
 
 #include <iosfwd>
 #include <string>
@@ -22,6 +23,8 @@ struct RunHeadline {
     double stopTime = NAN;          // s: from here on the centre's speed stays below kRestSpeed; NaN if it never rests
     double endTime = 0;             // s
     RunStatus status = RunStatus::Finished;
+    double precessionRate = NAN;          // rad/s, measured over the run (core/precession.h); NaN: no azimuth
+    double precessionRateEstimate = NAN;  // rad/s, the gravity-torque estimate over the same samples
 };
 
 constexpr double kRestSpeed = 1e-3;  // m/s
@@ -29,6 +32,7 @@ constexpr double kRestSpeed = 1e-3;  // m/s
 // Accumulates the headline of a run from its samples and, at the end, its events.
 class HeadlineMeter {
 public:
+    explicit HeadlineMeter(const Parameters& p) : m_params(p) {}
     void add(const Sample& s);
     RunHeadline finish(const Simulation& sim) const;
 
@@ -38,6 +42,8 @@ private:
     RunHeadline m_h;
     double m_lastMoving = 0;  // time of the last sample at or above kRestSpeed
     bool m_everMoving = false;
+    Parameters m_params;
+    PrecessionMeter m_precession;
 };
 
 // sweep.csv's header line: the run, the swept values, then the headline results.

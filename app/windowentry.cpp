@@ -25,9 +25,9 @@ std::unique_ptr<QApplication> applicationForFigures() {
 }
 
 std::vector<WriteError> writeFiguresOffscreen(const std::vector<Sample>& samples, const Parameters& params,
-                                              const std::string& dir) {
+                                              const std::string& dir, int width, int height) {
     const auto own = applicationForFigures();
-    return ui::writeFigures(samples, params, dir);
+    return ui::writeFigures(samples, params, dir, width > 0 && height > 0 ? QSize(width, height) : QSize());
 }
 
 std::vector<WriteError> writeSweepFiguresOffscreen(const std::string& table, const std::vector<std::string>& axes,

@@ -1,6 +1,8 @@
 #include "runsettings.h"
 
+#include <cctype>
 #include <cmath>
+#include <string>
 
 namespace gyro {
 
@@ -93,6 +95,43 @@ void validate(const SimulationSettings& s, double duration) {
                          formatNumber(duration) + " s makes " + formatNumber(std::floor(duration / s.sampleInterval)) +
                          " samples; a run holds at most " + formatNumber(kMaxSamplesPerRun) +
                          " (take a larger sample_dt or a shorter duration)");
+}
+
+bool parsePictureSize(const std::string& text, int& width, int& height, std::string* error) {
+    const std::string allowed = "allowed: WIDTHxHEIGHT in pixels, each from " + std::to_string(kMinPictureSide) + " to " +
+                                std::to_string(kMaxPictureSide) + ", e.g. 1200x800";
+    // One to six digits, x or X, one to six digits; spaces around each part.
+    std::size_t i = 0;
+    const auto spaces = [&] {
+        while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+    };
+    const auto number = [&](int& v) {
+        const std::size_t start = i;
+        while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i])) && i - start < 7) ++i;
+        if (i == start || i - start > 6) return false;
+        v = std::stoi(text.substr(start, i - start));
+        return true;
+    };
+    int w = 0, h = 0;
+    spaces();
+    bool ok = number(w);
+    spaces();
+    ok = ok && i < text.size() && (text[i] == 'x' || text[i] == 'X');
+    ++i;
+    spaces();
+    ok = ok && number(h);
+    spaces();
+    if (!ok || i != text.size()) {
+        if (error) *error = "'" + text + "' is not a picture size (" + allowed + ")";
+        return false;
+    }
+    if (w < kMinPictureSide || w > kMaxPictureSide || h < kMinPictureSide || h > kMaxPictureSide) {
+        if (error) *error = "'" + text + "' is out of range (" + allowed + ")";
+        return false;
+    }
+    width = w;
+    height = h;
+    return true;
 }
 
 }  // namespace gyro

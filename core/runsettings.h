@@ -49,4 +49,9 @@ void validate(const SimulationSettings& settings, double duration);
 // 36 s and 690 MB of CSV, so this is about 6 minutes and 7 GB.
 constexpr double kMaxSamplesPerRun = 1e7;
 
+// The size of an exported picture (--figure-size, a plot's picture at a chosen size), pixels a side.
+constexpr int kMinPictureSide = 100, kMaxPictureSide = 8000;
+// "WxH" (e.g. 1200x800) into width and height; false with what is wrong and what is allowed.
+bool parsePictureSize(const std::string& text, int& width, int& height, std::string* error);
+
 }  // namespace gyro

@@ -41,6 +41,8 @@ gyro_add_test(test_pendulum gyrosphere_files)
 gyro_add_test(test_steppers gyrosphere_files)
 gyro_add_test(test_simulation gyrosphere_files)
 gyro_add_test(test_properties gyrosphere_files)
+gyro_add_test(test_ledger gyrosphere_files)
+gyro_add_test(test_precession gyrosphere_files)
 gyro_add_test(test_cli gyrosphere_app)
 target_compile_definitions(test_cli PRIVATE GYROSPHERE_EXE="$<TARGET_FILE:gyrosphere>")
 add_dependencies(test_cli gyrosphere)
@@ -74,6 +76,7 @@ add_dependencies(test_replay gyrosphere)
 
 # The window, offscreen (never a 3D window there).
 gyro_add_test(test_gui gyrosphere_ui)
+gyro_add_test(test_instruments gyrosphere_ui)
 if(GYRO_TSAN)
   # Debian's Qt is not instrumented: its own locks are invisible to ThreadSanitizer, so accesses
   # made inside Qt's libraries are not judged; every access in gyrosphere's code still is.

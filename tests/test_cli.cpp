@@ -12,6 +12,7 @@
 #include "core/parameters.h"
 #include "core/runsettings.h"
 
+#include <algorithm>
 #include <csignal>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -305,9 +306,15 @@ void TestCli::interruptedSweepResumes() {
     QVERIFY(parts(dir.path()).isEmpty());
     const QStringList kept = rows(dir.path());
     QVERIFY(kept.size() < 1 + 12);
+    // Two runs at a time: the runs that finished need not be the first ones (run-002 may finish
+    // before run-001); each kept row is its run's row of the uninterrupted sweep.
+    const QStringList all = rows(whole.path());
     for (int i = 1; i < kept.size(); ++i) {
-        QCOMPARE(kept[i], rows(whole.path())[i]);
-        QVERIFY(QFileInfo::exists(dir.filePath(kept[i].section(',', 0, 0) + ".session.json")));
+        const QString name = kept[i].section(',', 0, 0);
+        const auto same = std::find_if(all.begin(), all.end(), [&](const QString& r) { return r.section(',', 0, 0) == name; });
+        QVERIFY2(same != all.end(), qPrintable(name));
+        QCOMPARE(kept[i], *same);
+        QVERIFY(QFileInfo::exists(dir.filePath(name + ".session.json")));
     }
     QCOMPARE(QDir(dir.path()).entryList({"run-*.csv"}).size(), kept.size() - 1);
 

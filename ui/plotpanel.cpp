@@ -1,6 +1,7 @@
 #include "plotpanel.h"
 
 #include "figures.h"
+#include "plotexport.h"
 #include "scenekey.h"
 
 #include <qcustomplot.h>
@@ -231,10 +232,9 @@ PlotPanel::PlotPanel(QWidget* parent, std::size_t historyCapacity) : QWidget(par
     for (std::size_t i = 0; i < m_plots.size(); ++i) {
         QCustomPlot* plot = m_plots[i];
         plot->setContextMenuPolicy(Qt::CustomContextMenu);
-        connect(plot, &QWidget::customContextMenuRequested, this, [this, plot, i](const QPoint& at) {
+        connect(plot, &QWidget::customContextMenuRequested, this, [this, plot](const QPoint& at) {
             QMenu menu;
-            menu.addAction(tr("Save this plot as PNG..."), this, [this, i] { emit exportRequested(i, false); });
-            menu.addAction(tr("Save this plot as SVG..."), this, [this, i] { emit exportRequested(i, true); });
+            addPlotExportActions(menu, [this, plot](PlotExportKind kind) { emit exportRequested(plot, kind); });
             menu.exec(plot->mapToGlobal(at));
         });
     }

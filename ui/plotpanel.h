@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/simulation.h"
+#include "plotexport.h"
 
 #include <QWidget>
 
@@ -105,8 +106,8 @@ protected:
     void resizeEvent(QResizeEvent* event) override;
 
 signals:
-    // The user asked for a plot's picture (its context menu).
-    void exportRequested(std::size_t index, bool svg);
+    // The user asked for a plot's data or picture (its context menu).
+    void exportRequested(QCustomPlot* plot, gyro::ui::PlotExportKind kind);
 
 private:
     std::vector<QCustomPlot*> m_plots;
