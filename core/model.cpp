@@ -26,6 +26,7 @@ Frames framesOf(const State& x, const Parameters& p) {
     f.C1 = rotationMatrix(s);
     f.C2 = f.C1 * rotationMatrix(quatAt(x, idx::q));
     f.C3 = f.C2 * rotationAboutZ(x[idx::theta]);
+
     f.rho1 = f.C1 * p.R1;
     f.rho2 = f.C2 * p.R2;
     f.rho3 = f.C2 * p.R3;
@@ -40,9 +41,6 @@ Frames framesOf(const State& x, const Parameters& p) {
     f.w3 = f.w2 + f.thd * f.e;
     return f;
 }
-
-using Mat10 = Eigen::Matrix<double, 10, 10>;
-using Vec10 = Eigen::Matrix<double, 10, 1>;
 
 }  // namespace
 
@@ -75,28 +73,140 @@ Vec3 Model::motorTorque(const State& x, const SegmentContext& ctx) {
     return motorTorqueIn(C2, vec3At(x, idx::w1), vec3At(x, idx::w2), ctx);
 }
 
+namespace {
+
+// The mass matrix of MODEL.md section 4 for the speeds z = [v, w1, w2, thd], by its blocks. It is
+// symmetric positive definite:
+//   [ Mt I      -m1 S1    -S23      0      ]
+//   [ m1 S1      K1        0        0      ]
+//   [ S23        0         K2       I3 e   ]
+//   [ 0          0       (I3 e)^T   e.I3 e ]
+struct MassBlocks {
+    double Mt;    // kg, total mass
+    Mat3 m1S1;    // m1 skew(rho1), kg m
+    Mat3 S23;     // m2 skew(rho2) + m3 skew(rho3), kg m
+    Mat3 K1;      // I1 - m1 S1 S1: the shell about the centre, kg m^2
+    Mat3 K2;      // I2 + I3 - m2 S2 S2 - m3 S3 S3: case and rotor about the centre, kg m^2
+    Vec3 I3e;     // I3 e, kg m^2
+    double eI3e;  // e . I3 e, kg m^2
+};
+
+// The right-hand side Q - h split like z: forces (N), torques on the shell and on case and rotor
+// (N m, inertial), and the torque on the rotor about its axis (N m).
+struct RhsBlocks {
+    Vec3 force, shellTorque, innerTorque;
+    double rotorTorque;
+};
+
+struct Accelerations {
+    Vec3 v, w1, w2;  // m/s^2, rad/s^2, inertial
+    double thd;      // rad/s^2
+};
+
+// Both contact modes leave 7 rows in u = [w1, w2, thd] of the shape
+//   [ A11  A12  0     ] [w1_dot ]   [b1]
+//   [ A21  A22  I3 e  ] [w2_dot ] = [b2]
+//   [ 0  (I3 e)^T e.I3e] [thd_dot]   [b3]
+// solved by blocks: the rotor row first, then the Schur complement of the case block, with 3x3
+// inverses in closed form (each block is a well-conditioned inertia; no square root, no long chain
+// of divisions as in a 7x7 factorisation).
+struct ReducedSystem {
+    Mat3 A11, A12, A21, A22;
+    Vec3 b1, b2;
+    double b3;
+};
+
+Accelerations solveReduced(const ReducedSystem& s, const MassBlocks& m) {
+    const double rotorInverse = 1.0 / m.eI3e;
+    const Mat3 A22r = s.A22 - (rotorInverse * m.I3e) * m.I3e.transpose();
+    const Vec3 b2r = s.b2 - (rotorInverse * s.b3) * m.I3e;
+    const Mat3 X = A22r.inverse();
+    const Mat3 A12X = s.A12 * X;
+    const Mat3 S = s.A11 - A12X * s.A21;
+    Accelerations a;
+    a.w1 = S.inverse() * (s.b1 - A12X * b2r);
+    a.w2 = X * (b2r - s.A21 * a.w1);
+    a.thd = rotorInverse * (s.b3 - m.I3e.dot(a.w2));
+    return a;
+}
+
+// Sticking: Psi_dot = v_dot + w1_dot x r_s = 0, so u = [w1, w2, thd] are the minimal speeds and
+// v_dot = r_s x w1_dot. The translational rows give the contact force f = B w1_dot - S23 w2_dot
+// - r0 with B = Mt Srs - m1 S1; eliminating it leaves N u_dot = b with N symmetric positive
+// definite (N11 = K1 + m1 S1 Srs - Srs B, N12 = Srs S23), less the rolling and spin friction
+// torques t_N f_z on the shell rows, which depend on u through f_z.
+Accelerations solveSticking(const MassBlocks& m, const RhsBlocks& q, const Vec3& rs, const Vec3& torquePerNormal,
+                            Vec3& contactForce) {
+    const Mat3 Srs = skew(rs);
+    const Mat3 B = m.Mt * Srs - m.m1S1;
+    ReducedSystem s;
+    // f_z = B.row(2) w1_dot - S23.row(2) w2_dot - r0_z.
+    s.A11 = m.K1 + m.m1S1 * Srs - Srs * B - torquePerNormal * B.row(2);
+    s.A12 = Srs * m.S23 + torquePerNormal * m.S23.row(2);
+    s.A21 = (Srs * m.S23).transpose();
+    s.A22 = m.K2;
+    s.b1 = q.shellTorque - rs.cross(q.force) - q.force.z() * torquePerNormal;
+    s.b2 = q.innerTorque;
+    s.b3 = q.rotorTorque;
+    Accelerations a = solveReduced(s, m);
+    a.v = rs.cross(a.w1);
+    contactForce = B * a.w1 - m.S23 * a.w2 - q.force;
+    return a;
+}
+
+// Slipping or frictionless: the contact force is lambda_Phi F_N (F_N = a3^(0) plus the kinetic
+// friction per newton; on the shell rows its torque r_s x F_N plus the rolling and spin friction
+// t_N), and the one constraint is v_dot_z = 0. The translational rows
+// Mt v_dot = r0 + s + F_N lambda_Phi, s = m1 S1 w1_dot + S23 w2_dot, give with v_dot_z = 0
+//   lambda_Phi = -(r0 + s)_z / F_N,z,   v_dot = Pi (r0 + s) / Mt,   Pi = I - F_N a3^T / F_N,z,
+// which leaves the 7 rows in u. Eliminating the large translational terms first keeps the
+// shell's angular acceleration accurate (the unconstrained response and the contact's response
+// to it would cancel).
+Accelerations solveSlipping(const MassBlocks& m, const RhsBlocks& q, const Vec3& rs, const Vec3& forcePerNormal,
+                            const Vec3& torquePerNormal, double& normalForce) {
+    const double fz = forcePerNormal.z();
+    const Vec3 perVertical = forcePerNormal / fz;
+    // The shell and inner rows depend on r0 + s through G1 (r0 + s) and G2 (r0 + s). X Pi is X
+    // with its third column less X F_N / F_N,z.
+    Mat3 G1 = m.m1S1 / m.Mt, G2 = m.S23 / m.Mt;
+    G1.col(2) -= G1 * perVertical;
+    G2.col(2) -= G2 * perVertical;
+    G1.col(2) += (rs.cross(forcePerNormal) + torquePerNormal) / fz;
+    ReducedSystem s;
+    s.A11 = m.K1 + G1 * m.m1S1;
+    s.A12 = G1 * m.S23;
+    s.A21 = G2 * m.m1S1;
+    s.A22 = m.K2 + G2 * m.S23;
+    s.b1 = q.shellTorque - G1 * q.force;
+    s.b2 = q.innerTorque - G2 * q.force;
+    s.b3 = q.rotorTorque;
+    Accelerations a = solveReduced(s, m);
+    const Vec3 total = q.force + m.m1S1 * a.w1 + m.S23 * a.w2;  // r0 + s
+    normalForce = -total.z() / fz;
+    a.v = (total - total.z() * perVertical) / m.Mt;
+    a.v.z() = 0;
+    return a;
+}
+
+}  // namespace
+
 void Model::derivative(const State& x, State& dxdt, const SegmentContext& ctx, ContactSolution* out) {
     const Parameters& p = *ctx.params;
     const Frames f = framesOf(x, p);
     const Vec3 rs(0, 0, -p.r);  // contact point from the centre, inertial
-    const Mat3 Srs = skew(rs);
     const double m1 = p.m1, m2 = p.m2, m3 = p.m3, Mt = m1 + m2 + m3;
 
     // Mass matrix (MODEL.md section 4), speeds [v, w1, w2, thd].
-    const Mat3 S1 = skew(f.rho1), S2 = skew(f.rho2), S3 = skew(f.rho3);
-    const Mat3 S23 = m2 * S2 + m3 * S3;
-    const Vec3 I3e = f.I3 * f.e;
-    Mat10 M = Mat10::Zero();
-    M.block<3, 3>(0, 0) = Mt * Mat3::Identity();
-    M.block<3, 3>(0, 3) = -m1 * S1;
-    M.block<3, 3>(3, 0) = m1 * S1;
-    M.block<3, 3>(0, 6) = -S23;
-    M.block<3, 3>(6, 0) = S23;
-    M.block<3, 3>(3, 3) = f.I1 - m1 * S1 * S1;
-    M.block<3, 3>(6, 6) = f.I2 + f.I3 - m2 * S2 * S2 - m3 * S3 * S3;
-    M.block<3, 1>(6, 9) = I3e;
-    M.block<1, 3>(9, 6) = I3e.transpose();
-    M(9, 9) = f.e.dot(I3e);
+    MassBlocks mass;
+    mass.Mt = Mt;
+    mass.m1S1 = skew(m1 * f.rho1);
+    mass.S23 = skew(m2 * f.rho2 + m3 * f.rho3);
+    // skew(a)^2 = a a^T - |a|^2 I
+    const auto skewSquared = [](const Vec3& a) -> Mat3 { return a * a.transpose() - a.squaredNorm() * Mat3::Identity(); };
+    mass.K1 = f.I1 - m1 * skewSquared(f.rho1);
+    mass.K2 = f.I2 + f.I3 - m2 * skewSquared(f.rho2) - m3 * skewSquared(f.rho3);
+    mass.I3e = f.I3 * f.e;
+    mass.eI3e = f.e.dot(mass.I3e);
 
     // Velocity terms h.
     const Vec3 a1 = f.w1.cross(f.w1.cross(f.rho1));
@@ -108,12 +218,12 @@ void Model::derivative(const State& x, State& dxdt, const SegmentContext& ctx, C
     const Vec3 tau2 = motorTorqueIn(f.C2, f.w1, f.w2, ctx);
     Vec3 internal = f.C2 * tau2;  // torque on the case from the shell, inertial
     if (p.friction_internal) internal -= p.mu_i * (f.w2 - f.w1);
-    Vec10 rhs;
-    rhs.segment<3>(0) = -Mt * p.g * kUp - (m1 * a1 + m2 * a2 + m3 * a3);
-    rhs.segment<3>(3) = f.rho1.cross(-m1 * p.g * kUp) - internal - (m1 * f.rho1.cross(a1) + f.w1.cross(f.I1 * f.w1));
-    rhs.segment<3>(6) = (m2 * f.rho2 + m3 * f.rho3).cross(-p.g * kUp) + internal -
-                        (m2 * f.rho2.cross(a2) + m3 * f.rho3.cross(a3) + f.w2.cross(f.I2 * f.w2) + g3);
-    rhs[9] = -f.e.dot(g3);
+    RhsBlocks rhs;
+    rhs.force = -Mt * p.g * kUp - (m1 * a1 + m2 * a2 + m3 * a3);
+    rhs.shellTorque = f.rho1.cross(-m1 * p.g * kUp) - internal - (m1 * f.rho1.cross(a1) + f.w1.cross(f.I1 * f.w1));
+    rhs.innerTorque = (m2 * f.rho2 + m3 * f.rho3).cross(-p.g * kUp) + internal -
+                      (m2 * f.rho2.cross(a2) + m3 * f.rho3.cross(a3) + f.w2.cross(f.I2 * f.w2) + g3);
+    rhs.rotorTorque = -f.e.dot(g3);
 
     // Torques on the shell per newton of normal force: rolling and spin friction (inertial).
     Vec3 torquePerNormal = Vec3::Zero();
@@ -121,26 +231,16 @@ void Model::derivative(const State& x, State& dxdt, const SegmentContext& ctx, C
         torquePerNormal += p.mu_r / std::sqrt(f.v.squaredNorm() + p.v_eps * p.v_eps) * f.v.cross(kUp);
     if (p.friction_spin) torquePerNormal += -p.mu_z * f.w1.z() * kUp;
 
-    Eigen::Matrix<double, 10, 1> acc;
+    Accelerations acc;
     double normalForce = 0;
     Vec3 friction = Vec3::Zero();
     if (ctx.mode == ContactMode::Stick) {
-        // Unknowns [z_dot, f]; rows: M z_dot - G^T f - (friction torques) f_z = rhs, Psi_dot = 0.
-        Eigen::Matrix<double, 13, 13> A = Eigen::Matrix<double, 13, 13>::Zero();
-        Eigen::Matrix<double, 13, 1> b = Eigen::Matrix<double, 13, 1>::Zero();
-        A.topLeftCorner<10, 10>() = M;
-        A.block<3, 3>(0, 10) = -Mat3::Identity();
-        A.block<3, 3>(3, 10) = -Srs;
-        A.block<3, 1>(3, 12) -= torquePerNormal;
-        A.block<3, 3>(10, 0) = Mat3::Identity();
-        A.block<3, 3>(10, 3) = -Srs;  // v_dot + w1_dot x r_s = 0
-        b.head<10>() = rhs;
-        const Eigen::Matrix<double, 13, 1> sol = A.partialPivLu().solve(b);
-        acc = sol.head<10>();
-        friction = Vec3(sol[10], sol[11], 0);
-        normalForce = sol[12];
+        Vec3 contactForce;
+        acc = solveSticking(mass, rhs, rs, torquePerNormal, contactForce);
+        friction = Vec3(contactForce.x(), contactForce.y(), 0);
+        normalForce = contactForce.z();
     } else {
-        // Unknowns [z_dot, lambda_Phi]: every contact term is a multiple of lambda_Phi.
+        // Every contact term is a multiple of lambda_Phi.
         Vec3 forcePerNormal = kUp;
         if (ctx.mode == ContactMode::Slip) {
             const Vec3 psi = f.v + f.w1.cross(rs);
@@ -154,16 +254,7 @@ void Model::derivative(const State& x, State& dxdt, const SegmentContext& ctx, C
             }
             forcePerNormal += p.mu_k * frictionDirection;
         }
-        Eigen::Matrix<double, 11, 11> A = Eigen::Matrix<double, 11, 11>::Zero();
-        Eigen::Matrix<double, 11, 1> b = Eigen::Matrix<double, 11, 1>::Zero();
-        A.topLeftCorner<10, 10>() = M;
-        A.block<3, 1>(0, 10) = -forcePerNormal;
-        A.block<3, 1>(3, 10) = -(rs.cross(forcePerNormal) + torquePerNormal);
-        A(10, 2) = 1.0;  // holonomic: z_ddot = 0
-        b.head<10>() = rhs;
-        const Eigen::Matrix<double, 11, 1> sol = A.partialPivLu().solve(b);
-        acc = sol.head<10>();
-        normalForce = sol[10];
+        acc = solveSlipping(mass, rhs, rs, forcePerNormal, torquePerNormal, normalForce);
         friction = normalForce * Vec3(forcePerNormal.x(), forcePerNormal.y(), 0);
     }
 
@@ -172,7 +263,10 @@ void Model::derivative(const State& x, State& dxdt, const SegmentContext& ctx, C
     putQuat(dxdt, idx::p, eulerRate(quatAt(x, idx::p), f.C1.transpose() * f.w1));
     putQuat(dxdt, idx::q, eulerRate(quatAt(x, idx::q), f.C2.transpose() * (f.w2 - f.w1)));
     dxdt[idx::theta] = f.thd;
-    for (int i = 0; i < 10; ++i) dxdt[idx::v + i] = acc[i];
+    putVec3(dxdt, idx::v, acc.v);
+    putVec3(dxdt, idx::w1, acc.w1);
+    putVec3(dxdt, idx::w2, acc.w2);
+    dxdt[idx::thd] = acc.thd;
 
     if (out != nullptr) {
         out->normalForce = normalForce;

@@ -75,8 +75,8 @@ constexpr double kSlipSpeedFloor = 1e-13;  // m/s: below it the slip direction i
 
 class Model {
 public:
-    // State derivative at time t (MODEL.md sections 2-4). Solves lambda_Phi, the tangential
-    // force and the accelerations in one linear system.
+    // State derivative at time t (MODEL.md sections 2-4). Solves lambda_Phi, the tangential force
+    // and the accelerations together (the contact rows eliminated, then 3x3 blocks: model.cpp).
     static void derivative(const State& x, State& dxdt, const SegmentContext& ctx, ContactSolution* out = nullptr);
 
     // The motor torque tau2^(2) of the segment's controller (MODEL.md section 5).

@@ -46,6 +46,8 @@ private slots:
     void sticksAgain();
     void frictionlessContactIsNormal();
     void stepAtBoundaryCanStartSlip();
+    void accelerationsBalanceTheContactForce_data();
+    void accelerationsBalanceTheContactForce();
 };
 
 void TestContact::rollingConstraintHolds_data() {
@@ -155,6 +157,59 @@ void TestContact::stepAtBoundaryCanStartSlip() {
     QVERIFY(atStep != nullptr);
     QCOMPARE(atStep->t, p.t_d);
     QVERIFY(firstEvent(run, EventKind::SlipToStick, p.t_d) != nullptr);
+}
+
+void TestContact::accelerationsBalanceTheContactForce_data() {
+    QTest::addColumn<QString>("preset");
+    QTest::addColumn<int>("mode");
+    for (const char* preset : {"case1", "case2", "case3"}) {
+        QTest::newRow(qPrintable(QString("%1 stick").arg(preset))) << preset << int(ContactMode::Stick);
+        QTest::newRow(qPrintable(QString("%1 slip").arg(preset))) << preset << int(ContactMode::Slip);
+        QTest::newRow(qPrintable(QString("%1 frictionless").arg(preset))) << preset << int(ContactMode::Frictionless);
+    }
+}
+
+void TestContact::accelerationsBalanceTheContactForce() {
+    // Newton's second law for the whole robot: sum m_i a_i = lambda_Phi a3 + friction - Mt g a3,
+    // with a_i = v_dot + w_dot x rho_i + w x (w x rho_i) of each mass centre (the rotor's on the
+    // case), and the mode's constraint: v_dot + w1_dot x r_s = 0 sticking, v_dot_z = 0 otherwise.
+    // The contact force and the accelerations come out of one solve; this checks them against
+    // each other at states of a real run, in every mode.
+    QFETCH(QString, preset);
+    QFETCH(int, mode);
+    const Parameters p = presetWith(preset.toStdString(), {});
+    Simulation sim(p, SimulationSettings{});
+    const double Mt = p.m1 + p.m2 + p.m3;
+    double worstForce = 0, worstConstraint = 0;
+    for (double t = 0.25; t <= 5.0; t += 0.25) {
+        sim.advanceTo(t, nullptr);
+        const State x = sim.sampleAt(t).x;
+        SegmentContext ctx;
+        ctx.params = &p;
+        ctx.mode = ContactMode(mode);
+        ctx.desiredShellRate = p.w_d;
+        State dxdt;
+        ContactSolution c;
+        Model::derivative(x, dxdt, ctx, &c);
+        const Mat3 C1 = rotationMatrix(quatAt(x, idx::p));
+        const Mat3 C2 = C1 * rotationMatrix(quatAt(x, idx::q));
+        const Vec3 w1 = vec3At(x, idx::w1), w2 = vec3At(x, idx::w2);
+        const Vec3 vDot = vec3At(dxdt, idx::v), w1Dot = vec3At(dxdt, idx::w1), w2Dot = vec3At(dxdt, idx::w2);
+        const auto centre = [&](const Vec3& rho, const Vec3& w, const Vec3& wDot) {
+            return Vec3(vDot + wDot.cross(rho) + w.cross(w.cross(rho)));
+        };
+        const Vec3 momentumRate = p.m1 * centre(C1 * p.R1, w1, w1Dot) + p.m2 * centre(C2 * p.R2, w2, w2Dot) +
+                                  p.m3 * centre(C2 * p.R3, w2, w2Dot);
+        const Vec3 force = c.frictionForce + (c.normalForce - Mt * p.g) * Vec3::UnitZ();
+        worstForce = std::max(worstForce, (momentumRate - force).norm());
+        const Vec3 rs(0, 0, -p.r);
+        worstConstraint = std::max(worstConstraint, ctx.mode == ContactMode::Stick ? (vDot + w1Dot.cross(rs)).norm()
+                                                                                   : std::abs(vDot.z()));
+        QCOMPARE(c.frictionForce.z(), 0.0);
+    }
+    // Round-off of sums of terms the size of the weight Mt g (about 46 N).
+    QVERIFY2(worstForce < 1e-12 * Mt * p.g, qPrintable(QString::number(worstForce)));
+    QVERIFY2(worstConstraint < 1e-13, qPrintable(QString::number(worstConstraint)));
 }
 
 QTEST_APPLESS_MAIN(TestContact)
