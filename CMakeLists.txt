@@ -42,7 +42,8 @@ find_package(QCustomPlotQt6 REQUIRED)
 # The physics and the simulation: Eigen and Boost.Odeint only, no Qt.
 add_library(gyrosphere_core STATIC
   core/parameters.cpp core/model.cpp core/steppers.cpp core/simulation.cpp core/export.cpp core/session.cpp
-  core/runsettings.cpp)
+  core/runsettings.cpp
+  core/timeline.cpp core/events.cpp)
 target_include_directories(gyrosphere_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(gyrosphere_core PUBLIC Eigen3::Eigen Boost::headers)
 
@@ -56,7 +57,8 @@ qt_add_resources(gyrosphere_files "presets" PREFIX "/presets" BASE resources/pre
 
 # The window: 3D view, plots, sliders and the paced simulation thread.
 add_library(gyrosphere_ui STATIC
-  ui/simulationworker.cpp ui/plotpanel.cpp ui/parameterpanel.cpp ui/qt3dscene.cpp ui/cameracontroller.cpp ui/scenekey.cpp ui/wheelguard.cpp ui/scenematerials.cpp ui/mainwindow.cpp ui/figures.cpp ui/aboutdialog.cpp)
+  ui/simulationworker.cpp ui/plotpanel.cpp ui/parameterpanel.cpp ui/qt3dscene.cpp ui/cameracontroller.cpp ui/scenekey.cpp ui/wheelguard.cpp ui/scenematerials.cpp ui/mainwindow.cpp ui/figures.cpp ui/aboutdialog.cpp
+  ui/timeline.cpp ui/timelineview.cpp ui/eventmarkers.cpp ui/eventlist.cpp)
 target_link_libraries(gyrosphere_ui PUBLIC gyrosphere_files Qt6::Widgets Qt6::Svg Qt6::OpenGL Qt6::3DCore Qt6::3DRender
   Qt6::3DExtras Qt6::3DInput Qt6::3DLogic QCustomPlotQt6::QCustomPlotQt6)
 qt_add_resources(gyrosphere_ui "icons" PREFIX "/icons" BASE resources/icons FILES resources/icons/gyrosphere.svg)

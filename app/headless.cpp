@@ -3,6 +3,7 @@
 #include "atomicfile.h"
 
 #include "sweep.h"
+#include "core/events.h"
 #include "core/session.h"
 #include "ui/figures.h"
 
@@ -177,8 +178,12 @@ int runHeadless(const CommandLine& cl, std::ostream& stdOut, std::ostream& err) 
     };
     WriteError error;
     if (!csv.commit(error)) failed("--csv", error);
-    if (!cl.figuresDir.empty())
-        for (const WriteError& e : ui::writeFigures(kept, sim.parameters(), cl.figuresDir)) failed("--figures", e);
+    if (!cl.figuresDir.empty()) {
+        // The run's events marked on the figures: those of its session, or of its one set.
+        const Session session = cl.session ? *cl.session : Session{cl.preset->name, cl.parameters, cl.settings, cl.runDuration, {}};
+        const auto events = runEvents(session, sim.events(), sim.endTime());
+        for (const WriteError& e : ui::writeFigures(kept, sim.parameters(), cl.figuresDir, events)) failed("--figures", e);
+    }
     if (!summary.commit(error)) failed("--summary", error);
     if (early) err << "gyrosphere: the run stopped early: " << sim.stopReason() << "\n";
     if (failure != kExitOk) return failure;

@@ -6,6 +6,7 @@
 
 #include "simulation.h"
 
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -14,9 +15,12 @@
 
 namespace gyro {
 
-enum class ChangeKind { Parameters, Controller, Kick, ManualDrive, Integrator };
+// Branch: the run continued from its kept sample at t; what came after t was dropped (see
+// Simulation::branchFrom). The changes after a branch in the timeline are the continued run's.
+enum class ChangeKind { Parameters, Controller, Kick, ManualDrive, Integrator, Branch };
 
-const char* changeKindName(ChangeKind kind);  // "parameters", "controller", "kick", "manual-drive", "integrator"
+// "parameters", "controller", "kick", "manual-drive", "integrator", "branch"
+const char* changeKindName(ChangeKind kind);
 std::optional<ChangeKind> parseChangeKind(const std::string& name);
 
 using Assignment = std::pair<std::string, std::string>;  // row name, value as setParameter reads it
@@ -26,6 +30,9 @@ struct SessionChange {
     ChangeKind kind = ChangeKind::Parameters;
     std::vector<Assignment> assignments;  // every kind but Integrator: live rows only
     IntegratorSettings integrator;        // Integrator only
+    // Branch only: s, the time of the first change the branch dropped (infinite: none). No step
+    // before the branch crossed it, so a replay's steps up to the branch land on it too.
+    double land = INFINITY;
 };
 
 struct Session {
@@ -49,6 +56,17 @@ void applyChange(Simulation& sim, const SessionChange& change);
 // does not reach it, a window that runs on applies it. Throws
 // InputError naming the place ("timeline[2].set.K1") and the rule.
 void checkSession(const Session& session);
+
+// The set and the integrator in force after the first n entries of the session's timeline.
+struct SessionState {
+    Parameters parameters;
+    IntegratorSettings integrator;
+};
+SessionState sessionStateAfter(const Session& session, std::size_t n);
+
+// Drops what comes after t from the session's timeline (a branch at t) and records the branch
+// there. t must be at or after every entry kept; returns the entries dropped.
+std::size_t branchSession(Session& session, double t);
 
 // Runs the session from its start to its duration, each change at its time; every sample goes
 // to sink. Returns the simulation as it ended (status, events, steps).

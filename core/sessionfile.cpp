@@ -252,7 +252,9 @@ QByteArray sessionToJson(const Session& s, const std::string& programVersion) {
         QJsonObject e{{"t", c.t}, {"kind", changeKindName(c.kind)}};
         if (c.kind == ChangeKind::Integrator)
             e["integrator"] = integratorJson(c.integrator);
-        else
+        else if (c.kind == ChangeKind::Branch) {
+            if (std::isfinite(c.land)) e["land"] = c.land;
+        } else
             e["set"] = assignmentsJson(c.assignments);
         timeline.append(e);
     }
@@ -282,14 +284,16 @@ Session sessionFromJson(const QByteArray& bytes) {
         const std::string path = "timeline[" + std::to_string(i) + "]";
         if (!list[i].isObject()) fail(path, std::string("expected an object, found ") + typeName(list[i]));
         const QJsonObject e = list[i].toObject();
-        checkKeys(e, {"t", "kind", "set", "integrator"}, path);
+        checkKeys(e, {"t", "kind", "set", "integrator", "land"}, path);
         SessionChange c;
         c.t = requireNumber(e, "t", path);
         const std::string kind = requireString(e, "kind", path);
         const auto parsed = parseChangeKind(kind);
-        if (!parsed) fail(path + ".kind", "'" + kind + "' is not a change (allowed: parameters, controller, kick, manual-drive, integrator)");
+        if (!parsed) fail(path + ".kind", "'" + kind + "' is not a change (allowed: parameters, controller, kick, manual-drive, integrator, branch)");
         c.kind = *parsed;
-        if (c.kind == ChangeKind::Integrator)
+        if (c.kind == ChangeKind::Branch)
+            c.land = e.contains("land") ? requireNumber(e, "land", path) : INFINITY;
+        else if (c.kind == ChangeKind::Integrator)
             c.integrator = readIntegrator(require(e, "integrator", path), path + ".integrator");
         else
             c.assignments = readAssignments(require(e, "set", path), path + ".set");

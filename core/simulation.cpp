@@ -505,6 +505,24 @@ void Simulation::holdPendingSamples(double upTo) {
     }
 }
 
+void Simulation::branchFrom(double t, const State& x, const Parameters& p, const IntegratorSettings& integrator) {
+    m_params = p;
+    m_settings.integrator = integrator;
+    m_stepper = makeStepper(integrator, m_settings.sampleInterval);
+    m_status = RunStatus::Running;
+    m_stopReason.clear();
+    m_stopTime = 0;
+    std::erase_if(m_events, [t](const Event& e) { return e.t > t; });
+    m_pendingSamples.clear();
+    m_nextSample = std::llround(t / m_settings.sampleInterval) + 1;  // the sample at t is the branch's
+    m_eventsAtOneInstant = 0;
+    m_windowSteps = 0;
+    m_windowStart = t;
+    updateControllerContext(t);
+    chooseContactMode(x, t, true);
+    restart(x, t);
+}
+
 void Simulation::setIntegratorSettings(const IntegratorSettings& settings) {
     holdPendingSamples(time());
     m_windowSteps = 0;  // a new stepper is judged on its own steps

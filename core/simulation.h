@@ -74,6 +74,13 @@ public:
     // again, clipped to end there. The window runs so while a scheduled change is pending.
     RunStatus advanceNoCrossing(double tEnd, double landAt, const SampleSink& sink);
 
+    // Continues the run from the state x at the sample instant t (a multiple of the sample
+    // interval whose sample was emitted) under the set p and the integrator in force there, as a
+    // fresh start: a new stepper, the contact mode chosen from x, no sample or event after t kept.
+    // The window branches so from a kept sample, and replaySession does the very same at a
+    // session's branch, so that the continued run is reproduced bit for bit.
+    void branchFrom(double t, const State& x, const Parameters& p, const IntegratorSettings& integrator);
+
     // Changes the stepper or its tolerances now, at the current step boundary.
     void setIntegratorSettings(const IntegratorSettings& settings);
 

@@ -39,6 +39,7 @@ gyro_add_test(test_pendulum gyrosphere_files)
 gyro_add_test(test_steppers gyrosphere_files)
 gyro_add_test(test_simulation gyrosphere_files)
 gyro_add_test(test_properties gyrosphere_files)
+gyro_add_test(test_timeline gyrosphere_files)
 gyro_add_test(test_cli gyrosphere_app)
 target_compile_definitions(test_cli PRIVATE GYROSPHERE_EXE="$<TARGET_FILE:gyrosphere>")
 add_dependencies(test_cli gyrosphere)
@@ -100,3 +101,12 @@ set_tests_properties(test_monkey PROPERTIES TIMEOUT 400 ENVIRONMENT "QT_QPA_PLAT
 add_test(NAME window_small_screen COMMAND ${XVFB_RUN} -a -s "-screen 0 1024x700x24"
   ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/small_screen_check.py $<TARGET_FILE:gyrosphere> 1024x700)
 set_tests_properties(window_small_screen PROPERTIES TIMEOUT 180 ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+
+# The timeline in the window, 3D view included: scrubbing, held keys (xdotool), branches, events.
+add_executable(test_scrub test_scrub.cpp)
+target_link_libraries(test_scrub PRIVATE gyrosphere_ui Qt6::Test)
+target_include_directories(test_scrub PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_scrub PRIVATE GYROSPHERE_EXE="$<TARGET_FILE:gyrosphere>")
+add_dependencies(test_scrub gyrosphere)
+add_test(NAME test_scrub COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" $<TARGET_FILE:test_scrub>)
+set_tests_properties(test_scrub PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb")

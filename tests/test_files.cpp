@@ -232,7 +232,7 @@ void TestFiles::malformedSessionIsRefused_data() {
     QTest::newRow("unknown integrator key")
         << with([](QJsonObject& o) { o["integrator"] = QJsonObject{{"stepper", "dopri5"}, {"rtol", 1e-8}, {"atol", 1e-10}, {"dt", 1e-3}, {"order", 5}}; })
         << "integrator.order: unknown key (allowed: stepper, rtol, atol, dt)";
-    QTest::newRow("unknown key of a change") << timelineWith(0, "when", 3.0) << "timeline[0].when: unknown key (allowed: t, kind, set, integrator)";
+    QTest::newRow("unknown key of a change") << timelineWith(0, "when", 3.0) << "timeline[0].when: unknown key (allowed: t, kind, set, integrator, land)";
     QTest::newRow("change makes the set unphysical") << timelineWith(0, "set", QJsonObject{{"mu", 0.1}})
                                                      << "timeline[0]: the set after this change is not allowed";
 }

@@ -1,5 +1,6 @@
 #include "figures.h"
 
+#include "eventmarkers.h"
 #include "plotpanel.h"
 
 #include <qcustomplot.h>
@@ -69,9 +70,11 @@ bool savePlot(QCustomPlot* plot, const QString& path, int width, int height, boo
     return writeFileAtomically(path, bytes, error);
 }
 
-std::vector<WriteError> writeFigures(const std::vector<Sample>& samples, const Parameters& params, const std::string& dir) {
+std::vector<WriteError> writeFigures(const std::vector<Sample>& samples, const Parameters& params, const std::string& dir,
+                                     const std::vector<RunEvent>& events) {
     if (samples.empty()) return {WriteError{"the run has no samples to draw", false}};
     PlotPanel panel(nullptr, samples.size());
+    panel.markers()->setEvents(events);
     panel.resize(1400, 1600);
     panel.append(samples, params);
     panel.refreshWhole(samples.back().t);

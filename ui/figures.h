@@ -3,6 +3,7 @@
 // floor plane and the tilt eta, each with labelled axes and units.
 #pragma once
 
+#include "core/events.h"
 #include "core/fileio.h"
 #include "core/simulation.h"
 
@@ -19,10 +20,11 @@ namespace gyro::ui {
 // Makes the folder if needed and checks that files can be written there.
 bool prepareFigureFolder(const std::string& dir, std::string& error);
 
-// Writes w20, position, path, axis-trace and eta as .png and .svg into dir. Needs a
-// QApplication (the offscreen platform will do). Returns every file that failed, each named
-// with its reason; empty when all were written.
-std::vector<WriteError> writeFigures(const std::vector<Sample>& samples, const Parameters& params, const std::string& dir);
+// Writes w20, position, path, axis-trace and eta as .png and .svg into dir, the run's events
+// marked on the time plots as in the window. Needs a QApplication (the offscreen platform will
+// do). Returns every file that failed, each named with its reason; empty when all were written.
+std::vector<WriteError> writeFigures(const std::vector<Sample>& samples, const Parameters& params, const std::string& dir,
+                                     const std::vector<RunEvent>& events = {});
 
 // One plot as PNG or SVG (vector, for slides and papers), width x height in pixels, drawn in
 // memory and then written whole; false with the reason in error.

@@ -4,6 +4,7 @@
 #include "figures.h"
 #include "parameterpanel.h"
 #include "scenekey.h"
+#include "timeline.h"
 #include "wheelguard.h"
 
 #include "core/runsettings.h"
@@ -158,6 +159,7 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
     leftLayout->setContentsMargins(0, 0, 0, 0);
     leftLayout->addWidget(m_banner);
     leftLayout->addWidget(m_scene->widget(), 1);
+    buildTimeline(leftLayout);
     m_sceneKey = new SceneKey;
     m_sceneKey->setVisible(m_scene->rendersPixels());
     leftLayout->addWidget(m_sceneKey);
@@ -304,15 +306,15 @@ void MainWindow::buildMenus() {
     rebuildPresetChoices();
 
     QMenu* sim = menuBar()->addMenu(tr("&Simulation"));
-    QAction* playPause = sim->addAction(tr("Play / pause"), this, [this] { m_thread->post([w = worker()] { w->togglePlay(); }); });
+    QAction* playPause = sim->addAction(tr("Play / pause"), this, &MainWindow::togglePlayFromTimeline);
     playPause->setShortcut(Qt::Key_Space);
-    QAction* step = sim->addAction(tr("Step one sample"), this, [this] { m_thread->post([w = worker()] { w->stepOnce(); }); });
+    QAction* step = sim->addAction(tr("Step one sample"), this, &MainWindow::stepForward);
     step->setShortcut(Qt::Key_Period);
     step->setAutoRepeat(true);
     QAction* reset = sim->addAction(tr("Reset to the preset's start"), this,
                                     [this] { m_thread->post([w = worker()] { w->reset(); }); });
     reset->setShortcut(Qt::Key_R);
-    QAction* kick = sim->addAction(tr("Kick (impulse now)"), this, [this] { m_thread->post([w = worker()] { w->kick(); }); });
+    QAction* kick = sim->addAction(tr("Kick (impulse now)"), this, &MainWindow::kickNow);
     kick->setShortcut(Qt::Key_K);
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
@@ -344,6 +346,7 @@ void MainWindow::buildMenus() {
     view->addSeparator();
     view->addAction(tr("Pin This Run as Reference"), QKeySequence(Qt::CTRL | Qt::Key_P), this, &MainWindow::pinReference);
     view->addAction(tr("Clear the Reference"), this, &MainWindow::clearReference);
+    addTimelineActions(sim, view);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     QAction* h = help->addAction(tr("Help"), this, &MainWindow::showHelp);
@@ -372,8 +375,8 @@ QWidget* MainWindow::buildControls() {
     buttons->addWidget(step);
     buttons->addWidget(reset);
     t->addRow(buttons);
-    connect(m_playButton, &QPushButton::clicked, this, [this] { m_thread->post([w = worker()] { w->togglePlay(); }); });
-    connect(step, &QPushButton::clicked, this, [this] { m_thread->post([w = worker()] { w->stepOnce(); }); });
+    connect(m_playButton, &QPushButton::clicked, this, &MainWindow::togglePlayFromTimeline);
+    connect(step, &QPushButton::clicked, this, &MainWindow::stepForward);
     connect(reset, &QPushButton::clicked, this, [this] { m_thread->post([w = worker()] { w->reset(); }); });
     m_speed = new QComboBox;
     m_speed->setObjectName("speed");
@@ -415,7 +418,7 @@ QWidget* MainWindow::buildControls() {
     c->addRow(tr("Controller"), m_controller);
     m_kickButton = new QPushButton(tr("Kick: apply the impulse now (K)"));
     m_kickButton->setObjectName("kick");
-    connect(m_kickButton, &QPushButton::clicked, this, [this] { m_thread->post([w = worker()] { w->kick(); }); });
+    connect(m_kickButton, &QPushButton::clicked, this, &MainWindow::kickNow);
     c->addRow(m_kickButton);
     auto* driveHint = new QLabel(tr("Manual drive: hold the arrow keys or W A S D to roll the sphere "
                                     "(desired shell rate %1 rad/s)").arg(kDriveRate));
@@ -482,6 +485,7 @@ void MainWindow::postEdit(const Parameters& p) {
 }
 
 void MainWindow::postEditWithoutUndo(const Parameters& p) {
+    if (holdEdit(p)) return;
     ++m_editsPosted;
     m_editBase = p;
     m_haveEditBase = true;
@@ -517,7 +521,10 @@ void MainWindow::applyIntegrator() {
     m_thread->post([w = worker(), s] { w->setIntegrator(s); });
 }
 
-void MainWindow::play() { m_thread->post([w = worker()] { w->play(); }); }
+void MainWindow::play() {
+    m_timeline->goLive();  // from a scrubbed instant, Play goes on from the live end
+    m_thread->post([w = worker()] { w->play(); });
+}
 void MainWindow::pause() { m_thread->post([w = worker()] { w->pause(); }); }
 
 void MainWindow::selectPreset(const QString& name) {
@@ -605,6 +612,10 @@ void MainWindow::frame() {
         m_generation = s.generation;
         m_plots->clear();
         m_exportRows.clear();
+        m_timeline->clear();
+        m_simulationEvents.clear();
+        m_branches = s.branches;
+        m_eventsChanged = true;
         if (s.origin != m_origin) m_undo->clear();  // a reset keeps the undo history; another run does not
         m_origin = s.origin;
         m_haveEditBase = false;
@@ -629,6 +640,7 @@ void MainWindow::frame() {
             m_parameters->setDefaults(presetParameters(*preset));
         }
     }
+    takeTimeline(s);
     m_plots->append(s.newSamples, s.parameters);
     for (const Sample& sample : s.newSamples) m_exportRows.push_back(csvRow(sample));
     while (m_exportRows.size() > m_exportCapacity) m_exportRows.pop_front();
@@ -637,12 +649,19 @@ void MainWindow::frame() {
     m_sceneSamples.insert(m_sceneSamples.end(), s.newSamples.begin(), s.newSamples.end());
     if (m_framesHandled % 2 == 0 || s.generation != m_sceneGeneration) {
         std::swap(s.newSamples, m_sceneSamples);  // the view sees every sample since its last update
-        m_scene->showSnapshot(s);
+        if (const Sample* scrubbed = m_timeline->shown()) {
+            const Sample live = s.sample;  // the kept instant, in place of the live one
+            s.sample = *scrubbed;
+            m_scene->showSnapshot(s);
+            s.sample = live;
+        } else {
+            m_scene->showSnapshot(s);
+        }
         std::swap(s.newSamples, m_sceneSamples);
         m_sceneSamples.clear();
         m_sceneGeneration = s.generation;
     }
-    m_plots->refresh(s.t, 1);  // two plots a frame; every plot at 15 Hz, the time plots shown together
+    m_plots->refresh(plotsEnd(s.t), 1);  // two plots a frame; every plot at 15 Hz, the time plots shown together
     if (s.editsApplied >= m_editsPosted) m_parameters->showParameters(shownParameters(s));
     updateStatus(s);
     m_last = std::move(s);
@@ -674,9 +693,10 @@ void MainWindow::updateStatus(const Snapshot& s) {
     m_statusSpeed->setText(s.running            ? tr("speed %1 (actual %2x)").arg(target, number(s.actualSpeed, 2))
                            : s.endNote.isEmpty() ? tr("paused (speed %1)").arg(target)
                                                  : s.endNote);
+    const Sample& shown = m_timeline->shown() ? *m_timeline->shown() : s.sample;
     m_statusContact->setText(tr("%1, normal force %2 N")
-                                 .arg(s.sample.slipping ? tr("<b style='color:#c00'>SLIP</b>") : tr("stick"))
-                                 .arg(s.sample.contact.normalForce, 0, 'f', 2));
+                                 .arg(shown.slipping ? tr("<b style='color:#c00'>SLIP</b>") : tr("stick"))
+                                 .arg(shown.contact.normalForce, 0, 'f', 2));
     const double theory = nutationPeriodEstimate(s.parameters);
     const double measured = m_plots->measuredNutationPeriod(3.0);
     m_statusNutation->setText(tr("nutation period: theory %1 s, measured %2")
@@ -751,7 +771,14 @@ void MainWindow::showHelp() {
         "<b>rotor</b>. The motors twist the case against the shell; the spinning rotor turns that into a "
         "torque on the shell, and the shell rolls.</p>"
         "<h3>Keys</h3><table>"
-        "<tr><td>Space</td><td>play / pause</td></tr><tr><td>.</td><td>one sample step (hold to repeat)</td></tr>"
+        "<tr><td>Space</td><td>play / pause (from a scrubbed instant: on from the live end)</td></tr>"
+        "<tr><td>.</td><td>one sample step (hold to repeat); while scrubbing, one kept sample on</td></tr>"
+        "<tr><td>,</td><td>one kept sample back (hold to repeat): the run pauses and the view shows that instant</td></tr>"
+        "<tr><td>Shift+, / Shift+.</td><td>one second back / on through the kept history</td></tr>"
+        "<tr><td>Ctrl+B</td><td>Continue from Here: branch the run at the scrubbed instant (the rest stays as "
+        "the pinned reference); a change made while scrubbing applies there</td></tr>"
+        "<tr><td>View &gt; Events</td><td>the run's kicks, stick/slip switches, t_d, changes and branches; a click "
+        "shows that instant</td></tr>"
         "<tr><td>R</td><td>reset to the preset's start</td></tr><tr><td>K</td><td>kick: the impulse now</td></tr>"
         "<tr><td>arrows / WASD</td><td>manual drive (choose it under Drive)</td></tr>"
         "<tr><td>Ctrl+O / Ctrl+S</td><td>open / save a session (the run's start and every change, replayable)</td></tr>"

@@ -2,6 +2,7 @@
 // parameter sliders, the integrator panel and the status line.
 #pragma once
 
+#include "core/events.h"
 #include "core/export.h"
 #include "core/fileio.h"
 #include "plotpanel.h"
@@ -25,11 +26,14 @@ class QTimer;
 class QCheckBox;
 class QMenu;
 class QUndoStack;
+class QVBoxLayout;
 
 namespace gyro::ui {
 
+class EventListDialog;
 class ParameterPanel;
 class SceneKey;
+class TimelineBar;
 
 struct WindowOptions {
     std::string presetName = "case2";
@@ -82,6 +86,22 @@ public:
     void pinReference();
     void clearReference();
     QUndoStack* undoStack() const { return m_undo; }
+
+    // The timeline (ui/timelineview.cpp): the kept history under the 3D view, scrubbed while
+    // paused; Continue from here branches the run at a kept sample.
+    TimelineBar* timeline() const { return m_timeline; }
+    // Moves the shown instant by `samples` kept samples (, and . one, Shift+, and Shift+. one second).
+    void scrubBy(long samples);
+    // Shows the kept sample nearest t (s), pausing the run; false with why in error outside the kept history.
+    bool scrubTo(double t, QString* error);
+    // Continues the run from its kept sample at t (s): the future after it becomes the pinned
+    // reference. False, with why in error, where no sample at t is kept.
+    bool branchAt(double t, QString* error);
+    void continueFromHere();  // Ctrl+B: branchAt the scrubbed instant, or say why not
+    // The run's events as the plots' markers and View > Events show them.
+    const std::vector<RunEvent>& runEvents() const;
+    EventListDialog* eventList();
+    QLabel* cursorStatus() const { return m_statusCursor; }
     // The parameters the window last closed with (QSettings), if they still read as a valid
     // set; false with the reason in note when they do not (nothing saved: false, no note).
     static bool restoreLastUsed(WindowOptions& options, QString* note);
@@ -114,6 +134,16 @@ private:
     const Preset* presetNamed(const std::string& name) const;
     void startSet(const Preset& set);
     void saveSettings();
+    void buildTimeline(QVBoxLayout* under3D);
+    void addTimelineActions(QMenu* simulation, QMenu* view);
+    void takeTimeline(const Snapshot& s);  // per frame, before the plots: a branch, new samples, events
+    void showScrubbed();                   // the scrubbed sample on the view, the cursor and the status
+    double plotsEnd(double liveTime) const;  // the time plots' right end: the cursor in sight
+    bool holdEdit(const Parameters& p);    // while scrubbing: the edit waits for the branch or Play
+    void kickNow();
+    void stepForward();
+    void togglePlayFromTimeline();
+    void releaseHeld();                    // held edits and kick go to the simulation now
     bool writeRows(const QString& csvPath, const std::deque<CsvRow>& rows, const Session& session, bool wholeRun,
                    QString* error);
 
@@ -162,6 +192,17 @@ private:
     std::vector<Preset> m_userSets;
     QMenu* m_presetMenu = nullptr;
     bool m_useSettings = false;
+
+    TimelineBar* m_timeline = nullptr;
+    EventListDialog* m_eventList = nullptr;
+    QLabel* m_statusCursor = nullptr;
+    std::vector<Event> m_simulationEvents;  // the simulation's log as published
+    int m_branches = 0;                     // Snapshot::branches taken
+    bool m_eventsChanged = true;
+    long m_eventsFrame = 0;
+    double m_eventsUntil = -1;  // s: the time the events were drawn up to
+    Parameters m_heldEdit;                  // made while scrubbing
+    bool m_haveHeldEdit = false, m_heldKick = false;
 };
 
 }  // namespace gyro::ui

@@ -1,5 +1,6 @@
 #include "plotpanel.h"
 
+#include "eventmarkers.h"
 #include "figures.h"
 #include "scenekey.h"
 
@@ -81,6 +82,13 @@ void History::append(double t, const std::vector<double>& values) {
     if (m_t.size() > m_capacity) {
         m_t.pop_front();
         for (auto& c : m_columns) c.pop_front();
+    }
+}
+
+void History::dropAfter(double t) {
+    while (!m_t.empty() && m_t.back() > t) {
+        m_t.pop_back();
+        for (auto& c : m_columns) c.pop_back();
     }
 }
 
@@ -206,6 +214,7 @@ PlotPanel::PlotPanel(QWidget* parent, std::size_t historyCapacity) : QWidget(par
         plot->legend->setBrush(Qt::NoBrush);
         m_plots.push_back(plot);
     }
+    m_markers = new EventMarkers(m_plots, this);  // the time plots, before the planar ones join
     m_pathColumn = 0;  // x and y of the first plot
     m_axisColumn = column;
 
@@ -333,6 +342,8 @@ double PlotPanel::measuredNutationPeriod(double window) const {
     return (rising.back() - rising.front()) / static_cast<double>(rising.size() - 1);
 }
 
+void PlotPanel::dropAfter(double t) { m_history.dropAfter(t); }
+
 double PlotPanel::windowSeconds() const { return m_window->value(); }
 void PlotPanel::setWindowSeconds(double s) { m_window->setValue(s); }
 
@@ -457,6 +468,7 @@ void PlotPanel::draw(double from, double now, const std::vector<bool>& due) {
             plot->yAxis->setRange(lo - pad, hi + pad);
             distinctTickLabels(plot->yAxis);
         }
+        m_markers->place(k, std::max(0.0, from), now);
         plot->replot();
     }
     // The two planar traces show the whole history, thinned to a few thousand points.

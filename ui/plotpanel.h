@@ -20,6 +20,8 @@ class QScrollArea;
 
 namespace gyro::ui {
 
+class EventMarkers;
+
 // One plotted quantity of a sample.
 struct Series {
     const char* name;
@@ -42,6 +44,7 @@ public:
     std::size_t size() const { return m_t.size(); }
     const std::deque<double>& times() const { return m_t; }
     const std::deque<double>& values(std::size_t column) const { return m_columns[column]; }
+    void dropAfter(double t);  // s: every entry after t leaves
     std::size_t capacity() const { return m_capacity; }
 
 private:
@@ -82,6 +85,10 @@ public:
     void setWindowSeconds(double s);
     const std::vector<QCustomPlot*>& plots() const { return m_plots; }
     static const std::vector<TimePlotSpec>& timePlotSpecs();
+    // The run's events and the timeline's cursor on the time plots.
+    EventMarkers* markers() const { return m_markers; }
+    // Forgets the history after t (s): the run was branched there.
+    void dropAfter(double t);
     // The nutation period measured from w20x over the last `window` seconds (NaN if too few
     // crossings of its mean).
     double measuredNutationPeriod(double window) const;
@@ -129,6 +136,7 @@ private:
     double m_cycleNow = 0;     // s: the time the time plots of this cycle are drawn for
     double m_shownUntil = 0;   // s: the time they show
     std::vector<std::pair<double, double>> m_shownRanges;  // each time plot's range when it was last shown
+    EventMarkers* m_markers = nullptr;
     QScrollArea* m_scroll = nullptr;
     QGridLayout* m_grid = nullptr;
     int m_columns = 0;

@@ -47,6 +47,8 @@ public:
     void applyCameraPreset(CameraPreset preset) override;
     Qt3DExtras::Qt3DWindow* window() const { return m_window; }
     CameraController* camera() const { return m_camera.get(); }
+    // The shell's transform: where the view draws the shell now (for the timeline's tests).
+    const Qt3DCore::QTransform* shellTransform() const { return m_shell; }
     // Draw every frame (Qt3D's "Always") instead of on demand: for measuring the draw rate
     // against another scene under the same policy.
     void setContinuousRendering(bool on);

@@ -3,6 +3,7 @@
 #include <QMutexLocker>
 #include <QTimer>
 
+#include <algorithm>
 #include <cmath>
 
 namespace gyro::ui {
@@ -120,6 +121,34 @@ void SimulationWorker::openSession(const Session& session, const QString& title)
     m_runTitle = title.isEmpty() ? tr("the session") : title;
     ++m_origin;
     reset();
+}
+
+void SimulationWorker::branchAt(int generation, double t, const State& x) {
+    if (generation != m_generation) {
+        emit parameterRejected(tr("Continue from here was refused: the run was reset or replaced before it arrived"));
+        return;
+    }
+    m_running = false;
+    {
+        QMutexLocker lock(&m_stateMutex);
+        branchSession(m_session, t);
+        const SessionState state = sessionStateAfter(m_session, m_session.timeline.size());
+        const auto& events = m_sim->events();
+        const auto kept = static_cast<std::size_t>(
+            std::count_if(events.begin(), events.end(), [t](const Event& e) { return e.t <= t; }));
+        m_sim->branchFrom(t, x, state.parameters, state.integrator);
+        m_eventsPublished = kept;  // the window has these; an event at t from the restart is new
+        m_schedule.clear();        // an opened session's changes after t belong to the dropped run
+        m_pendingSamples.clear();
+        m_displayTime = t;
+        m_message = m_sim->status() == RunStatus::Running ? QString() : QString::fromStdString(m_sim->stopReason());
+        ++m_branches;
+        m_branchTime = t;
+    }
+    m_endReached = t >= m_runLength;
+    m_pausedAtEnd = false;
+    anchorClocks();
+    publish();
 }
 
 void SimulationWorker::setRunLength(double seconds, const QString& title) {
@@ -315,10 +344,17 @@ void SimulationWorker::publish() {
     s.editsApplied = m_editsApplied;
     s.origin = m_origin;
     s.runLength = m_runLength;
+    s.branches = m_branches;
+    s.branchTime = m_branchTime;
     if (m_pausedAtEnd && !m_running && s.status == RunStatus::Running)
         s.endNote = tr("end of %1 (%2 s): Play continues").arg(m_runTitle, QString::fromStdString(formatNumber(m_runLength)));
 
     QMutexLocker lock(&m_mailboxMutex);
+    if (m_mailboxFresh && m_mailbox.generation == s.generation && m_mailbox.branches != s.branches) {
+        // A branch since: of what was not taken yet, only what lies up to the branch stays.
+        std::erase_if(m_mailbox.newSamples, [&](const Sample& x) { return x.t > s.branchTime; });
+        std::erase_if(m_mailbox.newEvents, [&](const Event& e) { return e.t > s.branchTime; });
+    }
     if (m_mailboxFresh && m_mailbox.generation == s.generation) {
         // Not taken yet: keep its samples and events in front of the new ones.
         m_mailbox.newSamples.insert(m_mailbox.newSamples.end(), s.newSamples.begin(), s.newSamples.end());

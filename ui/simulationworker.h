@@ -46,6 +46,8 @@ struct Snapshot {
     int origin = 0;                    // bumps when another preset, parameter set or session starts (not on reset)
     double runLength = INFINITY;       // s: the run pauses here once (the preset's, set's or session's duration)
     QString endNote;                   // while paused at runLength: "end of Case 2 (10 s): Play continues"
+    int branches = 0;                  // bumps on every branch (see SimulationWorker::branchAt)
+    double branchTime = 0;             // s: the latest branch's instant; views drop what came after it
 };
 
 class SimulationWorker : public QObject {
@@ -96,6 +98,11 @@ public slots:
     // title names the run in the end note ("Case 2"); empty: "the session". A session of
     // duration 0 has no end of its own.
     void openSession(const gyro::Session& session, const QString& title = {});
+    // Continue from here: the run goes on from x, the window's kept sample at the sample instant
+    // t, and what came after t is dropped (its session's changes too; the branch is recorded).
+    // Paused there: a change made now applies at t. Refused (the message says why) when a reset
+    // or another run came since the window took the sample (generation).
+    void branchAt(int generation, double t, const gyro::State& x);
     // Where the run pauses once (again after every reset), and what the note calls it.
     void setRunLength(double seconds, const QString& title);
 
@@ -130,6 +137,8 @@ private:
     std::atomic<bool> m_running{false};
     double m_speed = 1;
     int m_generation = 0;
+    int m_branches = 0;
+    double m_branchTime = 0;
     long m_editsApplied = 0;
     std::vector<Sample> m_pendingSamples;
     std::size_t m_eventsPublished = 0;
