@@ -12,6 +12,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <deque>
 
 using namespace gyro;
 using namespace gyro::test;
@@ -84,6 +85,7 @@ private slots:
     void branchedRunReplaysExactly_data();
     void branchedRunReplaysExactly();
     void branchRestartIsNotTheUninterruptedRun();
+    void branchJustBeforeAScheduledChangeReplaysExactly();
     void branchBeforeALiftOffContinuesTheRun();
     void branchInTheFileIsChecked();
     void eventsOfARun();
@@ -173,6 +175,40 @@ void TestTimeline::branchRestartIsNotTheUninterruptedRun() {
     QVERIFY(largest < 1e-7);  // but the same motion, to the tolerance (rtol 1e-10 over 1.5 s of nutation)
     QString first;
     QCOMPARE(differingCells(branched.kept, replayed(branched.session), &first), std::size_t(0));
+}
+
+void TestTimeline::branchJustBeforeAScheduledChangeReplaysExactly() {
+    // An opened session's change at 0.5003 s (inside the step that holds 0.50 s), met as the
+    // window meets it: no step crosses it. A branch at 0.50 s drops it; the step holding 0.50 s
+    // was clipped to end at 0.5003 s, and the branch's `land` makes the replay take that very
+    // step again, and 0.50 s's sample with it.
+    const Parameters p = presetWith("case1");
+    PacedRun run(p);
+    std::deque<SessionChange> schedule{{0.5003, ChangeKind::Kick, {{"impulse_start", "0.5003"}, {"impulse", "0,-2,0"}}, {}}};
+    const auto sink = [&](const Sample& s) { run.kept.push_back(s); };
+    for (; run.shown + kFrame <= 1.0 + 1e-12; run.shown += kFrame) {
+        const double t = run.shown + kFrame;
+        while (!schedule.empty() && schedule.front().t <= t) {
+            run.sim->advanceLanding(schedule.front().t, sink);
+            applyChange(*run.sim, schedule.front());
+            run.session.timeline.push_back(schedule.front());
+            schedule.pop_front();
+        }
+        if (schedule.empty()) run.sim->advanceTo(t, sink, false);
+        else run.sim->advanceNoCrossing(t, schedule.front().t, sink);
+    }
+    run.branch(50);
+    QCOMPARE(run.session.timeline.back().land, 0.5003);
+    run.runTo(1.0);
+    QString first;
+    const auto again = replayed(sessionFromJson(sessionToJson(run.session, "test")));
+    QCOMPARE(again.size(), run.kept.size());
+    QCOMPARE(differingCells(run.kept, again, &first), std::size_t(0));
+    Session withoutLand = run.session;
+    withoutLand.timeline.back().land = INFINITY;
+    const std::size_t differing = differingCells(run.kept, replayed(withoutLand), &first);
+    qInfo("without land the replay differs in %zu cells%s%s", differing, differing ? ", first at " : "", qPrintable(first));
+    QVERIFY(differing > 0);  // the step holding 0.50 s was the clipped one: land is what makes it exact
 }
 
 void TestTimeline::branchBeforeALiftOffContinuesTheRun() {
