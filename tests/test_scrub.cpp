@@ -80,6 +80,7 @@ private slots:
     void scrubbingShowsTheKeptSample();
     void heldKeyMovesOneSampleAPress();
     void branchedRunExportsItsReplay();
+    void branchBeforeAnOpenedSessionsChangeExportsItsReplay();
     void eventsAreTheHeadlessRunsEvents();
     void branchOutsideTheKeptHistoryIsRefused();
 };
@@ -243,6 +244,45 @@ void TestScrub::branchedRunExportsItsReplay() {
     QTRY_VERIFY(w.worker()->sessionRecord().timeline.empty());
     QVERIFY(w.plots()->hasReference());
     QTRY_VERIFY(w.timeline()->history().size() <= 1);
+}
+
+void TestScrub::branchBeforeAnOpenedSessionsChangeExportsItsReplay() {
+    // An opened session kicks at 0.5003 s; the run pauses at 0.49 s, before it, and is branched
+    // there: the change still to come is dropped with the rest, and the export of the continued
+    // run is its replay, exactly (the branch lands the replay's steps where the window's were).
+    Session s;
+    s.presetName = "case1";
+    s.start = presetParameters(*findPreset("case1"));
+    s.duration = 1.0;
+    s.timeline.push_back({0.5003, ChangeKind::Kick, {{"impulse_start", "0.5003"}, {"impulse", "0,-2,0"}}, {}});
+    QTemporaryDir dir;
+    const QString path = dir.filePath("demo.json");
+    QString error;
+    QVERIFY(writeFileAtomically(path, sessionToJson(s, "test"), &error));
+    MainWindow w(presetOptions("case1"));
+    QVERIFY(activate(w));
+    QVERIFY2(w.openSession(path, &error), qPrintable(error));
+    QTRY_COMPARE(w.worker()->scheduledChanges(), std::size_t(1));
+    w.simulation()->post([wk = w.worker()] { wk->runUntil(0.49); });
+    QTRY_VERIFY_WITH_TIMEOUT(w.lastSnapshot().t >= 0.49 - 1e-12 && !w.lastSnapshot().running, 20000);
+    QTest::qWait(100);
+    QVERIFY2(w.branchAt(0.49, &error), qPrintable(error));
+    QTRY_COMPARE(w.lastSnapshot().branches, 1);
+    QCOMPARE(w.worker()->scheduledChanges(), std::size_t(0));
+    QCOMPARE(w.worker()->sessionRecord().timeline.back().land, 0.5003);
+    w.simulation()->post([wk = w.worker()] { wk->runUntil(1.0); });
+    QTRY_VERIFY_WITH_TIMEOUT(w.lastSnapshot().t >= 1.0 - 1e-12 && !w.lastSnapshot().running, 20000);
+    QTest::qWait(100);
+    QVERIFY2(w.saveSession(dir.filePath("branched.json"), &error), qPrintable(error));
+    std::vector<CsvRow> replayed;
+    replaySession(sessionFromJson(readFile(dir.filePath("branched.json"))), [&](const Sample& x) { replayed.push_back(csvRow(x)); });
+    const auto& exported = w.exportRows();
+    QCOMPARE(exported.size(), replayed.size());
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < exported.size(); ++i)
+        for (std::size_t k = 0; k < exported[i].size(); ++k) differing += exported[i][k] != replayed[i][k];
+    QCOMPARE(differing, std::size_t(0));
+    QVERIFY(w.worker()->currentParameters().impulse.y() == 1.0);  // the session's kick never came
 }
 
 void TestScrub::eventsAreTheHeadlessRunsEvents() {

@@ -132,6 +132,10 @@ void SimulationWorker::branchAt(int generation, double t, const State& x) {
     {
         QMutexLocker lock(&m_stateMutex);
         branchSession(m_session, t);
+        // A change of an opened session still to come is dropped too; the steps so far did not
+        // cross it either, so the replay lands on the earliest of them all.
+        if (!m_schedule.empty())
+            m_session.timeline.back().land = std::min(m_session.timeline.back().land, m_schedule.front().t);
         const SessionState state = sessionStateAfter(m_session, m_session.timeline.size());
         const auto& events = m_sim->events();
         const auto kept = static_cast<std::size_t>(
