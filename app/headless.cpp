@@ -6,6 +6,7 @@
 #include "windowlibrary.h"
 #include "sweepmerge.h"
 #include "core/precession.h"
+#include "core/events.h"
 #include "core/session.h"
 
 #include <QJsonArray>
@@ -204,10 +205,14 @@ int runHeadless(const CommandLine& cl, std::ostream& stdOut, std::ostream& err) 
     };
     WriteError error;
     if (!csv.commit(error)) failed("--csv", error);
-    if (!cl.figuresDir.empty())
-        for (const WriteError& e : windowLibrary().writeFigures(kept, sim.parameters(), cl.figuresDir, cl.figureWidth,
-                                                                cl.figureHeight))
+    if (!cl.figuresDir.empty()) {
+        // The run's events marked on the figures: those of its session, or of its one set.
+        const Session session = cl.session ? *cl.session : Session{cl.preset->name, cl.parameters, cl.settings, cl.runDuration, {}};
+        const auto events = runEvents(session, sim.events(), sim.endTime());
+        for (const WriteError& e :
+             windowLibrary().writeFigures(kept, sim.parameters(), cl.figuresDir, events, cl.figureWidth, cl.figureHeight))
             failed("--figures", e);
+    }
     if (!summary.commit(error)) failed("--summary", error);
     if (early) err << "gyrosphere: the run stopped early: " << sim.stopReason() << "\n";
     if (failure != kExitOk) return failure;

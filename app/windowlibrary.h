@@ -6,6 +6,7 @@
 
 #include "cli.h"
 #include "core/fileio.h"
+#include "core/events.h"
 #include "core/simulation.h"
 
 #include <string>
@@ -15,7 +16,7 @@ namespace gyro::app {
 
 // Changes whenever WindowEntryPoints or a type it passes changes: a library of another build is
 // refused rather than called.
-constexpr int kWindowInterfaceVersion = 3;
+constexpr int kWindowInterfaceVersion = 4;
 
 struct WindowEntryPoints {
     int interfaceVersion;
@@ -25,10 +26,11 @@ struct WindowEntryPoints {
     // Makes the folder of --figures if needed and checks that files can be written there.
     bool (*prepareFigureFolder)(const std::string& dir, std::string& error);
     // The standard figures of a run as PNG and SVG (ui/figures.h), drawn offscreen by an
-    // application object of their own, width x height pixels each (0 x 0: each figure's own
-    // size); every file that failed, each with its reason.
+    // application object of their own, the run's events marked on the time plots, width x height
+    // pixels each (0 x 0: each figure's own size); every file that failed, each with its reason.
     std::vector<WriteError> (*writeFigures)(const std::vector<Sample>& samples, const Parameters& params,
-                                            const std::string& dir, int width, int height);
+                                            const std::string& dir, const std::vector<RunEvent>& events, int width,
+                                            int height);
     // A sweep's figures from the text of its sweep.csv and its swept columns (ui/sweepfigures.h),
     // drawn the same way; every file that failed.
     std::vector<WriteError> (*writeSweepFigures)(const std::string& table, const std::vector<std::string>& axes,

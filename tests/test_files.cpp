@@ -233,7 +233,7 @@ void TestFiles::malformedSessionIsRefused_data() {
     QTest::newRow("unknown integrator key")
         << with([](QJsonObject& o) { o["integrator"] = QJsonObject{{"stepper", "dopri5"}, {"rtol", 1e-8}, {"atol", 1e-10}, {"dt", 1e-3}, {"order", 5}}; })
         << "integrator.order: unknown key (allowed: stepper, rtol, atol, dt)";
-    QTest::newRow("unknown key of a change") << timelineWith(0, "when", 3.0) << "timeline[0].when: unknown key (allowed: t, kind, set, integrator)";
+    QTest::newRow("unknown key of a change") << timelineWith(0, "when", 3.0) << "timeline[0].when: unknown key (allowed: t, kind, set, integrator, land)";
     // Qt's parser keeps the last of a key given twice: the first value would go unseen.
     QTest::newRow("key given twice") << QByteArray(full).replace("\"preset\": \"case3\"", "\"preset\": \"case3\", \"preset\": \"case1\"")
                                      << "the key 'preset' is given twice in one object (first at line ";

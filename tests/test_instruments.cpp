@@ -194,7 +194,7 @@ void TestInstruments::figuresAtAChosenSize() {
     const std::vector<Sample> samples = run("case1", 1.0);
     const Parameters p = presetParameters(*findPreset("case1"));
     QTemporaryDir dir;
-    QVERIFY(writeFigures(samples, p, dir.path().toStdString(), QSize(640, 480)).empty());
+    QVERIFY(writeFigures(samples, p, dir.path().toStdString(), {}, QSize(640, 480)).empty());
     QCOMPARE(QImage(dir.filePath("w20.png")).size(), QSize(640, 480));
     QCOMPARE(QImage(dir.filePath("path.png")).size(), QSize(640, 480));
     QVERIFY(writeFigures(samples, p, dir.path().toStdString()).empty());
