@@ -56,16 +56,17 @@ qt_add_resources(gyrosphere_files "presets" PREFIX "/presets" BASE resources/pre
 
 # The window: 3D view, plots, sliders and the paced simulation thread.
 add_library(gyrosphere_ui STATIC
-  ui/simulationworker.cpp ui/plotpanel.cpp ui/parameterpanel.cpp ui/qt3dscene.cpp ui/cameracontroller.cpp ui/scenekey.cpp ui/wheelguard.cpp ui/scenematerials.cpp ui/mainwindow.cpp ui/figures.cpp ui/aboutdialog.cpp)
+  ui/simulationworker.cpp ui/plotpanel.cpp ui/parameterpanel.cpp ui/qt3dscene.cpp ui/cameracontroller.cpp ui/scenekey.cpp ui/wheelguard.cpp ui/scenematerials.cpp ui/mainwindow.cpp ui/figures.cpp ui/aboutdialog.cpp
+  ui/videorecorder.cpp ui/framegrabber.cpp ui/recorddialog.cpp)
 target_link_libraries(gyrosphere_ui PUBLIC gyrosphere_files Qt6::Widgets Qt6::Svg Qt6::OpenGL Qt6::3DCore Qt6::3DRender
   Qt6::3DExtras Qt6::3DInput Qt6::3DLogic QCustomPlotQt6::QCustomPlotQt6)
 qt_add_resources(gyrosphere_ui "icons" PREFIX "/icons" BASE resources/icons FILES resources/icons/gyrosphere.svg)
 
 # The command line, the headless runner (figures drawn by the window's plots) and sweeps.
-add_library(gyrosphere_app STATIC app/cli.cpp app/headless.cpp app/sweep.cpp)
+add_library(gyrosphere_app STATIC app/cli.cpp app/headless.cpp app/sweep.cpp app/videooptions.cpp)
 target_link_libraries(gyrosphere_app PUBLIC gyrosphere_ui)
 
-add_executable(gyrosphere app/main.cpp app/gui.cpp)
+add_executable(gyrosphere app/main.cpp app/gui.cpp app/videorun.cpp)
 target_link_libraries(gyrosphere PRIVATE gyrosphere_app gyrosphere_ui)
 
 # cmake --install, the desktop entry, AppStream metadata, icons, the man page and the Debian package.

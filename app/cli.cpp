@@ -126,6 +126,11 @@ const OptionRule kOptions[] = {
     {"--figures", Run | Replay, true},
     {"--run-for", Window, true},
     {"--screenshot", Window, true},
+    {"--video", Window, true},
+    {"--video-fps", Window, true},
+    {"--video-speed", Window, true},
+    {"--video-size", Window, true},
+    {"--video-view", Window, true},
     {"--session", Window | Replay, true},
     {"--sweep", Sweep, true},
     {"--jobs", Sweep, true},
@@ -143,7 +148,7 @@ const OptionRule* findOption(const std::string& name) {
 std::string hint(const std::string& option, unsigned mode) {
     if (option == "--jobs" || option == "--out-dir" || option == "--resume")
         return "it belongs to a sweep: add --sweep NAME=...";
-    if (option == "--run-for" || option == "--screenshot")
+    if (option == "--run-for" || option == "--screenshot" || isVideoOption(option))
         return "it belongs to the window: leave out --headless (a headless run's length is --duration)";
     if (option == "--duration" && mode == Window) return "the window runs until paused: --run-for S runs it S seconds";
     if ((option == "--csv" || option == "--summary" || option == "--figures") && mode == Window)
@@ -230,6 +235,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
         else if (arg == "--csv") cl.csvPath = next();
         else if (arg == "--run-for") cl.runFor = parseTimeOption("--run-for", next(), 1e6);
         else if (arg == "--screenshot") cl.screenshotPath = next();
+        else if (isVideoOption(arg)) parseVideoOption(arg, next(), cl.video);
         else if (arg == "--summary") cl.summaryPath = next();
         else if (arg == "--params") cl.paramsPath = next();
         else if (arg == "--session") cl.sessionPath = next();
@@ -248,6 +254,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
                                                      : Run;
     checkOptionsApply(given, mode);
     if (mode == Info) return cl;
+    checkVideoOptions(cl.video, cl.runFor, given);
     static const char* const choosesRun[] = {"--preset", "--params", "--set", "--duration", "--stepper",
                                              "--rtol", "--atol", "--dt", "--sample-dt", "--session"};
     cl.runGiven = std::any_of(given.begin(), given.end(), [](const std::string& o) {
@@ -341,6 +348,8 @@ std::string helpText() {
     o << "gyrosphere: real-time simulator of a spherical rolling robot driven by a gyro inside its shell\n\n"
          "usage:\n"
          "  gyrosphere [--preset NAME] [--set NAME=VALUE]... [--run-for S] [--screenshot FILE]\n"
+         "  gyrosphere [--preset NAME] [--set NAME=VALUE]... --run-for S --video FILE [--video-fps N]\n"
+         "             [--video-speed X] [--video-size WxH] [--video-view window|3d|3d+plots]\n"
          "  gyrosphere --headless [--preset NAME] [--duration S] [--set NAME=VALUE]...\n"
          "             [--stepper NAME] [--rtol X] [--atol X] [--dt S] [--sample-dt S]\n"
          "             [--csv FILE] [--summary FILE] [--figures DIR] [--params FILE]\n"
@@ -361,6 +370,9 @@ std::string helpText() {
          "  --summary FILE     JSON: parameters, stepper, counts, events, wall time, final state, drifts\n"
          "  --run-for S        window: run S simulated seconds at full speed, then pause\n"
          "  --screenshot FILE  window: after --run-for, save a PNG of the whole window and exit\n"
+         << videoHelpText() <<
+         "                     (frame k shows the state at exactly k * speed / fps; where there is no\n"
+         "                     display run it under xvfb-run; .mp4 and .gif need ffmpeg)\n"
          "  --params FILE      start from a parameter-set file (JSON) instead of a preset\n"
          "  --session FILE     replay a saved session exactly (headless), or open it (window)\n"
          "  --figures DIR      PNG and SVG of the standard plots of the run\n"

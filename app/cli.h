@@ -5,6 +5,7 @@
 #include "core/presets.h"
 #include "core/session.h"
 #include "core/simulation.h"
+#include "videooptions.h"
 
 #include <memory>
 #include <optional>
@@ -30,6 +31,7 @@ struct CommandLine {
     std::string summaryPath;
     double runFor = 0;           // GUI: simulated seconds to run before --screenshot
     std::string screenshotPath;  // GUI: save a PNG of the whole window, then exit
+    VideoOptions video;          // GUI: record --run-for S as a video, then exit
     std::string paramsPath;      // a parameter-set file instead of a preset
     std::string sessionPath;     // replay this session (headless) or open it (window)
     std::string figuresDir;      // headless: PNG and SVG of the standard plots

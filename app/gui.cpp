@@ -1,6 +1,7 @@
 #include "gui.h"
 
 #include "headless.h"
+#include "videorun.h"
 #include "ui/mainwindow.h"
 
 #include <QApplication>
@@ -38,12 +39,13 @@ int runGui(int& argc, char** argv, const CommandLine& cl) {
         options.runTitle = cl.loadedSet->title;
     }
     // Scripted pictures are made from the command line alone; a plain start remembers.
-    options.useSettings = cl.screenshotPath.empty();
+    options.useSettings = cl.screenshotPath.empty() && cl.video.path.empty();
     QString restoreNote;
     if (options.useSettings && !cl.runGiven) ui::MainWindow::restoreLastUsed(options, &restoreNote);
     ui::MainWindow window(options);
     if (!restoreNote.isEmpty()) window.statusBar()->showMessage(restoreNote, 15000);
     window.show();
+    if (!cl.video.path.empty()) return recordVideo(window, cl);
 
     if (!cl.screenshotPath.empty() || cl.runFor > 0) {
         window.setSpeedIndex(9);  // as fast as possible

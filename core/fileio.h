@@ -53,6 +53,8 @@ public:
     std::ostream& stream() { return m_stream; }  // buffered; a failed write shows at commit()
     bool commit(WriteError* error);
     const std::string& path() const { return m_path; }
+    // TARGET.part while open: where another program (ffmpeg) may write the file's bytes.
+    const std::string& temporaryPath() const { return m_temp; }
 
 private:
     int overflow(int c) override;

@@ -2,7 +2,9 @@
 
 #include "aboutdialog.h"
 #include "figures.h"
+#include "framegrabber.h"
 #include "parameterpanel.h"
+#include "recorddialog.h"
 #include "scenekey.h"
 #include "wheelguard.h"
 
@@ -215,6 +217,7 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
 MainWindow::~MainWindow() {
     qApp->removeEventFilter(this);
     m_frameTimer->stop();
+    m_recording.reset();  // an unfinished video is removed
     m_thread.reset();  // stops the simulation thread before the views go
 }
 
@@ -284,6 +287,8 @@ void MainWindow::buildMenus() {
             if (!writeFileAtomically(path, pngBytes(image), &error)) fileError(tr("The picture was not saved."), error);
         });
     });
+    m_recordAction = file->addAction(recordActionText(), this, &MainWindow::toggleRecording);
+    m_recordAction->setObjectName("record-video");
     file->addSeparator();
     file->addAction(tr("Quit"), QKeySequence::Quit, this, &QWidget::close);
 
@@ -635,20 +640,21 @@ void MainWindow::frame() {
     // The 3D view at 30 Hz: on software GL every scene change costs a full redraw, which would
     // otherwise take the CPU the window and the simulation need. Its trail gets every sample.
     m_sceneSamples.insert(m_sceneSamples.end(), s.newSamples.begin(), s.newSamples.end());
-    if (m_framesHandled % 2 == 0 || s.generation != m_sceneGeneration) {
+    if (m_framesHandled % 2 == 0 || s.generation != m_sceneGeneration || m_drawEveryFrame) {
         std::swap(s.newSamples, m_sceneSamples);  // the view sees every sample since its last update
         m_scene->showSnapshot(s);
         std::swap(s.newSamples, m_sceneSamples);
         m_sceneSamples.clear();
         m_sceneGeneration = s.generation;
     }
-    m_plots->refresh(s.t, 1);  // two plots a frame; every plot at 15 Hz, the time plots shown together
+    m_plots->refresh(s.t, m_drawEveryFrame ? 1000 : 1);  // two plots a frame; every plot at 15 Hz, the time plots shown together
     if (s.editsApplied >= m_editsPosted) m_parameters->showParameters(shownParameters(s));
     updateStatus(s);
     m_last = std::move(s);
     ++m_framesHandled;
     m_frameWork.push_back(work.nsecsElapsed() * 1e-6);
     if (m_frameWork.size() > 2000) m_frameWork.pop_front();
+    emit frameShown(m_last);
 }
 
 void MainWindow::updateStatus(const Snapshot& s) {
@@ -939,6 +945,54 @@ bool MainWindow::saveWindowPicture(const QString& path, WriteError* error) {
         shot = grab();
     }
     return writeFileAtomically(path, pngBytes(shot.toImage()), error);
+}
+
+void MainWindow::toggleRecording() {
+    if (m_recording && m_recording->active()) {
+        stopRecording();
+        return;
+    }
+    VideoSettings settings;
+    if (!askVideoSettings(this, m_lastFolder, settings)) return;
+    m_lastFolder = QFileInfo(settings.path).absolutePath();
+    WriteError error;
+    if (!startRecording(settings, &error)) fileError(tr("The recording did not start."), QString::fromStdString(error.message));
+}
+
+bool MainWindow::startRecording(const VideoSettings& settings, WriteError* error) {
+    if (m_recording && m_recording->active()) {
+        error->message = tr("a recording is under way: stop it first").toStdString();
+        return false;
+    }
+    m_recording.reset();
+    auto recording = std::make_unique<FrameGrabber>(this, settings);
+    if (!recording->start(error)) return false;
+    m_recording = std::move(recording);
+    if (!m_recordStatus) {
+        m_recordStatus = new QLabel;
+        m_recordStatus->setObjectName("recording");
+        statusBar()->insertPermanentWidget(0, m_recordStatus);
+    }
+    const auto show = [this] {
+        m_recordStatus->setText(tr("<b style='color:#c00'>\u25CF REC</b> %1").arg(m_recording->progressText().toHtmlEscaped()));
+    };
+    show();
+    m_recordStatus->show();
+    m_recordAction->setText(tr("Stop Recording"));
+    connect(m_recording.get(), &FrameGrabber::progress, this, show);
+    connect(m_recording.get(), &FrameGrabber::finished, this, [this](bool ok) {
+        m_recordStatus->hide();
+        m_recordAction->setText(recordActionText());
+        const QString message = ok ? tr("Recorded %1").arg(m_recording->progressText())
+                                   : QString::fromStdString(m_recording->error().message);
+        statusBar()->showMessage(ok ? message : tr("The video was not written: %1").arg(message), 15000);
+        emit recordingFinished(ok, message, m_recording->error().machine);
+    });
+    return true;
+}
+
+void MainWindow::stopRecording() {
+    if (m_recording) m_recording->stop();
 }
 
 void MainWindow::showSceneKey() {

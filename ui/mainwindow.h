@@ -22,14 +22,18 @@ class QLabel;
 class QPushButton;
 class QDoubleSpinBox;
 class QTimer;
+class QAction;
 class QCheckBox;
 class QMenu;
 class QUndoStack;
 
 namespace gyro::ui {
 
+class FrameGrabber;
 class ParameterPanel;
+class Presentation;
 class SceneKey;
+struct VideoSettings;
 
 struct WindowOptions {
     std::string presetName = "case2";
@@ -78,6 +82,15 @@ public:
     // The run so far as exported rows (the newest WindowOptions::exportRows), for export and tests.
     const std::deque<CsvRow>& exportRows() const { return m_exportRows; }
 
+    // A video of the window in lockstep with simulated time (see framegrabber.h), from the
+    // state shown now; false with the reason when the file cannot be opened.
+    bool startRecording(const VideoSettings& settings, WriteError* error);
+    void stopRecording();  // the video ends with the frames so far; recordingFinished follows
+    FrameGrabber* recording() const { return m_recording.get(); }
+    // Every snapshot to the 3D view and every plot redrawn each frame (a recording's pictures).
+    void setDrawEveryFrame(bool on) { m_drawEveryFrame = on; }
+    Presentation* presentation() const { return m_presentation; }
+
     // Compare runs: the current run's curves and path stay as ghosts.
     void pinReference();
     void clearReference();
@@ -87,6 +100,12 @@ public:
     static bool restoreLastUsed(WindowOptions& options, QString* note);
     // The user's own parameter sets (listed in the Presets menu) live here.
     static QString userSetFolder();
+
+signals:
+    void frameShown(const gyro::ui::Snapshot& s);  // after the views were given s
+    // A recording ended: written whole (ok), or not, with the reason (machine: a failure of the
+    // machine, not of the path given).
+    void recordingFinished(bool ok, const QString& message, bool machine);
 
 protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
@@ -162,6 +181,12 @@ private:
     std::vector<Preset> m_userSets;
     QMenu* m_presetMenu = nullptr;
     bool m_useSettings = false;
+    std::unique_ptr<FrameGrabber> m_recording;
+    QAction* m_recordAction = nullptr;
+    QLabel* m_recordStatus = nullptr;
+    bool m_drawEveryFrame = false;
+    Presentation* m_presentation = nullptr;
+    void toggleRecording();
 };
 
 }  // namespace gyro::ui

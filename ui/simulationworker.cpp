@@ -84,6 +84,7 @@ void SimulationWorker::pause() {
 void SimulationWorker::togglePlay() { m_running ? pause() : play(); }
 
 void SimulationWorker::stepOnce() {
+    if (m_lockstep) return;  // the recorder owns the clock
     m_running = false;
     advanceDisplayTo(m_displayTime + m_settings.sampleInterval);
     publish();
@@ -213,6 +214,23 @@ void SimulationWorker::runUntil(double t) {
     play();
 }
 
+void SimulationWorker::setLockstep(bool on) {
+    m_lockstep = on;
+    anchorClocks();
+    m_rateWindow.clear();
+    publish();
+}
+
+void SimulationWorker::stepTo(double t) {
+    if (!m_lockstep) return;
+    if (t > m_displayTime && m_sim->status() == RunStatus::Running) advanceDisplayTo(t);
+    if (!m_endReached && m_displayTime >= m_runLength) {  // the run's end pauses a recording too
+        m_running = false;
+        m_endReached = m_pausedAtEnd = true;
+    }
+    publish();
+}
+
 void SimulationWorker::advanceDisplayTo(double t) {
     QMutexLocker lock(&m_stateMutex);
     const auto sink = [&](const Sample& s) {
@@ -238,7 +256,7 @@ void SimulationWorker::advanceDisplayTo(double t) {
 
 void SimulationWorker::tick() {
     const double now = m_wall.nsecsElapsed() * 1e-9;
-    if (m_running) {
+    if (m_running && !m_lockstep) {
         const double budget = kPhysicsShare * kFrameSeconds;
         double target;
         if (m_speed > 0) {

@@ -91,6 +91,11 @@ public slots:
     void kick();                          // controller 1's impulse, starting now
     void setManualDrive(double wx, double wy);  // desired shell rate, inertial rad/s
     void runUntil(double t);              // plays, then pauses exactly at simulated time t
+    // Lockstep (a video recording): the wall clock no longer advances the run, only stepTo
+    // does; Play and Pause still say whether the recorder may go on (Snapshot::running).
+    void setLockstep(bool on);
+    // Lockstep: advances to exactly simulated time t (not back) and publishes that state.
+    void stepTo(double t);
     // Starts the session's run (paused): its preset, start set and integrator; its timeline is
     // applied as the run passes each change's time, again after every reset.
     // title names the run in the end note ("Case 2"); empty: "the session". A session of
@@ -128,6 +133,7 @@ private:
     bool m_pausedAtEnd = false;     // paused there, showing the end note
     int m_origin = 0;
     std::atomic<bool> m_running{false};
+    bool m_lockstep = false;
     double m_speed = 1;
     int m_generation = 0;
     long m_editsApplied = 0;
