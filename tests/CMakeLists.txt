@@ -100,3 +100,12 @@ set_tests_properties(test_monkey PROPERTIES TIMEOUT 400 ENVIRONMENT "QT_QPA_PLAT
 add_test(NAME window_small_screen COMMAND ${XVFB_RUN} -a -s "-screen 0 1024x700x24"
   ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/small_screen_check.py $<TARGET_FILE:gyrosphere> 1024x700)
 set_tests_properties(window_small_screen PROPERTIES TIMEOUT 180 ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+
+# Recording a video: ffprobe checks of what --video and File > Record Video write (3D view: xvfb-run).
+add_executable(test_video test_video.cpp)
+target_link_libraries(test_video PRIVATE gyrosphere_ui Qt6::Test)
+target_include_directories(test_video PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_video PRIVATE GYROSPHERE_EXE="$<TARGET_FILE:gyrosphere>")
+add_dependencies(test_video gyrosphere)
+add_test(NAME test_video COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" $<TARGET_FILE:test_video>)
+set_tests_properties(test_video PROPERTIES TIMEOUT 400 ENVIRONMENT "QT_QPA_PLATFORM=xcb")

@@ -121,8 +121,10 @@ bool VideoEncoder::readyForFrame() const {
 bool VideoEncoder::addFrame(const QImage& image) {
     if (m_failed || m_finishing) return false;
     QImage frame(m_size, QImage::Format_RGB888);
-    if (image.size() == m_size) {
-        frame = image.convertToFormat(QImage::Format_RGB888);
+    const QSize extra = image.size() - m_size;
+    if (extra.width() >= 0 && extra.width() <= 1 && extra.height() >= 0 && extra.height() <= 1) {
+        // The area itself, or it less the odd column or row that 4:2:0 cannot hold: pixel for pixel.
+        frame = image.copy(QRect(QPoint(0, 0), m_size)).convertToFormat(QImage::Format_RGB888);
     } else {
         frame.fill(kBorder);
         const QImage scaled = image.scaled(m_size, Qt::KeepAspectRatio, Qt::SmoothTransformation);

@@ -1,0 +1,356 @@
+// Recording a video (run through xvfb-run: the 3D view needs GL). A recorded MP4 is what ffprobe
+// says it should be (H.264, yuv420p, one frame per 1/fps of simulated time, the duration the
+// run's), consecutive frames differ while the sphere rolls, the 3D view's pixels are in them, and
+// each frame is the exact state at its time: the last frame equals a fresh picture of the state
+// the recording stopped at. Bad options exit 2, a full disk 4, and no part file is left behind.
+#include "ui/framegrabber.h"
+#include "ui/mainwindow.h"
+#include "ui/recorddialog.h"
+#include "ui/scenekey.h"
+#include "windowsupport.h"
+
+#include <QAction>
+#include <QDir>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace gyro;
+using namespace gyro::ui;
+
+namespace {
+
+struct Result {
+    int code = -1;
+    QString out, err;
+};
+
+Result run(const QStringList& args, const QProcessEnvironment& env = QProcessEnvironment::systemEnvironment()) {
+    QProcess p;
+    p.setProcessEnvironment(env);
+    p.start(GYROSPHERE_EXE, args);
+    if (!p.waitForFinished(240000)) {
+        p.kill();
+        p.waitForFinished(5000);
+        return {};
+    }
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
+            QString::fromUtf8(p.readAllStandardError())};
+}
+
+// ffprobe's view of the video stream and the container.
+QJsonObject probe(const QString& path) {
+    QProcess p;
+    p.start("ffprobe", {"-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+                        "stream=codec_name,pix_fmt,width,height,nb_read_frames,r_frame_rate:format=duration,format_name",
+                        "-of", "json", path});
+    if (!p.waitForFinished(120000)) return {};
+    const QJsonObject all = QJsonDocument::fromJson(p.readAllStandardOutput()).object();
+    QJsonObject out = all["streams"].toArray().first().toObject();
+    out["duration"] = all["format"].toObject()["duration"].toString().toDouble();
+    out["format_name"] = all["format"].toObject()["format_name"];
+    return out;
+}
+
+// Every frame of a video, decoded by ffmpeg.
+std::vector<QImage> decode(const QString& path, QSize size) {
+    QProcess p;
+    p.start("ffmpeg", {"-v", "error", "-i", path, "-f", "rawvideo", "-pix_fmt", "rgb24", "pipe:1"});
+    if (!p.waitForFinished(120000)) return {};
+    const QByteArray bytes = p.readAllStandardOutput();
+    const qsizetype frame = static_cast<qsizetype>(size.width()) * size.height() * 3;
+    std::vector<QImage> frames;
+    for (qsizetype at = 0; at + frame <= bytes.size(); at += frame)
+        frames.push_back(QImage(reinterpret_cast<const uchar*>(bytes.constData() + at), size.width(), size.height(),
+                                size.width() * 3, QImage::Format_RGB888)
+                             .copy());
+    return frames;
+}
+
+// Pixels whose colour differs by more than 30 (sum over the channels) between a and b.
+long changedPixels(const QImage& a, const QImage& b) {
+    long n = 0;
+    for (int y = 0; y < std::min(a.height(), b.height()); ++y)
+        for (int x = 0; x < std::min(a.width(), b.width()); ++x) {
+            const QRgb p = a.pixel(x, y), q = b.pixel(x, y);
+            if (std::abs(qRed(p) - qRed(q)) + std::abs(qGreen(p) - qGreen(q)) + std::abs(qBlue(p) - qBlue(q)) > 30) ++n;
+        }
+    return n;
+}
+
+// Pixels near a colour (each channel within tolerance) in an area.
+long pixelsNear(const QImage& image, const QColor& c, int tolerance, QRect area = {}) {
+    if (area.isNull()) area = image.rect();
+    long n = 0;
+    for (int y = area.top(); y <= area.bottom(); ++y)
+        for (int x = area.left(); x <= area.right(); ++x) {
+            const QRgb p = image.pixel(x, y);
+            if (std::abs(qRed(p) - c.red()) < tolerance && std::abs(qGreen(p) - c.green()) < tolerance &&
+                std::abs(qBlue(p) - c.blue()) < tolerance)
+                ++n;
+        }
+    return n;
+}
+
+QStringList partFiles(const QString& dir) {
+    QStringList parts;
+    for (const QString& f : QDir(dir).entryList(QDir::Files))
+        if (f.contains(".part")) parts << f;
+    return parts;
+}
+
+}  // namespace
+
+class TestVideo : public QObject {
+    Q_OBJECT
+
+private slots:
+    void commandLineVideoPassesFfprobe();
+    void windowVideoHoldsThe3DView();
+    void tenSecondsAtThirtyFramesIsThreeHundred();
+    void framesAreTheExactStateAtTheirTimes();
+    void gifForSlides();
+    void badOptionsAreRefused_data();
+    void badOptionsAreRefused();
+    void unwritableFolderIsRefusedAndFullDiskExits4();
+    void withoutFfmpegTheMenuSaysHowToInstallIt();
+    void closingMidRecordingLeavesNoFile();
+};
+
+// 2 s of Case 2 at 30 frames/s: the robot rolls off along +x from the first instant.
+void TestVideo::commandLineVideoPassesFfprobe() {
+    QTemporaryDir dir;
+    const QString mp4 = dir.filePath("case2.mp4");
+    const Result r = run({"--preset", "case2", "--run-for", "2", "--video", mp4, "--video-fps", "30", "--video-size",
+                          "640x360", "--video-view", "3d"});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY(partFiles(dir.path()).isEmpty());
+    const QJsonObject info = probe(mp4);
+    QCOMPARE(info["codec_name"].toString(), QString("h264"));
+    QCOMPARE(info["pix_fmt"].toString(), QString("yuv420p"));
+    QCOMPARE(info["width"].toInt(), 640);
+    QCOMPARE(info["height"].toInt(), 360);
+    QCOMPARE(info["r_frame_rate"].toString(), QString("30/1"));
+    QCOMPARE(info["nb_read_frames"].toString().toInt(), 60);  // 2 s x 30 frames/s
+    QVERIFY2(std::abs(info["duration"].toDouble() - 2.0) < 1e-3, qPrintable(QString::number(info["duration"].toDouble())));
+    QVERIFY(info["format_name"].toString().contains("mp4"));
+
+    const std::vector<QImage> frames = decode(mp4, QSize(640, 360));
+    QCOMPARE(frames.size(), std::size_t(60));
+    // Every frame is a new state: a repeated frame (one the recorder did not wait for) would be
+    // the same picture as the one before.
+    long fewest = 1L << 40;
+    for (std::size_t k = 1; k < frames.size(); ++k) fewest = std::min(fewest, changedPixels(frames[k - 1], frames[k]));
+    qInfo("fewest pixels changed between consecutive frames: %ld of %d", fewest, 640 * 360);
+    QVERIFY2(fewest > 30, qPrintable(QString("two consecutive frames differ in only %1 pixels").arg(fewest)));
+    // The 3D view's own pixels: the orange gyro-axis arrow is in every frame.
+    for (std::size_t k : {std::size_t(0), std::size_t(30), std::size_t(59)})
+        QVERIFY2(pixelsNear(frames[k], sceneColours().gyroAxis, 40) > 40, qPrintable(QString("frame %1 has no gyro axis").arg(k)));
+}
+
+// The whole window: its 3D area holds the rendered view (a widget grab alone leaves it flat).
+void TestVideo::windowVideoHoldsThe3DView() {
+    QTemporaryDir dir;
+    const QString mp4 = dir.filePath("window.mp4");
+    const Result r = run({"--preset", "case2", "--run-for", "0.5", "--video", mp4, "--video-fps", "10", "--video-size",
+                          "1280x720", "--video-view", "window"});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    const QJsonObject info = probe(mp4);
+    QCOMPARE(info["width"].toInt(), 1280);
+    QCOMPARE(info["height"].toInt(), 720);
+    QCOMPARE(info["nb_read_frames"].toString().toInt(), 5);
+    const std::vector<QImage> frames = decode(mp4, QSize(1280, 720));
+    QCOMPARE(frames.size(), std::size_t(5));
+    // Beside the controls (about 330 px wide), left of the plots: the 3D view.
+    const QRect view(340, 100, 300, 500);
+    QVERIFY2(pixelsNear(frames.back(), sceneColours().gyroAxis, 40, view) > 40, "no gyro axis where the 3D view is");
+}
+
+// The numbers: a 10 s run at 30 frames/s is 300 frames and 10.0 s long (a small frame
+// size keeps it quick: the frame count does not depend on it).
+void TestVideo::tenSecondsAtThirtyFramesIsThreeHundred() {
+    QCOMPARE(videoFrameCount(10, 30, 1), 300L);
+    QCOMPARE(videoFrameCount(10, 30, 2), 150L);   // twice as fast: half the frames
+    QCOMPARE(videoFrameCount(0.1, 30, 1), 3L);
+    QCOMPARE(videoFrameCount(0.11, 30, 1), 4L);   // 0, 1/30, 2/30, 3/30 < 0.11
+    QTemporaryDir dir;
+    const QString mp4 = dir.filePath("ten.mp4");
+    const Result r = run({"--preset", "case2", "--run-for", "10", "--video", mp4, "--video-size", "320x180", "--video-view", "3d"});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    const QJsonObject info = probe(mp4);
+    QCOMPARE(info["nb_read_frames"].toString().toInt(), 300);
+    QVERIFY2(std::abs(info["duration"].toDouble() - 10.0) < 1e-3, qPrintable(QString::number(info["duration"].toDouble())));
+}
+
+// In the window: each frame is taken at exactly t0 + k * speed / fps, and is the picture of that
+// state. Recorded as PNG pictures (no encoder in between), the last one equals a picture of the
+// state the recording stopped at, taken afresh.
+void TestVideo::framesAreTheExactStateAtTheirTimes() {
+    QTemporaryDir dir;
+    MainWindow w(test::presetOptions("case2"));
+    w.resize(1280, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY2(w.scene()->rendersPixels(), "no GL here: run this test under xvfb-run");
+    QTRY_VERIFY_WITH_TIMEOUT(w.scene()->framesDrawn() > 3, 15000);
+    w.setSpeedIndex(9);
+    w.simulation()->post([worker = w.worker()] { worker->runUntil(0.5); });
+    QTRY_VERIFY_WITH_TIMEOUT(w.lastSnapshot().t >= 0.5 - 1e-12 && !w.lastSnapshot().running, 15000);
+    const double t0 = w.lastSnapshot().t;
+
+    VideoSettings s;
+    s.path = dir.filePath("frames");
+    s.format = VideoFormat::PngSequence;
+    s.view = VideoView::Scene;
+    s.fps = 25;
+    s.speed = 0.5;  // half speed: 0.02 s of simulated time a frame
+    s.duration = 0.4;
+    WriteError error;
+    QVERIFY(w.startRecording(s, &error));
+    std::vector<double> shownAt;  // simulated time the window showed as each frame was taken
+    connect(w.recording(), &FrameGrabber::progress, this, [&] { shownAt.push_back(w.lastSnapshot().t); });
+    bool finished = false, ok = false;
+    connect(&w, &MainWindow::recordingFinished, this, [&](bool good) {
+        finished = true;
+        ok = good;
+    });
+    QTRY_VERIFY_WITH_TIMEOUT(finished, 120000);
+    QVERIFY(ok);
+    QCOMPARE(shownAt.size(), std::size_t(20));  // 0.4 s at 0.02 s a frame
+    for (std::size_t k = 0; k < shownAt.size(); ++k)
+        QVERIFY2(std::abs(shownAt[k] - (t0 + static_cast<double>(k) * 0.02)) < 1e-12,
+                 qPrintable(QString("frame %1 at t = %2").arg(k).arg(shownAt[k], 0, 'g', 17)));
+    QTest::qWait(300);
+    QVERIFY(!w.lastSnapshot().running);  // paused where it stopped, off lockstep
+    QCOMPARE(w.lastSnapshot().t, shownAt.back());
+    const QImage last(QDir(s.path).filePath("frame-00019.png"));
+    QVERIFY(!last.isNull());
+    test::captureFrame(w.scene());
+    const QImage fresh = test::captureFrame(w.scene());
+    // The picture less an odd column or row (4:2:0 video has even sides), pixel for pixel.
+    QCOMPARE(last.size(), QSize(fresh.width() & ~1, fresh.height() & ~1));
+    QCOMPARE(changedPixels(last, fresh.copy(last.rect()).convertToFormat(QImage::Format_RGB888)), 0L);
+    // The clock is the window's again: Play runs on in real time.
+    w.play();
+    QTRY_VERIFY_WITH_TIMEOUT(w.lastSnapshot().t > shownAt.back() + 0.1, 10000);
+}
+
+void TestVideo::gifForSlides() {
+    QTemporaryDir dir;
+    const QString gif = dir.filePath("slide.gif");
+    const Result r = run({"--preset", "case1", "--run-for", "1", "--video", gif, "--video-fps", "20", "--video-size",
+                          "480x270", "--video-view", "3d"});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY2(partFiles(dir.path()).isEmpty(), qPrintable(partFiles(dir.path()).join(", ")));
+    QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList{"slide.gif"});  // the first pass's files are gone
+    const QJsonObject info = probe(gif);
+    QCOMPARE(info["codec_name"].toString(), QString("gif"));
+    QCOMPARE(info["nb_read_frames"].toString().toInt(), 20);
+    QVERIFY2(std::abs(info["duration"].toDouble() - 1.0) < 0.011, qPrintable(QString::number(info["duration"].toDouble())));
+}
+
+void TestVideo::badOptionsAreRefused_data() {
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("mustSay");
+    const QStringList base{"--run-for", "1"};
+    QTest::newRow("extension") << base + QStringList{"--video", "x.avi"} << "option --video: 'x.avi' is not allowed (allowed: a file ending in .mp4";
+    QTest::newRow("fps-zero") << base + QStringList{"--video", "x.mp4", "--video-fps", "0"} << "option --video-fps: '0' is not allowed (allowed: a whole number of frames per second from 1 to 120";
+    QTest::newRow("fps-fraction") << base + QStringList{"--video", "x.mp4", "--video-fps", "29.97"} << "option --video-fps: '29.97' is not allowed";
+    QTest::newRow("speed-zero") << base + QStringList{"--video", "x.mp4", "--video-speed", "0"} << "option --video-speed: '0' is not allowed (allowed: simulated seconds per second of video, from 0.01 to 100";
+    QTest::newRow("speed-word") << base + QStringList{"--video", "x.mp4", "--video-speed", "fast"} << "option --video-speed: 'fast' is not allowed";
+    QTest::newRow("size-odd") << base + QStringList{"--video", "x.mp4", "--video-size", "1281x720"} << "option --video-size: '1281x720' is not allowed (allowed: WIDTHxHEIGHT in pixels, both even";
+    QTest::newRow("size-small") << base + QStringList{"--video", "x.mp4", "--video-size", "8x8"} << "option --video-size: '8x8' is not allowed";
+    QTest::newRow("size-shape") << base + QStringList{"--video", "x.mp4", "--video-size", "720p"} << "option --video-size: '720p' is not allowed";
+    QTest::newRow("view") << base + QStringList{"--video", "x.mp4", "--video-view", "side"} << "option --video-view: 'side' is not allowed (allowed: window, 3d or 3d+plots";
+    QTest::newRow("no-run-for") << QStringList{"--video", "x.mp4"} << "option --video needs --run-for S";
+    QTest::newRow("fps-without-video") << base + QStringList{"--video-fps", "25"} << "option --video-fps needs --video FILE";
+    QTest::newRow("with-screenshot") << base + QStringList{"--video", "x.mp4", "--screenshot", "x.png"} << "give --video or --screenshot, not both";
+    QTest::newRow("headless") << QStringList{"--headless", "--video", "x.mp4"} << "option --video does not apply to a headless run: it belongs to the window";
+}
+
+void TestVideo::badOptionsAreRefused() {
+    QFETCH(QStringList, args);
+    QFETCH(QString, mustSay);
+    QTemporaryDir dir;
+    QDir::setCurrent(dir.path());
+    const Result r = run(args);
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains(mustSay), qPrintable(r.err));
+    QVERIFY(QDir(dir.path()).entryList(QDir::Files).isEmpty());
+}
+
+// A folder that does not exist is the path's fault (2, as for --csv); a disk that fills up
+// while ffmpeg writes is the machine's (4), and the part file goes.
+void TestVideo::unwritableFolderIsRefusedAndFullDiskExits4() {
+    QTemporaryDir dir;
+    Result r = run({"--run-for", "0.2", "--video", dir.filePath("missing/x.mp4")});
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains("option --video: cannot write '" + dir.filePath("missing/x.mp4") + "'"), qPrintable(r.err));
+
+    const QString full = dir.filePath("full");
+    QDir().mkpath(full);
+    QProcess mount;
+    mount.start("mount", {"-t", "tmpfs", "-o", "size=16k", "tmpfs", full});
+    const bool mounted = mount.waitForFinished(10000) && mount.exitStatus() == QProcess::NormalExit && mount.exitCode() == 0;
+    QVERIFY2(mounted, "mounting a small tmpfs needs root: run the tests as root (CI does)");
+    r = run({"--preset", "case2", "--run-for", "2", "--video", full + "/x.mp4", "--video-size", "1280x720"});
+    const QStringList left = QDir(full).entryList(QDir::Files);
+    QProcess::execute("umount", {full});
+    QCOMPARE(r.code, 4);
+    QVERIFY2(r.err.contains("option --video: ffmpeg"), qPrintable(r.err));
+    QVERIFY2(left.isEmpty(), qPrintable(left.join(", ")));
+}
+
+// Without ffmpeg on PATH: the menu item says how to install it; the command line refuses MP4
+// with exit 4 and the same advice, and still records PNG pictures.
+void TestVideo::withoutFfmpegTheMenuSaysHowToInstallIt() {
+    const QByteArray path = qgetenv("PATH");
+    qputenv("PATH", "/nonexistent");
+    QVERIFY(ffmpegProgram().isEmpty());
+    {
+        MainWindow w(test::presetOptions("case2"));
+        auto* action = w.findChild<QAction*>("record-video");
+        QVERIFY(action);
+        QVERIFY2(action->text().contains("apt-get install ffmpeg"), qPrintable(action->text()));
+        QVERIFY(action->text().contains("PNG"));
+    }
+    qputenv("PATH", path);
+    QVERIFY(!ffmpegProgram().isEmpty());
+
+    QTemporaryDir dir;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("PATH", "/nonexistent");
+    Result r = run({"--run-for", "0.2", "--video", dir.filePath("x.mp4")}, env);
+    QCOMPARE(r.code, 4);
+    QVERIFY2(r.err.contains("ffmpeg is not installed") && r.err.contains("apt-get install ffmpeg"), qPrintable(r.err));
+    QVERIFY(QDir(dir.path()).entryList(QDir::Files).isEmpty());
+    r = run({"--run-for", "0.2", "--video", dir.filePath("frames") + "/", "--video-fps", "10", "--video-size", "320x180"}, env);
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QCOMPARE(QDir(dir.filePath("frames")).entryList(QDir::Files),
+             (QStringList{"frame-00000.png", "frame-00001.png"}));
+    QCOMPARE(QImage(dir.filePath("frames/frame-00001.png")).size(), QSize(320, 180));
+}
+
+// A recording the window closes on is not a file: its part file goes.
+void TestVideo::closingMidRecordingLeavesNoFile() {
+    QTemporaryDir dir;
+    {
+        MainWindow w(test::presetOptions("case2"));
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QTRY_VERIFY_WITH_TIMEOUT(w.scene()->framesDrawn() > 3, 15000);
+        VideoSettings s;
+        s.path = dir.filePath("cut.mp4");
+        WriteError error;
+        QVERIFY(w.startRecording(s, &error));
+        QTRY_VERIFY_WITH_TIMEOUT(w.recording()->frames() >= 3, 30000);
+        QCOMPARE(partFiles(dir.path()), QStringList{"cut.mp4.part"});
+    }
+    QVERIFY(QDir(dir.path()).entryList(QDir::Files).isEmpty());
+}
+
+QTEST_MAIN(TestVideo)
+#include "test_video.moc"
