@@ -57,7 +57,7 @@ qt_add_resources(gyrosphere_files "presets" PREFIX "/presets" BASE resources/pre
 # The window: 3D view, plots, sliders and the paced simulation thread.
 add_library(gyrosphere_ui STATIC
   ui/simulationworker.cpp ui/plotpanel.cpp ui/parameterpanel.cpp ui/qt3dscene.cpp ui/cameracontroller.cpp ui/scenekey.cpp ui/wheelguard.cpp ui/scenematerials.cpp ui/mainwindow.cpp ui/figures.cpp ui/aboutdialog.cpp
-  ui/videorecorder.cpp ui/framegrabber.cpp ui/recorddialog.cpp)
+  ui/videorecorder.cpp ui/framegrabber.cpp ui/recorddialog.cpp ui/presentation.cpp)
 target_link_libraries(gyrosphere_ui PUBLIC gyrosphere_files Qt6::Widgets Qt6::Svg Qt6::OpenGL Qt6::3DCore Qt6::3DRender
   Qt6::3DExtras Qt6::3DInput Qt6::3DLogic QCustomPlotQt6::QCustomPlotQt6)
 qt_add_resources(gyrosphere_ui "icons" PREFIX "/icons" BASE resources/icons FILES resources/icons/gyrosphere.svg)

@@ -109,3 +109,10 @@ target_compile_definitions(test_video PRIVATE GYROSPHERE_EXE="$<TARGET_FILE:gyro
 add_dependencies(test_video gyrosphere)
 add_test(NAME test_video COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" $<TARGET_FILE:test_video>)
 set_tests_properties(test_video PROPERTIES TIMEOUT 400 ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+
+# Presentation mode's text and lines at 1920x1080, measured (xvfb-run: the 3D view needs GL).
+add_executable(test_presentation test_presentation.cpp)
+target_link_libraries(test_presentation PRIVATE gyrosphere_ui Qt6::Test)
+target_include_directories(test_presentation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME test_presentation COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" $<TARGET_FILE:test_presentation>)
+set_tests_properties(test_presentation PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb")

@@ -4,6 +4,7 @@
 #include "figures.h"
 #include "framegrabber.h"
 #include "parameterpanel.h"
+#include "presentation.h"
 #include "recorddialog.h"
 #include "scenekey.h"
 #include "wheelguard.h"
@@ -188,6 +189,7 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
     m_statusDrift = new QLabel;
     for (QLabel* l : {m_statusTime, m_statusSpeed, m_statusContact, m_statusNutation, m_statusDrift})
         statusBar()->addPermanentWidget(l);
+    m_presentation = new Presentation(this, dock, m_plots, {statusBar(), m_sceneKey}, {m_statusNutation, m_statusDrift});
     buildMenus();
 
     qApp->installEventFilter(this);
@@ -349,6 +351,7 @@ void MainWindow::buildMenus() {
     view->addSeparator();
     view->addAction(tr("Pin This Run as Reference"), QKeySequence(Qt::CTRL | Qt::Key_P), this, &MainWindow::pinReference);
     view->addAction(tr("Clear the Reference"), this, &MainWindow::clearReference);
+    m_presentation->addActions(view);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     QAction* h = help->addAction(tr("Help"), this, &MainWindow::showHelp);

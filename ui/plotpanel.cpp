@@ -241,11 +241,27 @@ PlotPanel::PlotPanel(QWidget* parent, std::size_t historyCapacity) : QWidget(par
 }
 
 void PlotPanel::reflow(int columns) {
+    if (!m_only.empty()) columns = m_onlyColumns;
     if (columns == m_columns) return;
     m_columns = columns;
     for (QCustomPlot* plot : m_plots) m_grid->removeWidget(plot);
-    for (int i = 0; i < static_cast<int>(m_plots.size()); ++i) m_grid->addWidget(m_plots[static_cast<std::size_t>(i)], i / columns, i % columns);
+    std::vector<std::size_t> order = m_only;
+    for (std::size_t i = 0; order.empty() && i < m_plots.size(); ++i) order.push_back(i);
+    for (QCustomPlot* plot : m_plots) plot->setVisible(m_only.empty());
+    for (int i = 0; i < static_cast<int>(order.size()); ++i) {
+        QCustomPlot* plot = m_plots[order[static_cast<std::size_t>(i)]];
+        m_grid->addWidget(plot, i / columns, i % columns);
+        plot->setVisible(true);
+    }
     for (int c = 0; c < 4; ++c) m_grid->setColumnStretch(c, c < columns ? 1 : 0);
+}
+
+void PlotPanel::showOnly(const std::vector<std::size_t>& shown, int columns) {
+    m_only = shown;
+    m_onlyColumns = std::max(1, columns);
+    m_columns = 0;  // laid out again
+    const int available = width() - m_scroll->verticalScrollBar()->sizeHint().width();
+    reflow(std::clamp(available / 380, 1, 3));
 }
 
 void PlotPanel::resizeEvent(QResizeEvent* event) {

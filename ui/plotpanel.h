@@ -75,6 +75,9 @@ public:
     std::pair<double, double> shownTimeRange(std::size_t k) const;  // s: lower, upper
     // Columns of the plot grid now (it reflows to the panel's width and scrolls vertically).
     int columns() const { return m_columns; }
+    // Only these plots (indices of plots()), in this order, in `columns` columns (presentation
+    // mode); empty: every plot, reflowed to the width.
+    void showOnly(const std::vector<std::size_t>& shown, int columns);
     // Redraws every plot over the whole history up to now (for figures and exports).
     void refreshWhole(double now);
     std::size_t historySize() const { return m_history.size(); }
@@ -132,6 +135,8 @@ private:
     QScrollArea* m_scroll = nullptr;
     QGridLayout* m_grid = nullptr;
     int m_columns = 0;
+    std::vector<std::size_t> m_only;  // see showOnly
+    int m_onlyColumns = 0;
 };
 
 }  // namespace gyro::ui

@@ -1,0 +1,182 @@
+// Presentation mode on a 1920x1080 screen (run through xvfb-run): full screen, the controls
+// hidden (F9 brings them back), the chosen plots, and text and lines for the back of a lecture
+// hall: axis labels, tick labels, legends, the status text and the 3D view's key at least 24 px,
+// plot lines at least 3 px, measured in the fonts and pens and on a picture of the screen.
+// Escape leaves it as the window was; Ctrl + and Ctrl - scale the normal window's text.
+#include "ui/framegrabber.h"
+#include "ui/mainwindow.h"
+#include "ui/plotpanel.h"
+#include "ui/presentation.h"
+#include "ui/scenekey.h"
+#include "windowsupport.h"
+
+#include <qcustomplot.h>
+
+#include <QDockWidget>
+#include <QLabel>
+#include <QScreen>
+#include <QStatusBar>
+#include <QtTest>
+
+using namespace gyro;
+using namespace gyro::ui;
+
+namespace {
+
+// The height of the dark ink in rows [top, bottom] of an area: from the highest to the lowest
+// row holding a pixel of text (dark on the light background), in its last run of such rows.
+int lastInkRun(const QImage& image, QRect area) {
+    area = area.intersected(image.rect());
+    int runStart = -1, runEnd = -1, current = -1;
+    for (int y = area.top(); y <= area.bottom(); ++y) {
+        bool ink = false;
+        for (int x = area.left(); x <= area.right() && !ink; ++x) ink = qGray(image.pixel(x, y)) < 110;
+        if (ink && current < 0) current = y;
+        if (!ink && current >= 0) {
+            runStart = current, runEnd = y - 1;
+            current = -1;
+        }
+    }
+    if (current >= 0) runStart = current, runEnd = area.bottom();
+    return runStart < 0 ? 0 : runEnd - runStart + 1;
+}
+
+QLabel* statusLabel(MainWindow& w, const QString& startsWith) {
+    for (QLabel* l : w.statusBar()->findChildren<QLabel*>())
+        if (l->isVisible() && l->text().startsWith(startsWith)) return l;
+    return nullptr;
+}
+
+std::vector<QCustomPlot*> visiblePlots(MainWindow& w) {
+    std::vector<QCustomPlot*> shown;
+    for (QCustomPlot* p : w.plots()->plots())
+        if (p->isVisible()) shown.push_back(p);
+    return shown;
+}
+
+int px(const QFont& f) { return QFontInfo(f).pixelSize(); }
+
+}  // namespace
+
+class TestPresentation : public QObject {
+    Q_OBJECT
+
+private slots:
+    void presentationIsReadableFromTheBack();
+    void ctrlPlusAndMinusScaleTheNormalWindow();
+};
+
+void TestPresentation::presentationIsReadableFromTheBack() {
+    QCOMPARE(QGuiApplication::primaryScreen()->geometry().size(), QSize(1920, 1080));
+    MainWindow w(test::presetOptions("case2"));
+    w.resize(1600, 980);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY2(w.scene()->rendersPixels(), "no GL here: run this test under xvfb-run");
+    QTRY_VERIFY_WITH_TIMEOUT(w.scene()->framesDrawn() > 3, 15000);
+    w.setSpeedIndex(9);
+    w.simulation()->post([worker = w.worker()] { worker->runUntil(3.0); });
+    QTRY_VERIFY_WITH_TIMEOUT(w.lastSnapshot().t >= 3.0 - 1e-9 && !w.lastSnapshot().running, 15000);
+    const QRect before = w.geometry();
+    auto* controls = w.findChild<QDockWidget*>("controls");
+    QVERIFY(controls && controls->isVisible());
+    const int normalLabel = px(w.plots()->plots()[0]->xAxis->labelFont());
+    QVERIFY(normalLabel < 24);  // the normal window's text is the desktop's
+
+    w.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    QTest::keyClick(&w, Qt::Key_F11);
+    QTRY_COMPARE(w.geometry().size(), QSize(1920, 1080));
+    QVERIFY(w.presentation()->presenting());
+    QVERIFY(!controls->isVisible());
+    QTest::qWait(500);
+    // The chosen plots (the nutation and the path of the contact), the 3D view and its key.
+    const auto shown = visiblePlots(w);
+    QCOMPARE(shown.size(), std::size_t(2));
+    QVERIFY(w.findChild<SceneKey*>("scene-key")->isVisible());
+    QVERIFY(w.scene()->widget()->isVisible());
+    QVERIFY(w.scene()->widget()->width() > 600);
+    for (QCustomPlot* p : shown) {
+        for (QCPAxis* axis : {p->xAxis, p->yAxis}) {
+            QVERIFY2(px(axis->labelFont()) >= 24, qPrintable(QString::number(px(axis->labelFont()))));
+            QVERIFY(px(axis->tickLabelFont()) >= 24);
+        }
+        QVERIFY(px(p->legend->font()) >= 24);
+        for (int i = 0; i < p->plottableCount(); ++i)
+            QVERIFY2(p->plottable(i)->pen().widthF() >= 3.0, qPrintable(QString::number(p->plottable(i)->pen().widthF())));
+    }
+    QLabel* speed = statusLabel(w, "paused");
+    QVERIFY(speed);
+    QVERIFY(px(speed->font()) >= 24);
+    QVERIFY(px(w.findChild<SceneKey*>("scene-key")->font()) >= 24);
+    // On a picture of the screen: the status line's ink (ascenders to descenders of "paused
+    // (speed 1x)") and the time axis's label "t (s)" under the tick labels.
+    // Every plot drawn at once (as a recording draws them), none held off the screen mid-cycle.
+    w.setDrawEveryFrame(true);
+    QTest::qWait(200);
+    const QImage screen = FrameGrabber::compose(&w, VideoView::Window, test::captureFrame(w.scene()));
+    QCOMPARE(screen.size(), QSize(1920, 1080));
+    w.setDrawEveryFrame(false);
+    const QRect status(speed->mapTo(&w, QPoint(0, 0)), speed->size());
+    const int statusInk = lastInkRun(screen, status);
+    QCustomPlot* nutation = shown.front();
+    const QRect plotArea(nutation->mapTo(&w, QPoint(0, 0)), nutation->size());
+    const QRect axisRect = nutation->axisRect()->rect().translated(plotArea.topLeft());
+    const QRect underAxis(axisRect.left(), axisRect.bottom() + 2, axisRect.width(), plotArea.bottom() - axisRect.bottom() - 2);
+    const int labelInk = lastInkRun(screen, underAxis);
+    if (!qEnvironmentVariableIsEmpty("GYRO_PRESENTATION_PICTURE")) {
+        screen.save(qEnvironmentVariable("GYRO_PRESENTATION_PICTURE"));
+        screen.copy(underAxis).save(qEnvironmentVariable("GYRO_PRESENTATION_PICTURE") + ".axis.png");
+    }
+    qInfo("on the screen: status text %d px high, the time axis's label %d px", statusInk, labelInk);
+    QVERIFY2(statusInk >= 24, qPrintable(QString::number(statusInk)));
+    QVERIFY2(labelInk >= 24, qPrintable(QString::number(labelInk)));
+
+    // F9 brings the controls back over the presentation, and hides them again.
+    QTest::keyClick(&w, Qt::Key_F9);
+    QTRY_VERIFY(controls->isVisible());
+    QTest::keyClick(&w, Qt::Key_F9);
+    QTRY_VERIFY(!controls->isVisible());
+
+    // Escape: the window as it was, every plot, the desktop's text.
+    QTest::keyClick(&w, Qt::Key_Escape);
+    QTRY_VERIFY(!w.presentation()->presenting());
+    QTRY_COMPARE(w.geometry(), before);
+    QVERIFY(controls->isVisible());
+    QTRY_COMPARE(visiblePlots(w).size(), w.plots()->plots().size());
+    QCOMPARE(px(w.plots()->plots()[0]->xAxis->labelFont()), normalLabel);
+    // F11 enters again and leaves again.
+    QTest::keyClick(&w, Qt::Key_F11);
+    QTRY_VERIFY(w.presentation()->presenting());
+    QTest::keyClick(&w, Qt::Key_F11);
+    QTRY_VERIFY(!w.presentation()->presenting());
+    QTRY_COMPARE(w.geometry(), before);
+}
+
+void TestPresentation::ctrlPlusAndMinusScaleTheNormalWindow() {
+    MainWindow w(test::presetOptions("case2"));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    QCustomPlot* plot = w.plots()->plots()[2];
+    const double label = QFontInfo(plot->xAxis->labelFont()).pointSizeF();
+    const double pen = plot->graph(0)->pen().widthF();
+    for (int i = 0; i < 3; ++i) QTest::keyClick(&w, Qt::Key_Plus, Qt::ControlModifier);
+    QCOMPARE(w.presentation()->zoom(), std::pow(Presentation::kZoomStep, 3));
+    QVERIFY(std::abs(QFontInfo(plot->xAxis->labelFont()).pointSizeF() / label - std::pow(1.15, 3)) < 0.1);
+    QVERIFY(std::abs(plot->graph(0)->pen().widthF() - pen * std::pow(1.15, 3)) < 1e-9);
+    QTest::keyClick(&w, Qt::Key_Equal, Qt::ControlModifier);  // Ctrl = is Ctrl + without Shift
+    QCOMPARE(w.presentation()->zoom(), std::pow(Presentation::kZoomStep, 4));
+    for (int i = 0; i < 30; ++i) QTest::keyClick(&w, Qt::Key_Minus, Qt::ControlModifier);
+    QCOMPARE(w.presentation()->zoom(), Presentation::kMinZoom);
+    for (int i = 0; i < 30; ++i) QTest::keyClick(&w, Qt::Key_Plus, Qt::ControlModifier);
+    QCOMPARE(w.presentation()->zoom(), Presentation::kMaxZoom);
+    QTest::keyClick(&w, Qt::Key_0, Qt::ControlModifier);
+    QCOMPARE(w.presentation()->zoom(), 1.0);
+    QCOMPARE(QFontInfo(plot->xAxis->labelFont()).pointSizeF(), label);
+    QCOMPARE(plot->graph(0)->pen().widthF(), pen);
+}
+
+QTEST_MAIN(TestPresentation)
+#include "test_presentation.moc"

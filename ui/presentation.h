@@ -1,0 +1,77 @@
+// Presentation mode and the text size of the window. View > Presentation (F11) shows the window
+// full screen for a projector: the controls panel hidden (F9 brings it back), one, two or four
+// chosen plots beside the 3D view and its key, and text and lines sized for the back of a
+// lecture hall (at 1920x1080: text 30 px, lines at least 3 px). Escape or F11 leaves it.
+// Ctrl + and Ctrl - make text and lines larger or smaller, in the normal window too.
+#pragma once
+
+#include <QRect>
+#include <QFont>
+#include <QObject>
+
+#include <vector>
+
+class QAction;
+class QDockWidget;
+class QMainWindow;
+class QMenu;
+class QWidget;
+
+namespace gyro::ui {
+
+class PlotPanel;
+
+class Presentation final : public QObject {
+    Q_OBJECT
+
+public:
+    // The text of `scaled` (the status bar, the 3D view's key) and of every plot follows the size;
+    // `detail` (the status line's numerical diagnostics) makes room for it while presenting.
+    Presentation(QMainWindow* window, QDockWidget* controls, PlotPanel* plots, std::vector<QWidget*> scaled,
+                 std::vector<QWidget*> detail);
+
+    void addActions(QMenu* view);  // Presentation, Show Controls, text size, the plots to present
+    void setPresenting(bool on);
+    bool presenting() const { return m_presenting; }
+    void setZoom(double zoom);  // 1: the normal size; clamped to [kMinZoom, kMaxZoom]
+    double zoom() const { return m_zoom; }
+    void zoomBy(int steps);     // Ctrl + (1) and Ctrl - (-1): a step is a factor kZoomStep
+    // The plots presentation shows (indices of PlotPanel::plots()), at most four, in order.
+    void setPresentedPlots(const std::vector<std::size_t>& plots);
+    const std::vector<std::size_t>& presentedPlots() const { return m_presented; }
+    // The pixel size of presentation's text now (what a projector shows).
+    int textPixels() const;
+
+    static constexpr double kZoomStep = 1.15;
+    static constexpr double kMinZoom = 0.5, kMaxZoom = 2.5;
+    static constexpr int kPresentationTextAt1080 = 30;  // px: a line's ink, ascender to descender, about as high
+
+private:
+    void apply();  // fonts and pens of every plot and scaled widget, for the mode and zoom
+    void remember();
+    double screenScale() const;  // the screen's height over 1080
+
+    QMainWindow* m_window;
+    QDockWidget* m_controls;
+    PlotPanel* m_plots;
+    std::vector<QWidget*> m_scaled;
+    std::vector<QWidget*> m_detail;
+    bool m_presenting = false;
+    double m_zoom = 1;
+    std::vector<std::size_t> m_presented{1, 6};  // the nutation and the path of the contact
+    QAction* m_presentAction = nullptr;
+    QAction* m_leaveAction = nullptr;
+    std::vector<QAction*> m_plotActions;
+    // What the normal window had, to go back to.
+    bool m_controlsWereVisible = true;
+    QRect m_geometry;
+    bool m_wasMaximized = false;
+    struct PlotLook {
+        QFont title, xLabel, yLabel, xTicks, yTicks, legend;
+        std::vector<double> pens;  // every plottable's pen width
+    };
+    std::vector<PlotLook> m_looks;
+    std::vector<QFont> m_scaledFonts;
+};
+
+}  // namespace gyro::ui
