@@ -77,6 +77,8 @@ void TestPresentation::presentationIsReadableFromTheBack() {
     w.setSpeedIndex(9);
     w.simulation()->post([worker = w.worker()] { worker->runUntil(3.0); });
     QTRY_VERIFY_WITH_TIMEOUT(w.lastSnapshot().t >= 3.0 - 1e-9 && !w.lastSnapshot().running, 15000);
+    QCOMPARE(visiblePlots(w).size(), w.plots()->plots().size());  // the normal window: every plot
+    for (QCustomPlot* p : w.plots()->plots()) QVERIFY(!p->isWindow());
     const QRect before = w.geometry();
     auto* controls = w.findChild<QDockWidget*>("controls");
     QVERIFY(controls && controls->isVisible());
@@ -124,10 +126,6 @@ void TestPresentation::presentationIsReadableFromTheBack() {
     const QRect axisRect = nutation->axisRect()->rect().translated(plotArea.topLeft());
     const QRect underAxis(axisRect.left(), axisRect.bottom() + 2, axisRect.width(), plotArea.bottom() - axisRect.bottom() - 2);
     const int labelInk = lastInkRun(screen, underAxis);
-    if (!qEnvironmentVariableIsEmpty("GYRO_PRESENTATION_PICTURE")) {
-        screen.save(qEnvironmentVariable("GYRO_PRESENTATION_PICTURE"));
-        screen.copy(underAxis).save(qEnvironmentVariable("GYRO_PRESENTATION_PICTURE") + ".axis.png");
-    }
     qInfo("on the screen: status text %d px high, the time axis's label %d px", statusInk, labelInk);
     QVERIFY2(statusInk >= 24, qPrintable(QString::number(statusInk)));
     QVERIFY2(labelInk >= 24, qPrintable(QString::number(labelInk)));

@@ -246,13 +246,13 @@ void PlotPanel::reflow(int columns) {
     m_columns = columns;
     for (QCustomPlot* plot : m_plots) m_grid->removeWidget(plot);
     std::vector<std::size_t> order = m_only;
-    for (std::size_t i = 0; order.empty() && i < m_plots.size(); ++i) order.push_back(i);
-    for (QCustomPlot* plot : m_plots) plot->setVisible(m_only.empty());
-    for (int i = 0; i < static_cast<int>(order.size()); ++i) {
-        QCustomPlot* plot = m_plots[order[static_cast<std::size_t>(i)]];
-        m_grid->addWidget(plot, i / columns, i % columns);
-        plot->setVisible(true);
-    }
+    if (order.empty())
+        for (std::size_t i = 0; i < m_plots.size(); ++i) order.push_back(i);
+    for (int i = 0; i < static_cast<int>(order.size()); ++i)
+        m_grid->addWidget(m_plots[order[static_cast<std::size_t>(i)]], i / columns, i % columns);
+    // In the grid (a child of the sheet) first: a widget without a parent would show as a window.
+    for (std::size_t k = 0; k < m_plots.size(); ++k)
+        m_plots[k]->setVisible(std::find(order.begin(), order.end(), k) != order.end());
     for (int c = 0; c < 4; ++c) m_grid->setColumnStretch(c, c < columns ? 1 : 0);
 }
 
