@@ -10,6 +10,8 @@
 #include <QMainWindow>
 #include <QMenu>
 #include <QScreen>
+#include <QSplitter>
+#include <QTimer>
 
 #include <algorithm>
 #include <cmath>
@@ -126,6 +128,15 @@ void Presentation::setPresenting(bool on) {
         m_window->showFullScreen();
         // Without a window manager to honour the full-screen request, the screen's size itself.
         if (const QScreen* screen = m_window->screen()) m_window->setGeometry(screen->geometry());
+        // Half the screen for the 3D view, half for the plots, once the window has its size.
+        if (auto* split = qobject_cast<QSplitter*>(m_window->centralWidget())) {
+            m_splitSizes = split->sizes();
+            QTimer::singleShot(150, split, [this, split] {
+                if (!m_presenting || split->count() != 2) return;
+                const int total = split->sizes().value(0) + split->sizes().value(1);
+                split->setSizes({total / 2, total - total / 2});
+            });
+        }
     } else {
         m_plots->showOnly({}, 0);
         for (QWidget* w : m_detail) w->show();
@@ -133,6 +144,8 @@ void Presentation::setPresenting(bool on) {
         if (m_wasMaximized) m_window->showMaximized();
         else m_window->showNormal();
         if (!m_wasMaximized) m_window->setGeometry(m_geometry);
+        if (auto* split = qobject_cast<QSplitter*>(m_window->centralWidget()); split && !m_splitSizes.isEmpty())
+            split->setSizes(m_splitSizes);
     }
     apply();
 }
@@ -174,7 +187,11 @@ void Presentation::apply() {
     for (std::size_t k = 0; k < plots.size() && k < m_looks.size(); ++k) {
         QCustomPlot* plot = plots[k];
         const PlotLook& look = m_looks[k];
-        if (QCPTextElement* title = titleOf(plot)) title->setFont(text(look.title, 1.1));
+        // Four plots share half a screen: smaller titles, fewer ticks (QCustomPlot does not
+        // thin them for the font's size).
+        const bool four = m_presented.size() > 2;
+        if (QCPTextElement* title = titleOf(plot)) title->setFont(text(look.title, four ? 0.8 : 1.1));
+        for (QCPAxis* axis : {plot->xAxis, plot->yAxis}) axis->ticker()->setTickCount(m_presenting ? (four ? 3 : 4) : 5);
         plot->xAxis->setLabelFont(text(look.xLabel));
         plot->yAxis->setLabelFont(text(look.yLabel));
         plot->xAxis->setTickLabelFont(text(look.xTicks));

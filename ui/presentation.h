@@ -5,6 +5,7 @@
 // Ctrl + and Ctrl - make text and lines larger or smaller, in the normal window too.
 #pragma once
 
+#include <QList>
 #include <QRect>
 #include <QFont>
 #include <QObject>
@@ -65,6 +66,7 @@ private:
     // What the normal window had, to go back to.
     bool m_controlsWereVisible = true;
     QRect m_geometry;
+    QList<int> m_splitSizes;  // the 3D view's and the plots' widths
     bool m_wasMaximized = false;
     struct PlotLook {
         QFont title, xLabel, yLabel, xTicks, yTicks, legend;
