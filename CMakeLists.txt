@@ -76,7 +76,8 @@ set_target_properties(gyrosphere_files PROPERTIES OUTPUT_NAME gyrosphere-files)
 add_library(gyrosphere_ui STATIC
   ui/simulationworker.cpp ui/plotpanel.cpp ui/parameterpanel.cpp ui/qt3dscene.cpp ui/cameracontroller.cpp ui/scenekey.cpp ui/wheelguard.cpp ui/scenematerials.cpp ui/mainwindow.cpp ui/figures.cpp ui/sweepfigures.cpp ui/aboutdialog.cpp ui/translation.cpp
   ui/plotexport.cpp ui/energypanel.cpp ui/userplot.cpp ui/instruments.cpp
-  ui/timeline.cpp ui/timelineview.cpp ui/eventmarkers.cpp ui/eventlist.cpp)
+  ui/timeline.cpp ui/timelineview.cpp ui/eventmarkers.cpp ui/eventlist.cpp
+  ui/videorecorder.cpp ui/framegrabber.cpp ui/recorddialog.cpp ui/presentation.cpp)
 target_link_libraries(gyrosphere_ui PUBLIC gyrosphere_files Qt6::Widgets Qt6::Svg Qt6::OpenGL Qt6::3DCore Qt6::3DRender
   Qt6::3DExtras Qt6::3DInput Qt6::3DLogic QCustomPlotQt6::QCustomPlotQt6)
 set_target_properties(gyrosphere_ui PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into the window's library
@@ -86,13 +87,13 @@ include(cmake/translations.cmake)
 # The command line, the headless runner and sweeps: Qt Core only. Figures and the window are
 # reached through the window's library (app/windowlibrary.h).
 add_library(gyrosphere_app STATIC app/cli.cpp app/headless.cpp app/sweep.cpp app/sweepplan.cpp app/sweepfolder.cpp
-  app/joblist.cpp app/sweepmerge.cpp app/windowlibrary.cpp)
+  app/joblist.cpp app/sweepmerge.cpp app/windowlibrary.cpp app/videooptions.cpp)
 target_link_libraries(gyrosphere_app PUBLIC gyrosphere_files ${CMAKE_DL_LIBS})
 target_compile_definitions(gyrosphere_app PRIVATE GYRO_WINDOW_LIBRARY_INSTALLED="${GYRO_INSTALL_BIN_TO_LIB}"
   GYRO_WINDOW_LIBRARY_BUILD="${GYRO_BUILD_BIN_TO_LIB}")
 
-# The window's library: the window, --run-for / --screenshot, and the figures.
-add_library(gyrosphere_window MODULE app/gui.cpp app/windowentry.cpp)
+# The window's library: the window, --run-for / --screenshot / --video, and the figures.
+add_library(gyrosphere_window MODULE app/gui.cpp app/windowentry.cpp app/videorun.cpp)
 target_link_libraries(gyrosphere_window PRIVATE gyrosphere_ui)
 set_target_properties(gyrosphere_window PROPERTIES OUTPUT_NAME gyrosphere-window PREFIX lib)
 

@@ -4,7 +4,10 @@
 #include "energypanel.h"
 #include "figures.h"
 #include "instruments.h"
+#include "framegrabber.h"
 #include "parameterpanel.h"
+#include "presentation.h"
+#include "recorddialog.h"
 #include "scenekey.h"
 #include "translation.h"
 #include "userplot.h"
@@ -203,6 +206,7 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
     gyroLines->addWidget(m_statusPrecession);
     for (QWidget* l : std::initializer_list<QWidget*>{m_statusTime, m_statusSpeed, m_statusContact, gyroStatus, m_statusDrift})
         statusBar()->addPermanentWidget(l);
+    m_presentation = new Presentation(this, dock, m_plots, {statusBar(), m_sceneKey}, {m_statusNutation, m_statusDrift});
     buildMenus();
 
     qApp->installEventFilter(this);
@@ -227,6 +231,7 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
 MainWindow::~MainWindow() {
     qApp->removeEventFilter(this);
     m_frameTimer->stop();
+    m_recording.reset();  // an unfinished video is removed
     m_thread.reset();  // stops the simulation thread before the views go
 }
 
@@ -296,6 +301,8 @@ void MainWindow::buildMenus() {
             if (!writeFileAtomically(path, pngBytes(image), &error)) fileError(tr("The picture was not saved."), error);
         });
     });
+    m_recordAction = file->addAction(recordActionText(), this, &MainWindow::toggleRecording);
+    m_recordAction->setObjectName("record-video");
     file->addSeparator();
     file->addAction(tr("Quit"), QKeySequence::Quit, this, &QWidget::close);
 
@@ -360,6 +367,7 @@ void MainWindow::buildMenus() {
     view->addAction(tr("Pin This Run as Reference"), QKeySequence(Qt::CTRL | Qt::Key_P), this, &MainWindow::pinReference);
     view->addAction(tr("Clear the Reference"), this, &MainWindow::clearReference);
     addTimelineActions(sim, view);
+    m_presentation->addActions(view);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     QAction* h = help->addAction(tr("Help"), this, &MainWindow::showHelp);
@@ -662,7 +670,7 @@ void MainWindow::frame() {
     // The 3D view at 30 Hz: on software GL every scene change costs a full redraw, which would
     // otherwise take the CPU the window and the simulation need. Its trail gets every sample.
     m_sceneSamples.insert(m_sceneSamples.end(), s.newSamples.begin(), s.newSamples.end());
-    if (m_framesHandled % 2 == 0 || s.generation != m_sceneGeneration) {
+    if (m_framesHandled % 2 == 0 || s.generation != m_sceneGeneration || m_drawEveryFrame) {
         std::swap(s.newSamples, m_sceneSamples);  // the view sees every sample since its last update
         if (const Sample* scrubbed = m_timeline->shown()) {
             const Sample live = s.sample;  // the kept instant, in place of the live one
@@ -676,8 +684,8 @@ void MainWindow::frame() {
         m_sceneSamples.clear();
         m_sceneGeneration = s.generation;
     }
-    m_plots->refresh(plotsEnd(s.t), 1);  // two plots a frame; every plot at 15 Hz, the time plots shown together
-    if (m_framesHandled % 2 == 1)  // the instruments at 30 Hz, over the window the time plots show
+    m_plots->refresh(plotsEnd(s.t), m_drawEveryFrame ? 1000 : 1);  // two plots a frame; every plot at 15 Hz, the time plots shown together
+    if (m_framesHandled % 2 == 1 || m_drawEveryFrame)  // the instruments at 30 Hz, over the window the time plots show
         m_instruments->refresh(m_exportRows, m_plots->shownUntil() - m_plots->windowSeconds(), m_plots->shownUntil());
     if (s.editsApplied >= m_editsPosted) m_parameters->showParameters(shownParameters(s));
     updateStatus(s);
@@ -685,6 +693,7 @@ void MainWindow::frame() {
     ++m_framesHandled;
     m_frameWork.push_back(work.nsecsElapsed() * 1e-6);
     if (m_frameWork.size() > 2000) m_frameWork.pop_front();
+    emit frameShown(m_last);
 }
 
 void MainWindow::updateStatus(const Snapshot& s) {
@@ -807,6 +816,9 @@ void MainWindow::showHelp() {
         "<tr><td>Ctrl+E / Ctrl+Shift+E</td><td>export the whole run / the plotted window as CSV with a JSON sidecar</td></tr>"
         "<tr><td>Ctrl+Z / Ctrl+Shift+Z</td><td>undo / redo a parameter change</td></tr>"
         "<tr><td>Ctrl+P</td><td>pin this run as a reference (ghost curves, violet path)</td></tr>"
+        "<tr><td>F11</td><td>presentation: full screen, large text, the chosen plots (Escape leaves)</td></tr>"
+        "<tr><td>F9</td><td>show or hide the controls panel (in presentation)</td></tr>"
+        "<tr><td>Ctrl + / Ctrl - / Ctrl 0</td><td>larger / smaller / normal text and lines</td></tr>"
         "<tr><td>right click on a plot</td><td>save it as PNG or SVG</td></tr>"
         "<tr><td>F1</td><td>this help</td></tr>"
         "<tr><td>left drag</td><td>3D view: orbit about the sphere (never below the floor)</td></tr>"
@@ -988,6 +1000,54 @@ bool MainWindow::saveWindowPicture(const QString& path, WriteError* error) {
         shot = grab();
     }
     return writeFileAtomically(path, pngBytes(shot.toImage()), error);
+}
+
+void MainWindow::toggleRecording() {
+    if (m_recording && m_recording->active()) {
+        stopRecording();
+        return;
+    }
+    VideoSettings settings;
+    if (!askVideoSettings(this, m_lastFolder, settings)) return;
+    m_lastFolder = QFileInfo(settings.path).absolutePath();
+    WriteError error;
+    if (!startRecording(settings, &error)) fileError(tr("The recording did not start."), QString::fromStdString(error.message));
+}
+
+bool MainWindow::startRecording(const VideoSettings& settings, WriteError* error) {
+    if (m_recording && m_recording->active()) {
+        error->message = tr("a recording is under way: stop it first").toStdString();
+        return false;
+    }
+    m_recording.reset();
+    auto recording = std::make_unique<FrameGrabber>(this, settings);
+    if (!recording->start(error)) return false;
+    m_recording = std::move(recording);
+    if (!m_recordStatus) {
+        m_recordStatus = new QLabel;
+        m_recordStatus->setObjectName("recording");
+        statusBar()->insertPermanentWidget(0, m_recordStatus);
+    }
+    const auto show = [this] {
+        m_recordStatus->setText(tr("<b style='color:#c00'>\u25CF REC</b> %1").arg(m_recording->progressText().toHtmlEscaped()));
+    };
+    show();
+    m_recordStatus->show();
+    m_recordAction->setText(tr("Stop Recording"));
+    connect(m_recording.get(), &FrameGrabber::progress, this, show);
+    connect(m_recording.get(), &FrameGrabber::finished, this, [this](bool ok) {
+        m_recordStatus->hide();
+        m_recordAction->setText(recordActionText());
+        const QString message = ok ? tr("Recorded %1").arg(m_recording->progressText())
+                                   : QString::fromStdString(m_recording->error().message);
+        statusBar()->showMessage(ok ? message : tr("The video was not written: %1").arg(message), 15000);
+        emit recordingFinished(ok, message, m_recording->error().machine);
+    });
+    return true;
+}
+
+void MainWindow::stopRecording() {
+    if (m_recording) m_recording->stop();
 }
 
 void MainWindow::showSceneKey() {
