@@ -19,5 +19,5 @@ qt_add_resources(gyrosphere_ui "translations" PREFIX "/i18n" BASE ${CMAKE_BINARY
 # that every text in the sources is in each .ts file and translated there.
 set(GYRO_LUPDATE_ARGS -locations relative -tr-function-alias QT_TRANSLATE_NOOP+=GYRO_TRANSLATE_NOOP
     ${CMAKE_SOURCE_DIR}/app ${CMAKE_SOURCE_DIR}/core ${CMAKE_SOURCE_DIR}/ui)
-add_custom_target(update_translations COMMAND ${GYRO_LUPDATE} ${GYRO_LUPDATE_ARGS} -ts ${GYRO_TS_FILES}
+add_custom_target(update_translations COMMAND ${GYRO_LUPDATE} -no-obsolete ${GYRO_LUPDATE_ARGS} -ts ${GYRO_TS_FILES}
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)

@@ -25,7 +25,8 @@ def messages(ts_path):
         name = ctx.findtext("name")
         for m in ctx.iter("message"):
             tr = m.find("translation")
-            state = tr.get("type") or ("done" if (tr.text or "").strip() else "unfinished")
+            forms = [f.text or "" for f in tr.iter("numerusform")] or [tr.text or ""]
+            state = tr.get("type") or ("done" if all(f.strip() for f in forms) else "unfinished")
             out[(name, m.findtext("source"))] = state
     return out
 

@@ -375,9 +375,32 @@
     </message>
 </context>
 <context>
+    <name>QDialog</name>
+    <message>
+        <location filename="../ui/plotexport.cpp" line="+61"/>
+        <source>Picture size</source>
+        <translation>Bildgröße</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Width:</source>
+        <translation>Breite:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Height:</source>
+        <translation>Höhe:</translation>
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="+96"/>
+        <location filename="../ui/mainwindow.cpp" line="+103"/>
         <source>change of %1</source>
         <translation>Änderung von %1</translation>
     </message>
@@ -462,17 +485,381 @@
         <source> and </source>
         <translation> und </translation>
     </message>
+    <message>
+        <location filename="../ui/recorddialog.cpp" line="+38"/>
+        <source>Record Video as PNG Pictures (for MP4 and GIF: apt-get install ffmpeg)...</source>
+        <translation>Video als PNG-Bilder aufnehmen (für MP4 und GIF: apt-get install ffmpeg)...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Record Video...</source>
+        <translation>Video aufnehmen...</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Record Video</source>
+        <translation>Video aufnehmen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Frames are taken in lockstep with simulated time: every frame shows the exact state at its time, however slow the machine, and the run waits for each frame. Play / Pause (Space) pauses the recording; File &gt; Stop Recording ends it.</source>
+        <translation>Die Bilder werden im Gleichschritt mit der simulierten Zeit aufgenommen: jedes Bild zeigt den genauen Zustand zu seiner Zeit, wie langsam der Rechner auch ist, und der Lauf wartet auf jedes Bild. Abspielen / Pause (Leertaste) hält die Aufnahme an; Datei &gt; Aufnahme beenden beendet sie.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>ffmpeg is not installed, so MP4 and GIF cannot be made here. Install it with
+    sudo apt-get install ffmpeg
+and open this dialog again; or record a folder of PNG pictures, one per frame, now.</source>
+        <translation>ffmpeg ist nicht installiert, daher können hier keine MP4- und GIF-Dateien entstehen. Installieren Sie es mit
+    sudo apt-get install ffmpeg
+und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG-Bildern auf, eines je Bild.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>MP4 video (H.264: browsers, presentation software)</source>
+        <translation>MP4-Video (H.264: Browser, Präsentationsprogramme)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Animated GIF (slides)</source>
+        <translation>Animiertes GIF (Folien)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PNG pictures in a folder</source>
+        <translation>PNG-Bilder in einem Ordner</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>the whole window</source>
+        <translation>das ganze Fenster</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the 3D view alone</source>
+        <translation>nur die 3D-Ansicht</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the 3D view with the plots beside it</source>
+        <translation>die 3D-Ansicht mit den Diagrammen daneben</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source> frames/s</source>
+        <translation> Bilder/s</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source> simulated s per video s</source>
+        <translation> simulierte s je Video-s</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>until stopped</source>
+        <translation>bis zum Anhalten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> s simulated</source>
+        <translation> s simuliert</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>as on the screen</source>
+        <translation>wie auf dem Bildschirm</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Browse...</source>
+        <translation>Durchsuchen...</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Format</source>
+        <translation>Format</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+20"/>
+        <source>Record</source>
+        <translation>Aufnehmen</translation>
+    </message>
+    <message>
+        <location line="-19"/>
+        <source>Frame rate</source>
+        <translation>Bildrate</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Speed</source>
+        <translation>Tempo</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Length</source>
+        <translation>Länge</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Size</source>
+        <translation>Größe</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>File</source>
+        <translation>Datei</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Folder for the PNG pictures</source>
+        <translation>Ordner für die PNG-Bilder</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save the video</source>
+        <translation>Das Video speichern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>MP4 videos (*.mp4)</source>
+        <translation>MP4-Videos (*.mp4)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>GIF animations (*.gif)</source>
+        <translation>GIF-Animationen (*.gif)</translation>
+    </message>
+</context>
+<context>
+    <name>gyro::ui::EnergyPanel</name>
+    <message>
+        <location filename="../ui/energypanel.cpp" line="+32"/>
+        <source>Where the energy is, and where it went</source>
+        <translation>Wo die Energie ist und wohin sie ging</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>energy (J, log scale)</source>
+        <translation>Energie (J, logarithmisch)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>shell</source>
+        <translation>Schale</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>case</source>
+        <translation>Gehäuse</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>rotor</source>
+        <translation>Rotor</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>potential</source>
+        <translation>potentiell</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+22"/>
+        <location line="+19"/>
+        <source>motor work</source>
+        <translation>Motorarbeit</translation>
+    </message>
+    <message>
+        <location line="-40"/>
+        <location line="+41"/>
+        <source>sliding</source>
+        <translation>Gleiten</translation>
+    </message>
+    <message>
+        <location line="-41"/>
+        <location line="+41"/>
+        <source>rolling</source>
+        <translation>Rollen</translation>
+    </message>
+    <message>
+        <location line="-41"/>
+        <location line="+42"/>
+        <source>spin</source>
+        <translation>Bohren</translation>
+    </message>
+    <message>
+        <location line="-42"/>
+        <location line="+42"/>
+        <source>internal</source>
+        <translation>innen</translation>
+    </message>
+    <message>
+        <location line="-22"/>
+        <source>stored (kinetic, potential)</source>
+        <translation>gespeichert (kinetisch, potentiell)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>dissipated</source>
+        <translation>dissipiert</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Energy ledger: E - E(0) = motor work - dissipated</source>
+        <translation>Energiebilanz: E - E(0) = Motorarbeit - dissipiert</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>t (s)</source>
+        <translation>t (s)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>energy (J)</source>
+        <translation>Energie (J)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>E - E(0)</source>
+        <translation>E - E(0)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>work - dissipated</source>
+        <translation>Arbeit - dissipiert</translation>
+    </message>
+    <message>
+        <location line="+94"/>
+        <source>Ledger residual E - E(0) - (work - dissipated): now %1 J; largest so far %2 J (%3 of the largest entry)</source>
+        <translation>Rest der Bilanz E - E(0) - (Arbeit - dissipiert): jetzt %1 J; bisher größter %2 J (%3 des größten Postens)</translation>
+    </message>
+</context>
+<context>
+    <name>gyro::ui::EventListDialog</name>
+    <message>
+        <location filename="../ui/eventlist.cpp" line="+13"/>
+        <source>Events of the run</source>
+        <translation>Ereignisse des Laufs</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>t (s)</source>
+        <translation>t (s)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>kind</source>
+        <translation>Art</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>detail</source>
+        <translation>Einzelheit</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Click an event to show the run at that instant (the run pauses there).</source>
+        <translation>Ein Klick auf ein Ereignis zeigt den Lauf in diesem Augenblick (der Lauf hält dort an).</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+27"/>
+        <source>%n event(s) so far</source>
+        <translation>
+            <numerusform>%n Ereignis bisher</numerusform>
+            <numerusform>%n Ereignisse bisher</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>gyro::ui::EventMarkers</name>
+    <message>
+        <location filename="../ui/eventmarkers.cpp" line="+36"/>
+        <source>kick</source>
+        <translation>Stoß</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>stick to slip</source>
+        <translation>Haften zu Gleiten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>slip to stick</source>
+        <translation>Gleiten zu Haften</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>t_d (set-point step)</source>
+        <translation>t_d (Sprung des Sollwerts)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>parameter change</source>
+        <translation>Parameteränderung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>branch</source>
+        <translation>Verzweigung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>lift-off</source>
+        <translation>Abheben</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>stop</source>
+        <translation>Halt</translation>
+    </message>
+    <message>
+        <location line="+68"/>
+        <source>... and more</source>
+        <translation>... und weitere</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>t = %1 s: %2 (%3)</source>
+        <translation>t = %1 s: %2 (%3)</translation>
+    </message>
+</context>
+<context>
+    <name>gyro::ui::FrameGrabber</name>
+    <message>
+        <location filename="../ui/framegrabber.cpp" line="+65"/>
+        <source>%1: %2 frames, %3, t = %4 s</source>
+        <translation>%1: %2 Bilder, %3, t = %4 s</translation>
+    </message>
+</context>
+<context>
+    <name>gyro::ui::Instruments</name>
+    <message>
+        <location filename="../ui/instruments.cpp" line="+20"/>
+        <source>Energy</source>
+        <translation>Energie</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Energy panel (where the energy is and where it went)</source>
+        <translation>Energiefeld (wo die Energie ist und wohin sie ging)</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>User plot %1</source>
+        <translation>Eigenes Diagramm %1</translation>
+    </message>
 </context>
 <context>
     <name>gyro::ui::MainWindow</name>
     <message>
         <location filename="../ui/mainwindow.cpp" line="-34"/>
-        <location line="+608"/>
+        <location line="+645"/>
         <source>as fast as possible</source>
         <translation>so schnell wie möglich</translation>
     </message>
     <message>
-        <location line="-545"/>
+        <location line="-582"/>
         <source>gyrosphere: a gyro-driven spherical robot</source>
         <translation>gyrosphere: ein kreiselgetriebener Kugelroboter</translation>
     </message>
@@ -482,12 +869,62 @@
         <translation>Die 3D-Ansicht ist für diesen Lauf abgeschaltet.</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+26"/>
         <source>Controls</source>
         <translation>Bedienelemente</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+619"/>
+        <source>&lt;h2&gt;gyrosphere&lt;/h2&gt;&lt;p&gt;A sphere (the &lt;b&gt;shell&lt;/b&gt;) carries a &lt;b&gt;gyro case&lt;/b&gt; on a three-axis drive, and in the case a fast &lt;b&gt;rotor&lt;/b&gt;. The motors twist the case against the shell; the spinning rotor turns that into a torque on the shell, and the shell rolls.&lt;/p&gt;&lt;h3&gt;Keys&lt;/h3&gt;&lt;table&gt;&lt;tr&gt;&lt;td&gt;Space&lt;/td&gt;&lt;td&gt;play / pause (from a scrubbed instant: on from the live end)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;.&lt;/td&gt;&lt;td&gt;one sample step (hold to repeat); while scrubbing, one kept sample on&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;,&lt;/td&gt;&lt;td&gt;one kept sample back (hold to repeat): the run pauses and the view shows that instant&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Shift+, / Shift+.&lt;/td&gt;&lt;td&gt;one second back / on through the kept history&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Ctrl+B&lt;/td&gt;&lt;td&gt;Continue from Here: branch the run at the scrubbed instant (the rest stays as the pinned reference); a change made while scrubbing applies there&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;View &amp;gt; Events&lt;/td&gt;&lt;td&gt;the run&apos;s kicks, stick/slip switches, t_d, changes and branches; a click shows that instant&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;R&lt;/td&gt;&lt;td&gt;reset to the preset&apos;s start&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;K&lt;/td&gt;&lt;td&gt;kick: the impulse now&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;arrows / WASD&lt;/td&gt;&lt;td&gt;manual drive (choose it under Drive)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Ctrl+O / Ctrl+S&lt;/td&gt;&lt;td&gt;open / save a session (the run&apos;s start and every change, replayable)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Ctrl+E / Ctrl+Shift+E&lt;/td&gt;&lt;td&gt;export the whole run / the plotted window as CSV with a JSON sidecar&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Ctrl+Z / Ctrl+Shift+Z&lt;/td&gt;&lt;td&gt;undo / redo a parameter change&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Ctrl+P&lt;/td&gt;&lt;td&gt;pin this run as a reference (ghost curves, violet path)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;F11&lt;/td&gt;&lt;td&gt;presentation: full screen, large text, the chosen plots (Escape leaves)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;F9&lt;/td&gt;&lt;td&gt;show or hide the controls panel (in presentation)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Ctrl + / Ctrl - / Ctrl 0&lt;/td&gt;&lt;td&gt;larger / smaller / normal text and lines&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;right click on a plot&lt;/td&gt;&lt;td&gt;save it as PNG or SVG&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;F1&lt;/td&gt;&lt;td&gt;this help&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;left drag&lt;/td&gt;&lt;td&gt;3D view: orbit about the sphere (never below the floor)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;right or middle drag&lt;/td&gt;&lt;td&gt;3D view: pan over the floor&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;wheel&lt;/td&gt;&lt;td&gt;3D view: zoom, from a close-up to a few metres away&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Home&lt;/td&gt;&lt;td&gt;reset the view: the default camera on the sphere (View &amp;gt; Reset View); View &amp;gt; Camera has top, side and close-up views&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;&lt;p&gt;The wheel over the controls scrolls them; a slider or box takes the wheel once you click it.&lt;/p&gt;&lt;h3&gt;Symbols and frames&lt;/h3&gt;&lt;ul&gt;&lt;li&gt;a&lt;sup&gt;(0)&lt;/sup&gt;: the floor&apos;s frame, z up. a&lt;sup&gt;(1)&lt;/sup&gt;, a&lt;sup&gt;(2)&lt;/sup&gt;, a&lt;sup&gt;(3)&lt;/sup&gt;: frames fixed in shell, gyro case and rotor.&lt;/li&gt;&lt;li&gt;&amp;omega;&lt;sub&gt;10&lt;/sub&gt;: the shell&apos;s angular velocity; &amp;omega;&lt;sub&gt;20&lt;/sub&gt;: the gyro case&apos;s (its wobble is the nutation); &amp;theta;&amp;#775;: the rotor&apos;s rate relative to the case.&lt;/li&gt;&lt;li&gt;&amp;eta;: tilt of the gyro axis from the vertical. H: angular momentum about the contact point.&lt;/li&gt;&lt;li&gt;&amp;lambda;&lt;sub&gt;&amp;Phi;&lt;/sub&gt;: normal force. &amp;lambda;&lt;sub&gt;&amp;Psi;&lt;/sub&gt;: friction force while the contact sticks; it slips when |&amp;lambda;&lt;sub&gt;&amp;Psi;&lt;/sub&gt;| would exceed &amp;mu; &amp;lambda;&lt;sub&gt;&amp;Phi;&lt;/sub&gt;, and then the friction is &amp;mu;&amp;prime; &amp;lambda;&lt;sub&gt;&amp;Phi;&lt;/sub&gt; against the slip.&lt;/li&gt;&lt;li&gt;R&lt;sub&gt;1&lt;/sub&gt;, R&lt;sub&gt;2&lt;/sub&gt;, R&lt;sub&gt;3&lt;/sub&gt;: offsets of the three mass centres from the sphere&apos;s centre, in the shell&apos;s frame (R&lt;sub&gt;1&lt;/sub&gt;) and the case&apos;s (R&lt;sub&gt;2&lt;/sub&gt;, R&lt;sub&gt;3&lt;/sub&gt;). The kick torque &amp;tau;&lt;sub&gt;2&lt;/sub&gt; is in the case&apos;s frame, which turns with the gyro: a kick while rolling pushes along wherever the case points then.&lt;/li&gt;&lt;li&gt;v&lt;sub&gt;&amp;epsilon;&lt;/sub&gt;: the rolling friction is regularised at rest, |v| taken as &amp;radic;(|v|&amp;sup2; + v&lt;sub&gt;&amp;epsilon;&lt;/sub&gt;&amp;sup2;).&lt;/li&gt;&lt;/ul&gt;&lt;h3&gt;Presets&lt;/h3&gt;&lt;ul&gt;%1&lt;/ul&gt;&lt;h3&gt;In the 3D view&lt;/h3&gt;&lt;p&gt;The key under the view names each arrow and line. Orange arrow: the gyro axis. Teal arrow (View menu): the shell&apos;s angular velocity, drawn from the shell&apos;s surface. Near-black arrow (View menu): H, drawn from the floor beside the sphere. Coloured rings are fixed in the shell, so its rolling shows. Blue line: the path of the contact point; violet: a pinned run&apos;s path. A red ring at the contact and a reddish shell: the contact slips. The grid (a darker line every metre) goes where the sphere goes.&lt;/p&gt;</source>
+        <translation>&lt;h2&gt;gyrosphere&lt;/h2&gt;&lt;p&gt;Eine Kugel (die &lt;b&gt;Schale&lt;/b&gt;) trägt ein &lt;b&gt;Kreiselgehäuse&lt;/b&gt; an einem dreiachsigen Antrieb, und im Gehäuse einen schnellen &lt;b&gt;Rotor&lt;/b&gt;. Die Motoren verdrehen das Gehäuse gegen die Schale; der drehende Rotor macht daraus ein Drehmoment auf die Schale, und die Schale rollt.&lt;/p&gt;&lt;h3&gt;Tasten&lt;/h3&gt;&lt;table&gt;&lt;tr&gt;&lt;td&gt;Leertaste&lt;/td&gt;&lt;td&gt;Abspielen / Pause&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;.&lt;/td&gt;&lt;td&gt;ein Abtastschritt (halten zum Wiederholen)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;R&lt;/td&gt;&lt;td&gt;auf den Anfang der Voreinstellung zurücksetzen&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;K&lt;/td&gt;&lt;td&gt;Stoß: der Impuls jetzt&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Pfeile / WASD&lt;/td&gt;&lt;td&gt;Handsteuerung (unter Antrieb wählen)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Strg+O / Strg+S&lt;/td&gt;&lt;td&gt;eine Sitzung öffnen / speichern (der Start des Laufs und jede Änderung, wiederholbar)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Strg+E / Strg+Umschalt+E&lt;/td&gt;&lt;td&gt;den ganzen Lauf / das gezeigte Zeitfenster als CSV mit JSON-Begleitdatei exportieren&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Strg+Z / Strg+Umschalt+Z&lt;/td&gt;&lt;td&gt;eine Parameteränderung rückgängig machen / wiederholen&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Strg+P&lt;/td&gt;&lt;td&gt;diesen Lauf als Referenz anheften (blasse Kurven, violette Bahn)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Rechtsklick auf ein Diagramm&lt;/td&gt;&lt;td&gt;als PNG oder SVG speichern&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;F1&lt;/td&gt;&lt;td&gt;diese Hilfe&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Ziehen mit links&lt;/td&gt;&lt;td&gt;3D-Ansicht: um die Kugel kreisen (nie unter den Boden)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Ziehen mit rechts oder Mitte&lt;/td&gt;&lt;td&gt;3D-Ansicht: über den Boden schwenken&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Mausrad&lt;/td&gt;&lt;td&gt;3D-Ansicht: zoomen, von einer Nahaufnahme bis einige Meter entfernt&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Pos1&lt;/td&gt;&lt;td&gt;die Ansicht zurücksetzen: die Standardkamera auf der Kugel (Ansicht &amp;gt; Ansicht zurücksetzen); Ansicht &amp;gt; Kamera hat Ansichten von oben, von der Seite und aus der Nähe&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;&lt;p&gt;Das Mausrad über den Bedienelementen blättert sie; ein Schieberegler oder Feld nimmt das Rad, sobald Sie es anklicken.&lt;/p&gt;&lt;h3&gt;Symbole und Bezugssysteme&lt;/h3&gt;&lt;ul&gt;&lt;li&gt;a&lt;sup&gt;(0)&lt;/sup&gt;: das System des Bodens, z nach oben. a&lt;sup&gt;(1)&lt;/sup&gt;, a&lt;sup&gt;(2)&lt;/sup&gt;, a&lt;sup&gt;(3)&lt;/sup&gt;: Systeme fest in Schale, Kreiselgehäuse und Rotor.&lt;/li&gt;&lt;li&gt;&amp;omega;&lt;sub&gt;10&lt;/sub&gt;: die Winkelgeschwindigkeit der Schale; &amp;omega;&lt;sub&gt;20&lt;/sub&gt;: die des Kreiselgehäuses (sein Taumeln ist die Nutation); &amp;theta;&amp;#775;: die Drehrate des Rotors relativ zum Gehäuse.&lt;/li&gt;&lt;li&gt;&amp;eta;: Neigung der Kreiselachse gegen die Senkrechte. H: Drehimpuls um den Kontaktpunkt.&lt;/li&gt;&lt;li&gt;&amp;lambda;&lt;sub&gt;&amp;Phi;&lt;/sub&gt;: Normalkraft. &amp;lambda;&lt;sub&gt;&amp;Psi;&lt;/sub&gt;: Reibungskraft, solange der Kontakt haftet; er gleitet, wenn |&amp;lambda;&lt;sub&gt;&amp;Psi;&lt;/sub&gt;| &amp;mu; &amp;lambda;&lt;sub&gt;&amp;Phi;&lt;/sub&gt; überschreiten würde, und dann ist die Reibung &amp;mu;&amp;prime; &amp;lambda;&lt;sub&gt;&amp;Phi;&lt;/sub&gt; gegen das Gleiten.&lt;/li&gt;&lt;li&gt;R&lt;sub&gt;1&lt;/sub&gt;, R&lt;sub&gt;2&lt;/sub&gt;, R&lt;sub&gt;3&lt;/sub&gt;: Versatz der drei Massenmittelpunkte vom Mittelpunkt der Kugel, im System der Schale (R&lt;sub&gt;1&lt;/sub&gt;) und des Gehäuses (R&lt;sub&gt;2&lt;/sub&gt;, R&lt;sub&gt;3&lt;/sub&gt;). Das Stoß-Drehmoment &amp;tau;&lt;sub&gt;2&lt;/sub&gt; ist im System des Gehäuses, das sich mit dem Kreisel dreht: ein Stoß während des Rollens schiebt dorthin, wohin das Gehäuse gerade zeigt.&lt;/li&gt;&lt;li&gt;v&lt;sub&gt;&amp;epsilon;&lt;/sub&gt;: die Rollreibung ist in Ruhe regularisiert, |v| wird als &amp;radic;(|v|&amp;sup2; + v&lt;sub&gt;&amp;epsilon;&lt;/sub&gt;&amp;sup2;) genommen.&lt;/li&gt;&lt;/ul&gt;&lt;h3&gt;Voreinstellungen&lt;/h3&gt;&lt;ul&gt;%1&lt;/ul&gt;&lt;h3&gt;In der 3D-Ansicht&lt;/h3&gt;&lt;p&gt;Die Legende unter der Ansicht benennt jeden Pfeil und jede Linie. Oranger Pfeil: die Kreiselachse. Blaugrüner Pfeil (Menü Ansicht): die Winkelgeschwindigkeit der Schale, von der Oberfläche der Schale aus gezeichnet. Fast schwarzer Pfeil (Menü Ansicht): H, vom Boden neben der Kugel aus gezeichnet. Farbige Ringe sind fest in der Schale, so dass man ihr Rollen sieht. Blaue Linie: die Bahn des Kontaktpunkts; violett: die Bahn eines angehefteten Laufs. Ein roter Ring am Kontakt und eine rötliche Schale: der Kontakt gleitet. Das Gitter (jeden Meter eine dunklere Linie) geht mit der Kugel mit.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location line="+215"/>
+        <source>The recording did not start.</source>
+        <translation>Die Aufnahme hat nicht begonnen.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>a recording is under way: stop it first</source>
+        <translation>eine Aufnahme läuft: beenden Sie sie zuerst</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>&lt;b style=&apos;color:#c00&apos;&gt;● REC&lt;/b&gt; %1</source>
+        <translation>&lt;b style=&apos;color:#c00&apos;&gt;● AUFN&lt;/b&gt; %1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Stop Recording</source>
+        <translation>Aufnahme beenden</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Recorded %1</source>
+        <translation>%1 aufgenommen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The video was not written: %1</source>
+        <translation>Das Video wurde nicht geschrieben: %1</translation>
+    </message>
+    <message>
+        <location line="+45"/>
+        <source>Export the plot&apos;s data as CSV</source>
+        <translation>Die Daten des Diagramms als CSV exportieren</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>CSV files (*.csv)</source>
+        <translation>CSV-Dateien (*.csv)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The plot&apos;s data was not exported.</source>
+        <translation>Die Daten des Diagramms wurden nicht exportiert.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Save the plot as SVG</source>
         <translation>Das Diagramm als SVG speichern</translation>
     </message>
@@ -497,24 +934,24 @@
         <translation>Das Diagramm als PNG speichern</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>SVG pictures (*.svg)</source>
         <translation>SVG-Bilder (*.svg)</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <location line="+64"/>
+        <location line="-812"/>
         <location line="+6"/>
+        <location line="+806"/>
         <source>PNG pictures (*.png)</source>
         <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
-        <location line="-68"/>
+        <location line="+2"/>
         <source>The plot was not saved.</source>
         <translation>Das Diagramm wurde nicht gespeichert.</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="-853"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -648,7 +1085,7 @@
         <translation>Ein Bild der 3D-Ansicht speichern</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+16"/>
         <source>Quit</source>
         <translation>Beenden</translation>
     </message>
@@ -708,7 +1145,12 @@
         <translation>Ansicht zurücksetzen</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
+        <source>New user plot (any column against any other, or its spectrum)</source>
+        <translation>Neues eigenes Diagramm (jede Spalte gegen jede andere, oder ihr Spektrum)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Camera</source>
         <translation>Kamera</translation>
     </message>
@@ -763,7 +1205,7 @@
         <translation>Die Referenz entfernen</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
@@ -784,12 +1226,12 @@
     </message>
     <message>
         <location line="+3"/>
-        <location line="+294"/>
+        <location line="+315"/>
         <source>Play</source>
         <translation>Abspielen</translation>
     </message>
     <message>
-        <location line="-292"/>
+        <location line="-313"/>
         <source>Play / pause (Space)</source>
         <translation>Abspielen / Pause (Leertaste)</translation>
     </message>
@@ -899,12 +1341,12 @@
         <translation>Beobachten Sie das Energiediagramm: rk4 mit grobem Schritt driftet, dopri5 hält sie.</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+43"/>
         <source>Integrator not changed: %1</source>
         <translation>Integrator nicht geändert: %1</translation>
     </message>
     <message>
-        <location line="+58"/>
+        <location line="+61"/>
         <source>Parameter sets skipped: %1</source>
         <translation>Übersprungene Parametersätze: %1</translation>
     </message>
@@ -914,7 +1356,7 @@
         <translation>Ihre Parametersätze</translation>
     </message>
     <message>
-        <location line="+79"/>
+        <location line="+96"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
@@ -939,7 +1381,7 @@
         <translation>pausiert (Tempo %1)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>%1, normal force %2 N</source>
         <translation>%1, Normalkraft %2 N</translation>
     </message>
@@ -959,6 +1401,11 @@
         <translation>Nutationsperiode: Theorie %1 s, gemessen %2</translation>
     </message>
     <message>
+        <location line="+5"/>
+        <source>precession %1 rad/s (estimate %2)</source>
+        <translation>Präzession %1 rad/s (Schätzung %2)</translation>
+    </message>
+    <message>
         <location line="+3"/>
         <source>H change since start %1 (relative)</source>
         <translation>Änderung von H seit dem Start %1 (relativ)</translation>
@@ -974,12 +1421,7 @@
         <translation>gyrosphere-Hilfe</translation>
     </message>
     <message>
-        <location line="+7"/>
-        <source>&lt;h2&gt;gyrosphere&lt;/h2&gt;&lt;p&gt;A sphere (the &lt;b&gt;shell&lt;/b&gt;) carries a &lt;b&gt;gyro case&lt;/b&gt; on a three-axis drive, and in the case a fast &lt;b&gt;rotor&lt;/b&gt;. The motors twist the case against the shell; the spinning rotor turns that into a torque on the shell, and the shell rolls.&lt;/p&gt;&lt;h3&gt;Keys&lt;/h3&gt;&lt;table&gt;&lt;tr&gt;&lt;td&gt;Space&lt;/td&gt;&lt;td&gt;play / pause&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;.&lt;/td&gt;&lt;td&gt;one sample step (hold to repeat)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;R&lt;/td&gt;&lt;td&gt;reset to the preset&apos;s start&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;K&lt;/td&gt;&lt;td&gt;kick: the impulse now&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;arrows / WASD&lt;/td&gt;&lt;td&gt;manual drive (choose it under Drive)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Ctrl+O / Ctrl+S&lt;/td&gt;&lt;td&gt;open / save a session (the run&apos;s start and every change, replayable)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Ctrl+E / Ctrl+Shift+E&lt;/td&gt;&lt;td&gt;export the whole run / the plotted window as CSV with a JSON sidecar&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Ctrl+Z / Ctrl+Shift+Z&lt;/td&gt;&lt;td&gt;undo / redo a parameter change&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Ctrl+P&lt;/td&gt;&lt;td&gt;pin this run as a reference (ghost curves, violet path)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;right click on a plot&lt;/td&gt;&lt;td&gt;save it as PNG or SVG&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;F1&lt;/td&gt;&lt;td&gt;this help&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;left drag&lt;/td&gt;&lt;td&gt;3D view: orbit about the sphere (never below the floor)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;right or middle drag&lt;/td&gt;&lt;td&gt;3D view: pan over the floor&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;wheel&lt;/td&gt;&lt;td&gt;3D view: zoom, from a close-up to a few metres away&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Home&lt;/td&gt;&lt;td&gt;reset the view: the default camera on the sphere (View &amp;gt; Reset View); View &amp;gt; Camera has top, side and close-up views&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;&lt;p&gt;The wheel over the controls scrolls them; a slider or box takes the wheel once you click it.&lt;/p&gt;&lt;h3&gt;Symbols and frames&lt;/h3&gt;&lt;ul&gt;&lt;li&gt;a&lt;sup&gt;(0)&lt;/sup&gt;: the floor&apos;s frame, z up. a&lt;sup&gt;(1)&lt;/sup&gt;, a&lt;sup&gt;(2)&lt;/sup&gt;, a&lt;sup&gt;(3)&lt;/sup&gt;: frames fixed in shell, gyro case and rotor.&lt;/li&gt;&lt;li&gt;&amp;omega;&lt;sub&gt;10&lt;/sub&gt;: the shell&apos;s angular velocity; &amp;omega;&lt;sub&gt;20&lt;/sub&gt;: the gyro case&apos;s (its wobble is the nutation); &amp;theta;&amp;#775;: the rotor&apos;s rate relative to the case.&lt;/li&gt;&lt;li&gt;&amp;eta;: tilt of the gyro axis from the vertical. H: angular momentum about the contact point.&lt;/li&gt;&lt;li&gt;&amp;lambda;&lt;sub&gt;&amp;Phi;&lt;/sub&gt;: normal force. &amp;lambda;&lt;sub&gt;&amp;Psi;&lt;/sub&gt;: friction force while the contact sticks; it slips when |&amp;lambda;&lt;sub&gt;&amp;Psi;&lt;/sub&gt;| would exceed &amp;mu; &amp;lambda;&lt;sub&gt;&amp;Phi;&lt;/sub&gt;, and then the friction is &amp;mu;&amp;prime; &amp;lambda;&lt;sub&gt;&amp;Phi;&lt;/sub&gt; against the slip.&lt;/li&gt;&lt;li&gt;R&lt;sub&gt;1&lt;/sub&gt;, R&lt;sub&gt;2&lt;/sub&gt;, R&lt;sub&gt;3&lt;/sub&gt;: offsets of the three mass centres from the sphere&apos;s centre, in the shell&apos;s frame (R&lt;sub&gt;1&lt;/sub&gt;) and the case&apos;s (R&lt;sub&gt;2&lt;/sub&gt;, R&lt;sub&gt;3&lt;/sub&gt;). The kick torque &amp;tau;&lt;sub&gt;2&lt;/sub&gt; is in the case&apos;s frame, which turns with the gyro: a kick while rolling pushes along wherever the case points then.&lt;/li&gt;&lt;li&gt;v&lt;sub&gt;&amp;epsilon;&lt;/sub&gt;: the rolling friction is regularised at rest, |v| taken as &amp;radic;(|v|&amp;sup2; + v&lt;sub&gt;&amp;epsilon;&lt;/sub&gt;&amp;sup2;).&lt;/li&gt;&lt;/ul&gt;&lt;h3&gt;Presets&lt;/h3&gt;&lt;ul&gt;%1&lt;/ul&gt;&lt;h3&gt;In the 3D view&lt;/h3&gt;&lt;p&gt;The key under the view names each arrow and line. Orange arrow: the gyro axis. Teal arrow (View menu): the shell&apos;s angular velocity, drawn from the shell&apos;s surface. Near-black arrow (View menu): H, drawn from the floor beside the sphere. Coloured rings are fixed in the shell, so its rolling shows. Blue line: the path of the contact point; violet: a pinned run&apos;s path. A red ring at the contact and a reddish shell: the contact slips. The grid (a darker line every metre) goes where the sphere goes.&lt;/p&gt;</source>
-        <translation>&lt;h2&gt;gyrosphere&lt;/h2&gt;&lt;p&gt;Eine Kugel (die &lt;b&gt;Schale&lt;/b&gt;) trägt ein &lt;b&gt;Kreiselgehäuse&lt;/b&gt; an einem dreiachsigen Antrieb, und im Gehäuse einen schnellen &lt;b&gt;Rotor&lt;/b&gt;. Die Motoren verdrehen das Gehäuse gegen die Schale; der drehende Rotor macht daraus ein Drehmoment auf die Schale, und die Schale rollt.&lt;/p&gt;&lt;h3&gt;Tasten&lt;/h3&gt;&lt;table&gt;&lt;tr&gt;&lt;td&gt;Leertaste&lt;/td&gt;&lt;td&gt;Abspielen / Pause&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;.&lt;/td&gt;&lt;td&gt;ein Abtastschritt (halten zum Wiederholen)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;R&lt;/td&gt;&lt;td&gt;auf den Anfang der Voreinstellung zurücksetzen&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;K&lt;/td&gt;&lt;td&gt;Stoß: der Impuls jetzt&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Pfeile / WASD&lt;/td&gt;&lt;td&gt;Handsteuerung (unter Antrieb wählen)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Strg+O / Strg+S&lt;/td&gt;&lt;td&gt;eine Sitzung öffnen / speichern (der Start des Laufs und jede Änderung, wiederholbar)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Strg+E / Strg+Umschalt+E&lt;/td&gt;&lt;td&gt;den ganzen Lauf / das gezeigte Zeitfenster als CSV mit JSON-Begleitdatei exportieren&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Strg+Z / Strg+Umschalt+Z&lt;/td&gt;&lt;td&gt;eine Parameteränderung rückgängig machen / wiederholen&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Strg+P&lt;/td&gt;&lt;td&gt;diesen Lauf als Referenz anheften (blasse Kurven, violette Bahn)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Rechtsklick auf ein Diagramm&lt;/td&gt;&lt;td&gt;als PNG oder SVG speichern&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;F1&lt;/td&gt;&lt;td&gt;diese Hilfe&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Ziehen mit links&lt;/td&gt;&lt;td&gt;3D-Ansicht: um die Kugel kreisen (nie unter den Boden)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Ziehen mit rechts oder Mitte&lt;/td&gt;&lt;td&gt;3D-Ansicht: über den Boden schwenken&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Mausrad&lt;/td&gt;&lt;td&gt;3D-Ansicht: zoomen, von einer Nahaufnahme bis einige Meter entfernt&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Pos1&lt;/td&gt;&lt;td&gt;die Ansicht zurücksetzen: die Standardkamera auf der Kugel (Ansicht &amp;gt; Ansicht zurücksetzen); Ansicht &amp;gt; Kamera hat Ansichten von oben, von der Seite und aus der Nähe&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;&lt;p&gt;Das Mausrad über den Bedienelementen blättert sie; ein Schieberegler oder Feld nimmt das Rad, sobald Sie es anklicken.&lt;/p&gt;&lt;h3&gt;Symbole und Bezugssysteme&lt;/h3&gt;&lt;ul&gt;&lt;li&gt;a&lt;sup&gt;(0)&lt;/sup&gt;: das System des Bodens, z nach oben. a&lt;sup&gt;(1)&lt;/sup&gt;, a&lt;sup&gt;(2)&lt;/sup&gt;, a&lt;sup&gt;(3)&lt;/sup&gt;: Systeme fest in Schale, Kreiselgehäuse und Rotor.&lt;/li&gt;&lt;li&gt;&amp;omega;&lt;sub&gt;10&lt;/sub&gt;: die Winkelgeschwindigkeit der Schale; &amp;omega;&lt;sub&gt;20&lt;/sub&gt;: die des Kreiselgehäuses (sein Taumeln ist die Nutation); &amp;theta;&amp;#775;: die Drehrate des Rotors relativ zum Gehäuse.&lt;/li&gt;&lt;li&gt;&amp;eta;: Neigung der Kreiselachse gegen die Senkrechte. H: Drehimpuls um den Kontaktpunkt.&lt;/li&gt;&lt;li&gt;&amp;lambda;&lt;sub&gt;&amp;Phi;&lt;/sub&gt;: Normalkraft. &amp;lambda;&lt;sub&gt;&amp;Psi;&lt;/sub&gt;: Reibungskraft, solange der Kontakt haftet; er gleitet, wenn |&amp;lambda;&lt;sub&gt;&amp;Psi;&lt;/sub&gt;| &amp;mu; &amp;lambda;&lt;sub&gt;&amp;Phi;&lt;/sub&gt; überschreiten würde, und dann ist die Reibung &amp;mu;&amp;prime; &amp;lambda;&lt;sub&gt;&amp;Phi;&lt;/sub&gt; gegen das Gleiten.&lt;/li&gt;&lt;li&gt;R&lt;sub&gt;1&lt;/sub&gt;, R&lt;sub&gt;2&lt;/sub&gt;, R&lt;sub&gt;3&lt;/sub&gt;: Versatz der drei Massenmittelpunkte vom Mittelpunkt der Kugel, im System der Schale (R&lt;sub&gt;1&lt;/sub&gt;) und des Gehäuses (R&lt;sub&gt;2&lt;/sub&gt;, R&lt;sub&gt;3&lt;/sub&gt;). Das Stoß-Drehmoment &amp;tau;&lt;sub&gt;2&lt;/sub&gt; ist im System des Gehäuses, das sich mit dem Kreisel dreht: ein Stoß während des Rollens schiebt dorthin, wohin das Gehäuse gerade zeigt.&lt;/li&gt;&lt;li&gt;v&lt;sub&gt;&amp;epsilon;&lt;/sub&gt;: die Rollreibung ist in Ruhe regularisiert, |v| wird als &amp;radic;(|v|&amp;sup2; + v&lt;sub&gt;&amp;epsilon;&lt;/sub&gt;&amp;sup2;) genommen.&lt;/li&gt;&lt;/ul&gt;&lt;h3&gt;Voreinstellungen&lt;/h3&gt;&lt;ul&gt;%1&lt;/ul&gt;&lt;h3&gt;In der 3D-Ansicht&lt;/h3&gt;&lt;p&gt;Die Legende unter der Ansicht benennt jeden Pfeil und jede Linie. Oranger Pfeil: die Kreiselachse. Blaugrüner Pfeil (Menü Ansicht): die Winkelgeschwindigkeit der Schale, von der Oberfläche der Schale aus gezeichnet. Fast schwarzer Pfeil (Menü Ansicht): H, vom Boden neben der Kugel aus gezeichnet. Farbige Ringe sind fest in der Schale, so dass man ihr Rollen sieht. Blaue Linie: die Bahn des Kontaktpunkts; violett: die Bahn eines angehefteten Laufs. Ein roter Ring am Kontakt und eine rötliche Schale: der Kontakt gleitet. Das Gitter (jeden Meter eine dunklere Linie) geht mit der Kugel mit.&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <location line="+63"/>
+        <location line="+80"/>
         <source>gyrosphere</source>
         <translation>gyrosphere</translation>
     </message>
@@ -999,7 +1441,7 @@
         <translation>Aus %1, in gyrosphere geändert.</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+89"/>
         <source>Pinned: this run stays on the plots as pale curves and in the 3D view as a violet path</source>
         <translation>Angeheftet: dieser Lauf bleibt in den Diagrammen als blasse Kurven und in der 3D-Ansicht als violette Bahn</translation>
     </message>
@@ -1007,6 +1449,76 @@
         <location line="+18"/>
         <source>The last-used parameters were not restored: %1</source>
         <translation>Die zuletzt benutzten Parameter wurden nicht wiederhergestellt: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/timelineview.cpp" line="+40"/>
+        <source>Back One Sample</source>
+        <translation>Einen Abtastwert zurück</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Back One Second</source>
+        <translation>Eine Sekunde zurück</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Forward One Second</source>
+        <translation>Eine Sekunde vor</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Continue from Here</source>
+        <translation>Von hier aus fortsetzen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Back to the Live End</source>
+        <translation>Zurück zum laufenden Ende</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Events...</source>
+        <translation>Ereignisse...</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>Nothing kept yet to go back to</source>
+        <translation>Noch nichts gespeichert, zu dem man zurückgehen könnte</translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <source>The change waits: it applies at t = %1 s with Continue from Here (Ctrl+B), or at the live end with Play</source>
+        <translation>Die Änderung wartet: sie wirkt bei t = %1 s mit „Von hier aus fortsetzen“ (Strg+B) oder am laufenden Ende mit Abspielen</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>The kick waits: it comes at t = %1 s with Continue from Here (Ctrl+B), or at the live end with Play</source>
+        <translation>Der Stoß wartet: er kommt bei t = %1 s mit „Von hier aus fortsetzen“ (Strg+B) oder am laufenden Ende mit Abspielen</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>Continue from Here branches the run at a scrubbed instant: go back first (the time slider, or , and Shift+,)</source>
+        <translation>„Von hier aus fortsetzen“ verzweigt den Lauf an einem zurückgespulten Augenblick: gehen Sie zuerst zurück (der Zeitschieber, oder , und Umschalt+,)</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Continue from Here was refused: %1</source>
+        <translation>„Von hier aus fortsetzen“ wurde abgelehnt: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>no kept sample at t = %1 s</source>
+        <translation>kein gespeicherter Abtastwert bei t = %1 s</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>; a branch needs the kept state there</source>
+        <translation>; eine Verzweigung braucht dort den gespeicherten Zustand</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Continued from t = %1 s: the run after it stays as the pinned reference (pale curves, violet path); a change made now applies at t = %1 s</source>
+        <translation>Von t = %1 s aus fortgesetzt: der Lauf danach bleibt als angeheftete Referenz (blasse Kurven, violette Bahn); eine Änderung jetzt wirkt bei t = %1 s</translation>
     </message>
 </context>
 <context>
@@ -1083,9 +1595,27 @@
     </message>
 </context>
 <context>
+    <name>gyro::ui::PlotExport</name>
+    <message>
+        <location filename="../ui/plotexport.h" line="+38"/>
+        <source>Export this plot&apos;s data as CSV...</source>
+        <translation>Die Daten dieses Diagramms als CSV exportieren...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Save this plot as PNG...</source>
+        <translation>Dieses Diagramm als PNG speichern...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Save this plot as SVG...</source>
+        <translation>Dieses Diagramm als SVG speichern...</translation>
+    </message>
+</context>
+<context>
     <name>gyro::ui::PlotPanel</name>
     <message>
-        <location filename="../ui/plotpanel.cpp" line="+125"/>
+        <location filename="../ui/plotpanel.cpp" line="+134"/>
         <source>Position of the centre</source>
         <translation>Lage des Mittelpunkts</translation>
     </message>
@@ -1165,7 +1695,7 @@
         <translation>angeheftete Referenz</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>Path of the contact (top view)</source>
         <translation>Bahn des Kontaktpunkts (Draufsicht)</translation>
     </message>
@@ -1184,15 +1714,53 @@
         <source>axis y</source>
         <translation>Achse y</translation>
     </message>
+</context>
+<context>
+    <name>gyro::ui::Presentation</name>
     <message>
-        <location line="+14"/>
-        <source>Save this plot as PNG...</source>
-        <translation>Dieses Diagramm als PNG speichern...</translation>
+        <location filename="../ui/presentation.cpp" line="+48"/>
+        <source>Presentation</source>
+        <translation>Präsentation</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Full screen for a projector: large text and lines, the chosen plots (F11, Escape leaves)</source>
+        <translation>Vollbild für einen Projektor: große Schrift und Linien, die gewählten Diagramme (F11, Escape verlässt sie)</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>Save this plot as SVG...</source>
-        <translation>Dieses Diagramm als SVG speichern...</translation>
+        <source>Show the Controls Panel</source>
+        <translation>Die Bedienelemente zeigen</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Plots in Presentation</source>
+        <translation>Diagramme in der Präsentation</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>plot %1</source>
+        <translation>Diagramm %1</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Larger Text and Lines</source>
+        <translation>Größere Schrift und Linien</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Smaller Text and Lines</source>
+        <translation>Kleinere Schrift und Linien</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Normal Text Size</source>
+        <translation>Normale Schriftgröße</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Leave Presentation</source>
+        <translation>Präsentation verlassen</translation>
     </message>
 </context>
 <context>
@@ -1231,19 +1799,174 @@
 <context>
     <name>gyro::ui::SimulationWorker</name>
     <message>
-        <location filename="../ui/simulationworker.cpp" line="+120"/>
+        <location filename="../ui/simulationworker.cpp" line="+122"/>
         <source>the session</source>
         <translation>die Sitzung</translation>
     </message>
     <message>
-        <location line="+54"/>
+        <location line="+7"/>
+        <source>Continue from here was refused: the run was reset or replaced before it arrived</source>
+        <translation>„Von hier aus fortsetzen“ wurde abgelehnt: der Lauf wurde vorher zurückgesetzt oder ersetzt</translation>
+    </message>
+    <message>
+        <location line="+79"/>
         <source>a change of the opened session at t = %1 s was refused: %2</source>
         <translation>eine Änderung der geöffneten Sitzung bei t = %1 s wurde abgelehnt: %2</translation>
     </message>
     <message>
-        <location line="+145"/>
+        <location line="+164"/>
         <source>end of %1 (%2 s): Play continues</source>
         <translation>Ende von %1 (%2 s): Abspielen setzt fort</translation>
+    </message>
+</context>
+<context>
+    <name>gyro::ui::TimelineBar</name>
+    <message>
+        <location filename="../ui/timeline.cpp" line="+20"/>
+        <source>The kept history of the run: drag to see any instant again (, and . one sample, Shift+, and Shift+. one second). Right click: Continue from here (Ctrl+B)</source>
+        <translation>Der gespeicherte Verlauf des Laufs: ziehen, um jeden Augenblick wieder zu sehen (, und . ein Abtastwert, Umschalt+, und Umschalt+. eine Sekunde). Rechtsklick: Von hier aus fortsetzen (Strg+B)</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Continue from Here</source>
+        <translation>Von hier aus fortsetzen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Back to the Live End</source>
+        <translation>Zurück zum laufenden Ende</translation>
+    </message>
+    <message>
+        <location line="+56"/>
+        <source>Cannot show that instant: %1</source>
+        <translation>Dieser Augenblick kann nicht gezeigt werden: %1</translation>
+    </message>
+    <message>
+        <location line="+33"/>
+        <source>t = %1 s (live end %2 s)</source>
+        <translation>t = %1 s (laufendes Ende %2 s)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>live, t = %1 s</source>
+        <translation>laufend, t = %1 s</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>; kept from %1 s (older samples have left memory)</source>
+        <translation>; gespeichert ab %1 s (ältere Abtastwerte sind aus dem Speicher)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>cursor t = %1 s: x = %2 m, y = %3 m, η = %4°, |H| = %5 kg m²/s, E = %6 J, λΦ = %7 N, %8</source>
+        <translation>Cursor t = %1 s: x = %2 m, y = %3 m, η = %4°, |H| = %5 kg m²/s, E = %6 J, λΦ = %7 N, %8</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>slip</source>
+        <translation>Gleiten</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>stick</source>
+        <translation>Haften</translation>
+    </message>
+</context>
+<context>
+    <name>gyro::ui::UserPlot</name>
+    <message>
+        <location filename="../ui/userplot.cpp" line="+44"/>
+        <source>y against x</source>
+        <translation>y gegen x</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>spectrum of y</source>
+        <translation>Spektrum von y</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>x:</source>
+        <translation>x:</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>y:</source>
+        <translation>y:</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>User plot</source>
+        <translation>Eigenes Diagramm</translation>
+    </message>
+    <message>
+        <location line="+101"/>
+        <source>%1 against %2</source>
+        <translation>%1 gegen %2</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>peak %1 Hz (period %2 s)</source>
+        <translation>Spitze %1 Hz (Periode %2 s)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>frequency (Hz)</source>
+        <translation>Frequenz (Hz)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>amplitude</source>
+        <translation>Amplitude</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>amplitude (%1)</source>
+        <translation>Amplitude (%1)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Spectrum of %1 over the shown window</source>
+        <translation>Spektrum von %1 über das gezeigte Zeitfenster</translation>
+    </message>
+</context>
+<context>
+    <name>gyro::ui::VideoEncoder</name>
+    <message>
+        <location filename="../ui/videorecorder.cpp" line="+56"/>
+        <source>cannot write PNG pictures into the folder &apos;%1&apos;</source>
+        <translation>in den Ordner &apos;%1&apos; können keine PNG-Bilder geschrieben werden</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>ffmpeg is not installed (install it with: sudo apt-get install ffmpeg), or record PNG pictures into a folder instead</source>
+        <translation>ffmpeg ist nicht installiert (installieren mit: sudo apt-get install ffmpeg), oder nehmen Sie stattdessen PNG-Bilder in einen Ordner auf</translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <location line="+4"/>
+        <source>ffmpeg did not start (%1)</source>
+        <translation>ffmpeg ist nicht gestartet (%1)</translation>
+    </message>
+    <message>
+        <location line="+43"/>
+        <source>ffmpeg stopped taking frames: %1</source>
+        <translation>ffmpeg nimmt keine Bilder mehr an: %1</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>ffmpeg failed (exit code %1): %2</source>
+        <translation>ffmpeg ist gescheitert (Rückgabewert %1): %2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>ffmpeg ended before the last frame: %1</source>
+        <translation>ffmpeg endete vor dem letzten Bild: %1</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>no message</source>
+        <translation>keine Meldung</translation>
     </message>
 </context>
 </TS>

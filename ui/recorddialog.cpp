@@ -1,5 +1,6 @@
 #include "recorddialog.h"
 
+#include <QCoreApplication>
 #include <QComboBox>
 #include <QDialog>
 #include <QDialogButtonBox>
@@ -19,7 +20,8 @@ namespace gyro::ui {
 
 namespace {
 
-QString tr(const char* text) { return QDialog::tr(text); }
+// lupdate files a tr() of a free function under its namespace, gyro::ui: so does this.
+QString tr(const char* text) { return QCoreApplication::translate("gyro::ui", text); }
 
 QString withSuffix(QString path, VideoFormat format) {
     const QFileInfo info(path);

@@ -19,7 +19,8 @@ namespace gyro::ui {
 
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("SweepFigures", text); }
+// lupdate files a tr() of a free function under its namespace, gyro::ui: so does this.
+QString tr(const char* text) { return QCoreApplication::translate("gyro::ui", text); }
 
 std::vector<std::string> split(const std::string& line) {
     std::vector<std::string> out;
