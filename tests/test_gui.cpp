@@ -904,11 +904,21 @@ void TestGui::runPausesAtItsEnd() {
     w.play();
     QTRY_VERIFY(w.lastSnapshot().t > 10.5);
     QVERIFY(w.lastSnapshot().running);
+    // Paused first: a reset while running runs on, and as fast as possible the new run can reach
+    // its end before a second Play arrives, which would then (rightly) play on past it.
+    w.pause();
+    QTRY_VERIFY(!w.lastSnapshot().running);
     const int generation = w.lastSnapshot().generation;
     w.findChild<QPushButton*>("reset")->click();
     QTRY_VERIFY(w.lastSnapshot().generation != generation);
+    QVERIFY(!w.lastSnapshot().running);
+    QCOMPARE(w.lastSnapshot().t, 0.0);
     w.play();
-    QTRY_VERIFY_WITH_TIMEOUT(!w.lastSnapshot().running && w.lastSnapshot().t > 0, 30000);
+    const auto state = [&] {
+        const auto& s = w.lastSnapshot();
+        return QString("t = %1 s, running %2, generation %3").arg(s.t).arg(s.running).arg(s.generation);
+    };
+    QTRY_VERIFY2_WITH_TIMEOUT(!w.lastSnapshot().running && w.lastSnapshot().t > 0, qPrintable(state()), 30000);
     QCOMPARE(w.lastSnapshot().t, 10.0);
 }
 
