@@ -268,6 +268,8 @@ void Model::derivative(const State& x, State& dxdt, const SegmentContext& ctx, C
     putVec3(dxdt, idx::w1, acc.w1);
     putVec3(dxdt, idx::w2, acc.w2);
     dxdt[idx::thd] = acc.thd;
+    // The ledger's rates are stateDerivative's (core/ledger.h); here every row of dxdt is defined.
+    for (int k = 0; k < kLedgerSize; ++k) dxdt[idx::ledger + k] = 0;
 
     if (out != nullptr) {
         out->normalForce = normalForce;

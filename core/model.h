@@ -86,6 +86,7 @@ class Model {
 public:
     // State derivative at time t (MODEL.md sections 2-4). Solves lambda_Phi, the tangential force
     // and the accelerations together (the contact rows eliminated, then 3x3 blocks: model.cpp).
+    // Every row of dxdt is written; the ledger's rows are zero (stateDerivative fills them).
     static void derivative(const State& x, State& dxdt, const SegmentContext& ctx, ContactSolution* out = nullptr);
 
     // The motor torque tau2^(2) of the segment's controller (MODEL.md section 5).

@@ -60,7 +60,9 @@ GYRO_ASAN_TESTS=(test_kinematics test_parameters test_case1 test_contact test_pe
                  test_files test_cli fuzz_corpus)
 gyro_asan_build() {
     if [ ! -f "$GYRO_ASAN_BUILD/CMakeCache.txt" ]; then
-        cmake -S "$GYRO_ROOT" -B "$GYRO_ASAN_BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGYRO_ASAN=ON >&2
+        # The command-line tests load the window's library (--figures) from the Release build.
+        cmake -S "$GYRO_ROOT" -B "$GYRO_ASAN_BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGYRO_ASAN=ON \
+              -DGYRO_WINDOW_LIBRARY_FROM="$(cd "$GYRO_BUILD" && pwd)" >&2
     fi
     cmake --build "$GYRO_ASAN_BUILD" -j "$(nproc)" --target "${GYRO_ASAN_TESTS[@]}" >&2
 }

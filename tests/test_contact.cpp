@@ -42,6 +42,7 @@ private slots:
     void rollingConstraintHolds_data();
     void rollingConstraintHolds();
     void slipStartsAtTheFrictionCone();
+    void derivativeWritesEveryRow();
     void kineticFrictionWhileSlipping();
     void sticksAgain();
     void frictionlessContactIsNormal();
@@ -95,6 +96,28 @@ void TestContact::slipStartsAtTheFrictionCone() {
     QVERIFY(before.frictionForce.norm() < p.mu * before.normalForce);
     QVERIFY2(std::abs(at.frictionForce.norm() / at.normalForce - p.mu) < 1e-7 * p.mu,
              qPrintable(QString("ratio %1").arg(at.frictionForce.norm() / at.normalForce, 0, 'g', 12)));
+}
+
+void TestContact::derivativeWritesEveryRow() {
+    // Model::derivative writes all kStateSize rows in every contact mode: the ledger's rows are
+    // zero there (stateDerivative fills them). A row left as it was would carry whatever the
+    // caller's memory held into the start-up check of Simulation::reset.
+    const Parameters p = rockingSlipper();
+    const State x = Model::initialState(p);
+    for (const ContactMode mode : {ContactMode::Stick, ContactMode::Slip, ContactMode::Frictionless}) {
+        SegmentContext ctx;
+        ctx.params = &p;
+        ctx.mode = mode;
+        State dxdt;
+        dxdt.fill(std::numeric_limits<double>::quiet_NaN());
+        ContactSolution c;
+        Model::derivative(x, dxdt, ctx, &c);
+        for (int k = 0; k < kStateSize; ++k) QVERIFY2(std::isfinite(dxdt[k]), qPrintable(QString("row %1").arg(k)));
+        for (int k = 0; k < kLedgerSize; ++k) QCOMPARE(dxdt[idx::ledger + k], 0.0);
+        // A real solve: r0' is the rolling speed v = -w1 x r_s = (4 r, 0, 0), the floor carries the weight.
+        QCOMPARE(dxdt[idx::r0], 4 * p.r);
+        QVERIFY(c.normalForce > 0);
+    }
 }
 
 void TestContact::kineticFrictionWhileSlipping() {
