@@ -28,9 +28,13 @@ constexpr double kMaxSpeed = 1e4;        // m/s, the shell's centre
 // s: the longest extrapolation from the slip-speed floor to |Psi| = 0 (see eventValues).
 constexpr double kMaxStickExtrapolation = 1e-6;
 // s: inside a step the event functions are looked at this often (a sign change that comes and
-// goes between two looks is not seen), in at most kMaxScans pieces a step.
+// goes between two looks is not seen), in at most kMaxScans pieces a step, unless the step's
+// middle shows that they stay clear of zero (Simulation::staysNegative).
 constexpr double kEventScan = 1e-3;
 constexpr int kMaxScans = 16;
+// The factor on the curvature bound of staysNegative: the parabola through three looks at an
+// event function is trusted to within ten times its own bend.
+constexpr double kCurvatureSafety = 10;
 
 double timeSlack(double t) { return 1e-12 * std::max(1.0, std::abs(t)); }
 
@@ -180,6 +184,7 @@ void Simulation::restart(State x, double t) {
     project(x);
     m_stepper->start(x, t);
     m_firstStepOfSegment = true;
+    m_eventPreviousValid = false;
     eventValues(x, m_eventStart);
     // A set that needs a pull from the floor at once (an offset mass centre, a strong motor
     // torque) lifts off here: the lift-off event only sees lambda_Phi cross zero inside a step.
@@ -258,6 +263,25 @@ void Simulation::stop(RunStatus status, const std::string& reason, double t) {
     m_events.push_back({t, status == RunStatus::LiftOff ? EventKind::LiftOff : EventKind::Failure, reason});
 }
 
+bool Simulation::staysNegative(int i, double t0, double t1, const double (&gMid)[kEventCount],
+                               const double (&gEnd)[kEventCount]) const {
+    // g at the step's start, middle and end, all below zero. The parabola through them bends by
+    // its leading coefficient a = 2 (g0 - 2 gm + g1) / h^2 (and the one through the previous
+    // step's start and this step's ends by its second divided difference); a function with that
+    // bend rises at most a h^2 / 4 above its values at the ends. With the bend taken
+    // kCurvatureSafety times, g stays below zero over the step if even that rise leaves it there.
+    const double g0 = m_eventStart[i], gm = gMid[i], g1 = gEnd[i], h = t1 - t0;
+    if (!(g0 < 0 && gm < 0 && g1 < 0)) return false;
+    double bend = std::abs(2.0 * (g0 - 2.0 * gm + g1)) / (h * h);
+    // The slip event's value changes its reference at each step end (handleEvents): the previous
+    // step's value is of another function.
+    if (m_eventPreviousValid && !(i == 0 && m_context.mode == ContactMode::Slip)) {
+        const double tp = m_eventPreviousTime, gp = m_eventPrevious[i];
+        bend = std::max(bend, std::abs(((g1 - g0) / h - (g0 - gp) / (t0 - tp)) / (t1 - tp)));
+    }
+    return std::max({g0, gm, g1}) + kCurvatureSafety * bend * h * h / 4 < 0;
+}
+
 bool Simulation::handleEvents(const SampleSink& sink) {
     const double t0 = m_stepper->previousTime(), t1 = m_stepper->time();
     const Rhs rhs{&m_context, &m_evaluations, m_settings.energyLedger};
@@ -273,11 +297,25 @@ bool Simulation::handleEvents(const SampleSink& sink) {
     int which = -1;
     State x;
     // The event functions inside the step too, every kEventScan at most: a long step (Bulirsch-
-    // Stoer's, say) can carry the stick force out of the cone and back in between its ends.
-    const int scans = std::clamp(static_cast<int>(std::ceil((t1 - t0) / kEventScan)), 1, kMaxScans);
+    // Stoer's, say) can carry the stick force out of the cone and back in between its ends. A
+    // step longer than kEventScan is first looked at in its middle; where every event function
+    // that could fire stays clear of zero by the curvature bound, the middle is the only look.
+    int scans = std::clamp(static_cast<int>(std::ceil((t1 - t0) / kEventScan)), 1, kMaxScans);
     double scanned[kMaxScans + 1][kEventCount];
     double scanTime[kMaxScans + 1];
-    for (int k = 1; k < scans; ++k) {
+    const auto watched = [&](int i) {
+        // Right after a stick->slip switch Psi = 0: the slip event starts from "before".
+        return m_eventStart[i] < 0 || (i == 0 && m_firstStepOfSegment && m_context.mode == ContactMode::Slip);
+    };
+    if (scans > 1) {
+        scanTime[1] = 0.5 * (t0 + t1);
+        m_stepper->stateAt(rhs, scanTime[1], x);
+        eventValues(x, scanned[1]);
+        bool clear = true;
+        for (int i = 0; i < kEventCount && clear; ++i) clear = !watched(i) || staysNegative(i, t0, t1, scanned[1], g1);
+        if (clear) scans = 2;
+    }
+    for (int k = scans == 2 ? 2 : 1; k < scans; ++k) {
         scanTime[k] = t0 + (t1 - t0) * k / scans;
         m_stepper->stateAt(rhs, scanTime[k], x);
         eventValues(x, scanned[k]);
@@ -285,9 +323,7 @@ bool Simulation::handleEvents(const SampleSink& sink) {
     scanTime[scans] = t1;
     std::copy(g1, g1 + kEventCount, scanned[scans]);
     for (int i = 0; i < kEventCount; ++i) {
-        // Right after a stick->slip switch Psi = 0: the slip event starts from "before".
-        const bool before = m_eventStart[i] < 0 || (i == 0 && m_firstStepOfSegment && m_context.mode == ContactMode::Slip);
-        if (!before) continue;
+        if (!watched(i)) continue;
         int k = 1;
         while (k <= scans && scanned[k][i] < 0) ++k;
         if (k > scans) continue;
@@ -315,6 +351,9 @@ bool Simulation::handleEvents(const SampleSink& sink) {
                 g1[0] = -psi.dot(m_context.slipReference);  // the slip event's value with the new reference
             }
         }
+        std::copy(m_eventStart, m_eventStart + kEventCount, m_eventPrevious);
+        m_eventPreviousTime = t0;
+        m_eventPreviousValid = true;
         std::copy(g1, g1 + kEventCount, m_eventStart);
         m_eventsAtOneInstant = 0;
         return false;

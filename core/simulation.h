@@ -122,6 +122,10 @@ private:
     static constexpr int kEventCount = 3;  // contact switch, lift-off, slip speed floor
     void eventValues(const State& x, double (&g)[kEventCount]) const;
     bool handleEvents(const SampleSink& sink);
+    // True when event i cannot reach zero inside the step [t0, t1] from the values at its start,
+    // middle and end (and the previous step's start): see handleEvents.
+    bool staysNegative(int i, double t0, double t1, const double (&gMid)[kEventCount],
+                       const double (&gEnd)[kEventCount]) const;
     void stop(RunStatus status, const std::string& reason, double t);
     void project(State& x) const;
     void holdPendingSamples(double upTo);
@@ -135,6 +139,11 @@ private:
     std::deque<Sample> m_pendingSamples;  // taken before an external restart, not yet emitted
     bool m_firstStepOfSegment = true;
     double m_eventStart[kEventCount] = {0, 0, 0};  // event functions at the current step's start
+    // The event functions at the previous step's start (for the curvature across two steps), and
+    // whether they belong to this segment: a restart forgets them.
+    double m_eventPrevious[kEventCount] = {0, 0, 0};
+    double m_eventPreviousTime = 0;
+    bool m_eventPreviousValid = false;
     RunStatus m_status = RunStatus::Running;
     std::string m_stopReason;
     double m_stopTime = 0;

@@ -43,6 +43,8 @@ private slots:
     void rollingConstraintHolds();
     void slipStartsAtTheFrictionCone();
     void derivativeWritesEveryRow();
+    void briefExcursionOutOfTheConeIsSeen_data();
+    void briefExcursionOutOfTheConeIsSeen();
     void kineticFrictionWhileSlipping();
     void sticksAgain();
     void frictionlessContactIsNormal();
@@ -118,6 +120,54 @@ void TestContact::derivativeWritesEveryRow() {
         QCOMPARE(dxdt[idx::r0], 4 * p.r);
         QVERIFY(c.normalForce > 0);
     }
+}
+
+void TestContact::briefExcursionOutOfTheConeIsSeen_data() {
+    QTest::addColumn<int>("stepper");
+    QTest::newRow("dopri5") << int(StepperKind::Dopri5);
+    QTest::newRow("bulirsch_stoer") << int(StepperKind::BulirschStoer);
+}
+
+void TestContact::briefExcursionOutOfTheConeIsSeen() {
+    // The rocking shell, held by a floor of mu = 10, needs a friction ratio |lambda_Psi| /
+    // lambda_Phi that peaks once (0.1147 near t = 0.617 s). With mu a millionth below that peak the
+    // stick force leaves the cone for 2.9 ms only, inside one long step: Bulirsch-
+    // Stoer's steps here average over 20 ms (samples every 0.05 s). The look inside the step
+    // (its middle, then the 1 ms grid where the curvature bound cannot clear it) must still see
+    // the switch, at the time the finely sampled stick run shows.
+    QFETCH(int, stepper);
+    Parameters held = rockingSlipper();
+    held.mu = 10;
+    SimulationSettings fine;
+    fine.sampleInterval = 1e-4;
+    const Run stick = simulate(held, 1.0, fine);
+    QVERIFY(stick.events.empty());
+    double peak = 0;
+    for (const auto& s : stick.samples) peak = std::max(peak, s.contact.frictionForce.norm() / s.contact.normalForce);
+    QVERIFY2(peak > 0.114 && peak < 0.115, qPrintable(QString::number(peak, 'g', 12)));
+
+    Parameters p = rockingSlipper();
+    p.mu = peak * (1 - 1e-6);
+    p.mu_k = 0.9 * p.mu;
+    double leaves = -1, returns = -1;
+    for (const auto& s : stick.samples) {
+        const bool outside = s.contact.frictionForce.norm() > p.mu * s.contact.normalForce;
+        if (outside && leaves < 0) leaves = s.t;
+        if (outside) returns = s.t;
+    }
+    const double width = returns - leaves;
+    QVERIFY2(width > 1e-3 && width < 5e-3, qPrintable(QString("outside the cone for %1 s").arg(width)));
+
+    SimulationSettings coarse;
+    coarse.sampleInterval = 0.05;
+    coarse.integrator.stepper = StepperKind(stepper);
+    coarse.integrator.rtol = 1e-8;
+    coarse.integrator.atol = 1e-10;
+    const Run run = simulate(p, 1.0, coarse);
+    const Event* slip = firstEvent(run, EventKind::StickToSlip);
+    QVERIFY2(slip != nullptr, qPrintable(QString("no switch in %1 steps").arg(run.steps)));
+    QVERIFY2(std::abs(slip->t - leaves) < 2e-4, qPrintable(QString("switch at %1 s, the cone left at %2 s").arg(slip->t).arg(leaves)));
+    if (StepperKind(stepper) == StepperKind::BulirschStoer) QVERIFY(slip->t / static_cast<double>(run.steps) > 4 * width);
 }
 
 void TestContact::kineticFrictionWhileSlipping() {
