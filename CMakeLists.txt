@@ -76,7 +76,7 @@ set_target_properties(gyrosphere_files PROPERTIES OUTPUT_NAME gyrosphere-files)
 add_library(gyrosphere_ui STATIC
   ui/simulationworker.cpp ui/plotpanel.cpp ui/parameterpanel.cpp ui/qt3dscene.cpp ui/cameracontroller.cpp ui/scenekey.cpp ui/wheelguard.cpp ui/scenematerials.cpp ui/mainwindow.cpp ui/figures.cpp ui/sweepfigures.cpp ui/aboutdialog.cpp ui/translation.cpp
   ui/plotexport.cpp ui/energypanel.cpp ui/userplot.cpp ui/instruments.cpp
-  ui/timeline.cpp ui/timelineview.cpp ui/eventmarkers.cpp ui/eventlist.cpp
+  ui/timeline.cpp ui/timelineview.cpp ui/elidedlabel.cpp ui/eventmarkers.cpp ui/eventlist.cpp
   ui/videorecorder.cpp ui/framegrabber.cpp ui/recorddialog.cpp ui/presentation.cpp)
 target_link_libraries(gyrosphere_ui PUBLIC gyrosphere_files Qt6::Widgets Qt6::Svg Qt6::OpenGL Qt6::3DCore Qt6::3DRender
   Qt6::3DExtras Qt6::3DInput Qt6::3DLogic QCustomPlotQt6::QCustomPlotQt6)

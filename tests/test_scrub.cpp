@@ -24,6 +24,7 @@
 #include <QLabel>
 #include <QProcess>
 #include <QPushButton>
+#include <QStatusBar>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -111,6 +112,23 @@ void TestScrub::scrubbingShowsTheKeptSample() {
     QTRY_COMPARE(w.cursorStatus()->text(), TimelineBar::cursorText(kept));
     QVERIFY(w.cursorStatus()->isVisible());
     QVERIFY(w.cursorStatus()->text().contains(QString::number(kept.x[idx::r0], 'g', 6)));
+    QCOMPARE(w.cursorStatus()->toolTip(), w.cursorStatus()->text());
+    // The read-out shares the status bar with the live labels and runs into none of them, at
+    // 1600 px and at 1024 px; the live end's time and contact are hidden meanwhile.
+    for (const int width : {1600, 1024}) {
+        w.resize(width, 760);
+        QTRY_COMPARE(w.width(), width);
+        QTest::qWait(50);
+        const auto inBar = [&](QWidget* widget) { return QRect(widget->mapTo(w.statusBar(), QPoint(0, 0)), widget->size()); };
+        const QRect readout = inBar(w.cursorStatus());
+        QVERIFY(readout.width() > 100);
+        QVERIFY(readout.right() <= w.statusBar()->width());
+        for (QLabel* label : w.statusBar()->findChildren<QLabel*>()) {
+            if (label == w.cursorStatus() || !label->isVisibleTo(w.statusBar())) continue;
+            QVERIFY2(!label->text().startsWith("t = ") && !label->text().contains("normal force"), qPrintable(label->text()));
+            QVERIFY2(!readout.intersects(inBar(label)), qPrintable(QString("%1 px: the read-out runs into '%2'").arg(width).arg(label->text())));
+        }
+    }
     for (std::size_t k = 0; k < PlotPanel::timePlotSpecs().size(); ++k) {
         QCustomPlot* plot = w.plots()->plots()[k];
         QCPAbstractItem* cursor = nullptr;

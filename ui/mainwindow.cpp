@@ -206,7 +206,7 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
     gyroLines->addWidget(m_statusPrecession);
     for (QWidget* l : std::initializer_list<QWidget*>{m_statusTime, m_statusSpeed, m_statusContact, gyroStatus, m_statusDrift})
         statusBar()->addPermanentWidget(l);
-    m_presentation = new Presentation(this, dock, m_plots, {statusBar(), m_sceneKey}, {m_statusNutation, m_statusDrift});
+    m_presentation = new Presentation(this, dock, m_plots, {statusBar(), m_sceneKey, m_timeline}, {m_statusNutation, m_statusDrift});
     buildMenus();
 
     qApp->installEventFilter(this);

@@ -5,6 +5,7 @@
 #include "core/events.h"
 #include "core/export.h"
 #include "core/fileio.h"
+#include "elidedlabel.h"
 #include "plotpanel.h"
 #include "sceneview.h"
 #include "simulationworker.h"
@@ -220,7 +221,7 @@ private:
 
     TimelineBar* m_timeline = nullptr;
     EventListDialog* m_eventList = nullptr;
-    QLabel* m_statusCursor = nullptr;
+    ElidedLabel* m_statusCursor = nullptr;
     std::vector<Event> m_simulationEvents;  // the simulation's log as published
     int m_branches = 0;                     // Snapshot::branches taken
     bool m_eventsChanged = true;

@@ -3,6 +3,7 @@
 // run's events on the plots and in View > Events. The window's other parts are in mainwindow.cpp.
 #include "mainwindow.h"
 
+#include "elidedlabel.h"
 #include "eventlist.h"
 #include "eventmarkers.h"
 #include "timeline.h"
@@ -29,7 +30,7 @@ void MainWindow::buildTimeline(QVBoxLayout* under3D) {
     under3D->addWidget(m_timeline);
     connect(m_timeline, &TimelineBar::scrubbed, this, &MainWindow::showScrubbed);
     connect(m_timeline, &TimelineBar::branchRequested, this, &MainWindow::continueFromHere);
-    m_statusCursor = new QLabel;
+    m_statusCursor = new ElidedLabel;
     m_statusCursor->setObjectName("cursor-status");
     m_statusCursor->hide();
     statusBar()->addWidget(m_statusCursor, 1);
@@ -217,12 +218,16 @@ void MainWindow::showScrubbed() {
     const Sample* shown = m_timeline->shown();
     m_plots->markers()->setCursor(shown ? shown->t : NAN);
     m_statusCursor->setVisible(shown != nullptr);
+    // The read-out of the shown sample has its time, normal force and contact: the live end's
+    // are hidden meanwhile (the timeline's label keeps the live end's time).
+    m_statusTime->setVisible(shown == nullptr);
+    m_statusContact->setVisible(shown == nullptr);
     if (!shown) {
         releaseHeld();
         return;
     }
     if (m_last.running) pause();
-    m_statusCursor->setText(TimelineBar::cursorText(*shown));
+    m_statusCursor->setFullText(TimelineBar::cursorText(*shown));
     // The 3D view at once, at the kept instant (frame() keeps showing it while scrubbing).
     Snapshot view = m_last;
     view.newSamples.clear();
