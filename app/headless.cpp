@@ -98,7 +98,10 @@ int runHeadless(const CommandLine& cl, std::ostream& stdOut, std::ostream& err) 
     const RunStatus status = sim.status() == RunStatus::Running ? RunStatus::Finished : sim.status();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const bool early = status == RunStatus::LiftOff || status == RunStatus::IntegratorFailure;
-    const Sample final = sim.sampleAt(sim.endTime());
+    // A replay ends on the step that crosses the session's duration (the window's own steps); the
+    // run it records ends at the duration, where its last sample is.
+    const double endTime = early ? sim.endTime() : std::min(sim.endTime(), cl.runDuration);
+    const Sample final = sim.sampleAt(endTime);
     const double h0 = first.diagnostics.angularMomentum.norm();
     const double hDriftRelative = h0 > 0 ? maxHDrift / h0 : maxHDrift;
     const double e0 = std::abs(first.diagnostics.energy);
@@ -130,7 +133,8 @@ int runHeadless(const CommandLine& cl, std::ostream& stdOut, std::ostream& err) 
         o["wall_time_s"] = wall;
         QJsonArray events;
         for (const auto& e : sim.events())
-            events.append(QJsonObject{{"t", e.t}, {"kind", eventName(e.kind)}, {"detail", QString::fromStdString(e.detail)}});
+            if (early || e.t <= endTime)  // none from the part of the last step past the duration
+                events.append(QJsonObject{{"t", e.t}, {"kind", eventName(e.kind)}, {"detail", QString::fromStdString(e.detail)}});
         o["events"] = events;
         o["final_state"] = stateJson(final);
         o["H_drift_max"] = maxHDrift;
@@ -153,7 +157,7 @@ int runHeadless(const CommandLine& cl, std::ostream& stdOut, std::ostream& err) 
                       integ.rtol, integ.atol);
         out << line;
         std::snprintf(line, sizeof line, "%s at t = %.6g s: %ld steps, %ld right-hand-side evaluations, %.3f s wall time\n",
-                      early ? "stopped" : "finished", sim.endTime(), sim.steps(), sim.evaluations(), wall);
+                      early ? "stopped" : "finished", endTime, sim.steps(), sim.evaluations(), wall);
         out << line;
         const Vec3 pos = vec3At(final.x, idx::r0), vel = vec3At(final.x, idx::v);
         std::snprintf(line, sizeof line,
@@ -208,7 +212,7 @@ int runHeadless(const CommandLine& cl, std::ostream& stdOut, std::ostream& err) 
     if (!cl.figuresDir.empty()) {
         // The run's events marked on the figures: those of its session, or of its one set.
         const Session session = cl.session ? *cl.session : Session{cl.preset->name, cl.parameters, cl.settings, cl.runDuration, {}};
-        const auto events = runEvents(session, sim.events(), sim.endTime());
+        const auto events = runEvents(session, sim.events(), endTime);
         for (const WriteError& e :
              windowLibrary().writeFigures(kept, sim.parameters(), cl.figuresDir, events, cl.figureWidth, cl.figureHeight))
             failed("--figures", e);

@@ -6,6 +6,7 @@
 #include <QJsonDocument>
 #include <QJsonParseError>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -310,7 +311,15 @@ Session sessionFromJson(const QByteArray& bytes) {
     Session s;
     s.presetName = requireString(o, "preset", "");
     Parameters p = Parameters::defaults();
-    for (const auto& [name, value] : readAssignments(require(o, "parameters", ""), "parameters")) setParameter(p, name, value);
+    const std::vector<Assignment> start = readAssignments(require(o, "parameters", ""), "parameters");
+    for (const auto& [name, value] : start) setParameter(p, name, value);
+    // A session records the whole state at its start: a parameter left out (a hand edit) would
+    // replay with its default in silence.
+    for (const ParamSpec& spec : parameterTable())
+        if (std::none_of(start.begin(), start.end(), [&](const Assignment& a) { return a.first == spec.name; }))
+            fail(std::string("parameters.") + spec.name,
+                 "missing (a session gives every parameter; " + std::string(spec.name) + " is " + allowedText(spec) +
+                     ", default " + spec.defaultValue + ")");
     s.start = p;
     s.settings.integrator = readIntegrator(require(o, "integrator", ""), "integrator");
     s.settings.sampleInterval = requireNumber(o, "sample_dt", "");

@@ -11,6 +11,7 @@
 
 #include "core/parameters.h"
 #include "core/runsettings.h"
+#include "core/sessionfile.h"
 
 #include <algorithm>
 #include <csignal>
@@ -83,7 +84,8 @@ void TestCli::initTestCase() {
     };
     write("large.json", QByteArray(9 << 20, ' '));
     // Sessions with what Qt's parser accepts and JSON does not, or a key the format does not know.
-    QByteArray session = "{\"format\": \"gyrosphere-session\", \"version\": 1, \"preset\": \"case2\", \"parameters\": {},"
+    QByteArray session = "{\"format\": \"gyrosphere-session\", \"version\": 1, \"preset\": \"case2\", \"parameters\": " +
+                         QJsonDocument(gyro::parametersToJson(gyro::Parameters::defaults())).toJson(QJsonDocument::Compact) + ","
                          " \"integrator\": {\"stepper\": \"dopri5\", \"rtol\": 1e-10, \"atol\": 1e-12, \"dt\": 0.001},"
                          " \"sample_dt\": 0.01, \"duration\": 0.2, \"timeline\": []}";
     write("good.session.json", session);

@@ -167,6 +167,11 @@ void TestFiles::malformedSessionIsRefused_data() {
     QTest::newRow("no version") << with([](QJsonObject& o) { o.remove("version"); }) << "version: missing";
     QTest::newRow("no parameters") << with([](QJsonObject& o) { o.remove("parameters"); }) << "parameters: missing";
     QTest::newRow("unknown parameter") << paramWith("K3", 1.0) << "parameters.K3: unknown parameter 'K3' (did you mean";
+    QTest::newRow("a parameter left out") << with([](QJsonObject& o) {
+        QJsonObject p = o["parameters"].toObject();
+        p.remove("m2");
+        o["parameters"] = p;
+    }) << "parameters.m2: missing (a session gives every parameter; m2 is a number in (0, 1000], default 2.8)";
     QTest::newRow("text for a number") << paramWith("mu", "high") << "parameters.mu: expected a number, found a string";
     QTest::newRow("two components") << paramWith("R2", QJsonArray{0, 0}) << "parameters.R2: expected a list of 3 numbers";
     QTest::newRow("component not a number") << paramWith("R2", QJsonArray{0, "a", 0}) << "parameters.R2[1]: expected a number";

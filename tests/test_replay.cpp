@@ -9,6 +9,9 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QKeyEvent>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QProcess>
 #include <QPushButton>
 #include <QSlider>
@@ -89,7 +92,8 @@ void TestReplay::windowRunReplaysHeadlessExactly() {
     QVERIFY(QFileInfo::exists(dir.filePath("window.session.json")));
 
     QProcess headless;
-    headless.start(GYROSPHERE_EXE, {"--headless", "--session", session, "--csv", replayed});
+    const QString summaryPath = dir.filePath("replay.json");
+    headless.start(GYROSPHERE_EXE, {"--headless", "--session", session, "--csv", replayed, "--summary", summaryPath});
     QVERIFY(headless.waitForFinished(60000));
     QCOMPARE(headless.exitCode(), 0);
 
@@ -107,6 +111,16 @@ void TestReplay::windowRunReplaysHeadlessExactly() {
     qInfo("%zu rows, %zu changes; largest difference between the window's export and the headless replay: %.3g",
           a.size(), recorded.timeline.size(), worst);
     QVERIFY(worst <= 1e-9);
+    // The summary's final state is the run's end, the session's duration: the CSV's last row,
+    // although the replay, like the window, ends on the step that crosses it.
+    QFile summaryFile(summaryPath);
+    QVERIFY(summaryFile.open(QIODevice::ReadOnly));
+    const QJsonObject finalState = QJsonDocument::fromJson(summaryFile.readAll()).object()["final_state"].toObject();
+    QCOMPARE(finalState["t"].toDouble(), recorded.duration);
+    QCOMPARE(finalState["t"].toDouble(), b.back()[0]);
+    const QJsonArray position = finalState["position"].toArray();
+    QCOMPARE(position.size(), 3);
+    for (int k = 0; k < 3; ++k) QCOMPARE(position[k].toDouble(), b.back()[1 + k]);
     // The changes really changed the run: without them the trajectory is another one.
     QProcess plain;
     const QString plainCsv = dir.filePath("plain.csv");

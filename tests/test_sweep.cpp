@@ -279,6 +279,14 @@ void TestSweep::sweepFiguresHaveContent() {
     for (int x = 100; x < 760; x += 20)
         for (int y = 80; y < 680; y += 20) colours.insert(map.pixel(x, y));
     QVERIFY2(colours.size() >= 6, qPrintable(QString("%1 colours in the heat map").arg(colours.size())));
+    // Every run ends at its 2 s: one value over the grid sits in the middle of its own scale,
+    // the gradient's middle colour (33, 145, 140), not at an end of a scale it is not on.
+    const QImage constant(figures.filePath("grid/end_time.png"));
+    for (const QPoint at : {QPoint(200, 200), QPoint(430, 380), QPoint(650, 600)}) {
+        const QColor c = constant.pixelColor(at);
+        QVERIFY2(std::abs(c.red() - 33) <= 3 && std::abs(c.green() - 145) <= 3 && std::abs(c.blue() - 140) <= 3,
+                 qPrintable(QString("end_time cell at (%1, %2) is %3").arg(at.x()).arg(at.y()).arg(c.name())));
+    }
     // One swept parameter: each quantity against it, a line through its four points.
     QTemporaryDir one;
     r = run({"--headless", "--preset", "case3", "--duration", "2", "--sweep", "K1=0.5:2:4", "--out-dir", one.path(),

@@ -168,10 +168,17 @@ std::vector<WriteError> writeSweepFigures(const std::string& table, const std::v
                                     {1.0, QColor(253, 231, 37)}});
             gradient.setNanHandling(QCPColorGradient::nhTransparent);
             map->setGradient(gradient);
-            map->rescaleDataRange(true);
-            if (map->dataRange().size() <= 0) {  // one value everywhere: a scale about it
-                const double v = map->dataRange().center(), pad = std::max(1e-12, 0.05 * std::abs(v));
-                map->setDataRange(QCPRange(v - pad, v + pad));
+            // The scale spans the values; one value everywhere gets a band about it (QCustomPlot
+            // refuses a range of zero width and would keep its default scale).
+            double lowest = INFINITY, highest = -INFINITY;
+            for (const double v : values)
+                if (std::isfinite(v)) lowest = std::min(lowest, v), highest = std::max(highest, v);
+            if (std::isfinite(lowest)) {
+                if (!(highest - lowest > 1e-12 * std::max(1.0, std::abs(lowest)))) {
+                    const double pad = std::max(1e-9, 0.05 * std::abs(lowest));
+                    lowest -= pad, highest += pad;
+                }
+                map->setDataRange(QCPRange(lowest, highest));
             }
             // The colour scale as tall as the axes.
             auto* group = new QCPMarginGroup(&plot);
