@@ -422,7 +422,8 @@ void validate(const Parameters& p) {
     inside("R2", p.R2);
     inside("R3", p.R3);
     if (p.mu_k > p.mu)
-        fail(p, "mu_k", "the kinetic coefficient may not exceed the static one (mu = " + formatNumber(p.mu) + ")");
+        fail(p, "mu_k", "the kinetic coefficient may not exceed the static one (mu = " + formatNumber(p.mu) +
+                            "): lower mu_k to at most mu, or raise mu to at least " + formatNumber(p.mu_k));
 }
 
 }  // namespace gyro

@@ -24,13 +24,16 @@ constexpr char kParameterSetFormat[] = "gyrosphere-parameter-set";
 
 std::string str(const QString& s) { return s.toStdString(); }
 
-const char* typeName(const QJsonValue& v) {
+std::string typeName(const QJsonValue& v) {
     switch (v.type()) {
     case QJsonValue::Null: return "null";
     case QJsonValue::Bool: return "true/false";
     case QJsonValue::Double: return "a number";
     case QJsonValue::String: return "a string";
-    case QJsonValue::Array: return "a list";
+    case QJsonValue::Array: {
+        const qsizetype n = v.toArray().size();
+        return n == 0 ? "an empty list" : "a list of " + std::to_string(n) + (n == 1 ? " value" : " values");
+    }
     case QJsonValue::Object: return "an object";
     case QJsonValue::Undefined: return "nothing";
     }
@@ -124,7 +127,13 @@ QJsonValue require(const QJsonObject& o, const QString& key, const std::string& 
 double requireNumber(const QJsonObject& o, const QString& key, const std::string& path) {
     const QJsonValue v = require(o, key, path);
     const std::string where = path.empty() ? str(key) : path + "." + str(key);
-    if (!v.isDouble()) fail(where, std::string("expected a number, found ") + typeName(v));
+    if (!v.isDouble()) {
+        // A run setting (sample_dt, duration, rtol, ...) names its rule from the run-settings table.
+        std::string allowed;
+        for (const RunSettingSpec& spec : runSettingTable())
+            if (str(key) == spec.name) allowed = " (allowed: " + allowedText(spec) + ")";
+        fail(where, "expected a number, found " + typeName(v) + allowed);
+    }
     return v.toDouble();
 }
 

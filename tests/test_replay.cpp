@@ -111,16 +111,16 @@ void TestReplay::windowRunReplaysHeadlessExactly() {
     qInfo("%zu rows, %zu changes; largest difference between the window's export and the headless replay: %.3g",
           a.size(), recorded.timeline.size(), worst);
     QVERIFY(worst <= 1e-9);
-    // The summary's final state is the run's end, the session's duration: the CSV's last row,
-    // although the replay, like the window, ends on the step that crosses it.
+    // The summary's final state is the run's end, the session's duration (the window's shown
+    // time, here between two sample instants), although the replay, like the window, ends on the
+    // step that crosses it: at most one sample interval after the CSV's last row.
     QFile summaryFile(summaryPath);
     QVERIFY(summaryFile.open(QIODevice::ReadOnly));
-    const QJsonObject finalState = QJsonDocument::fromJson(summaryFile.readAll()).object()["final_state"].toObject();
-    QCOMPARE(finalState["t"].toDouble(), recorded.duration);
-    QCOMPARE(finalState["t"].toDouble(), b.back()[0]);
-    const QJsonArray position = finalState["position"].toArray();
-    QCOMPARE(position.size(), 3);
-    for (int k = 0; k < 3; ++k) QCOMPARE(position[k].toDouble(), b.back()[1 + k]);
+    const QJsonObject summaryJson = QJsonDocument::fromJson(summaryFile.readAll()).object();
+    const double finalTime = summaryJson["final_state"].toObject()["t"].toDouble();
+    QCOMPARE(finalTime, recorded.duration);
+    QVERIFY(finalTime >= b.back()[0] && finalTime < b.back()[0] + recorded.settings.sampleInterval);
+    for (const auto& e : summaryJson["events"].toArray()) QVERIFY(e.toObject()["t"].toDouble() <= finalTime);
     // The changes really changed the run: without them the trajectory is another one.
     QProcess plain;
     const QString plainCsv = dir.filePath("plain.csv");

@@ -669,6 +669,9 @@ void MainWindow::frame() {
     while (m_exportRows.size() > m_exportCapacity) m_exportRows.pop_front();
     // The 3D view at 30 Hz: on software GL every scene change costs a full redraw, which would
     // otherwise take the CPU the window and the simulation need. Its trail gets every sample.
+    // A reset or an opened session: the last run's samples the view has not drawn yet are not
+    // this run's (its trail would start with a line from where the last run was).
+    if (s.generation != m_sceneGeneration) m_sceneSamples.clear();
     m_sceneSamples.insert(m_sceneSamples.end(), s.newSamples.begin(), s.newSamples.end());
     if (m_framesHandled % 2 == 0 || s.generation != m_sceneGeneration || m_drawEveryFrame) {
         std::swap(s.newSamples, m_sceneSamples);  // the view sees every sample since its last update
@@ -715,7 +718,6 @@ void MainWindow::updateStatus(const Snapshot& s) {
     QString target = tr("as fast as possible");
     for (const auto& choice : kSpeeds)
         if (choice.factor == s.targetSpeed && choice.factor > 0) target = choice.label;
-    if (!s.endNote.isEmpty() && s.endNote != m_last.endNote) statusBar()->showMessage(s.endNote, 15000);
     m_statusSpeed->setText(s.running            ? tr("speed %1 (actual %2x)").arg(target, number(s.actualSpeed, 2))
                            : s.endNote.isEmpty() ? tr("paused (speed %1)").arg(target)
                                                  : s.endNote);

@@ -12,7 +12,9 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QSignalBlocker>
+#include <QScrollArea>
 #include <QSlider>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -211,6 +213,15 @@ void ParameterPanel::edited(const Editor& e, double value) {
                              .arg(row, shown(value), QString::fromStdString(err.what()), shown(valueOf(m_current, e))));
         e.error->show();
         refreshEditor(e);  // back to the value in force
+        // The message sits under its group, often below the panel's visible part: scrolled to,
+        // once the layout has placed it.
+        QTimer::singleShot(0, e.error, [label = e.error] {
+            for (QWidget* w = label->parentWidget(); w; w = w->parentWidget())
+                if (auto* scroll = qobject_cast<QScrollArea*>(w)) {
+                    scroll->ensureWidgetVisible(label, 0, 8);
+                    break;
+                }
+        });
         return;
     }
     hideMessages();
