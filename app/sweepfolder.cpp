@@ -1,5 +1,6 @@
 #include "sweepfolder.h"
 
+#include "core/export.h"
 #include "core/fileio.h"
 
 #include <QJsonDocument>
@@ -11,7 +12,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
 #include <vector>
 
 namespace gyro::app {
@@ -37,14 +37,6 @@ double lastCsvTime(const std::string& path) {
     char* end = nullptr;
     const double t = std::strtod(last.c_str(), &end);
     return end != last.c_str() && *end == ',' ? t : NAN;
-}
-
-std::vector<std::string> cells(const std::string& line) {
-    std::vector<std::string> out;
-    std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, ',');) out.push_back(cell);
-    if (!line.empty() && line.back() == ',') out.emplace_back();
-    return out;
 }
 
 QJsonObject withoutProgram(const QByteArray& bytes) {
@@ -84,7 +76,7 @@ RunCheck checkRun(const fs::path& dir, const SweepPlan& plan, std::size_t index)
         std::ifstream in(base + ".row");
         std::getline(in, header);
         std::getline(in, row);
-        const auto names = cells(header), values = cells(row);
+        const auto names = csvCells(header), values = csvCells(row);
         bool same = names.size() == values.size() && names.size() > plan.axes.size() + 1 && names[0] == "run" &&
                     values[0] == name;
         for (std::size_t a = 0; same && a < plan.axes.size(); ++a)
@@ -103,7 +95,7 @@ RunCheck checkRun(const fs::path& dir, const SweepPlan& plan, std::size_t index)
         return check;
     }
     // The row names its end time; the CSV must reach it (the column found by its name).
-    const auto names = cells(header), values = cells(row);
+    const auto names = csvCells(header), values = csvCells(row);
     const auto column = std::find(names.begin(), names.end(), "end_time");
     if (column == names.end()) {
         check.why = name + ".row has no end_time column";

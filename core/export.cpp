@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <ostream>
+#include <sstream>
 
 namespace gyro {
 
@@ -105,6 +106,14 @@ void writeCsvRow(std::ostream& out, const CsvRow& row) {
     for (std::size_t i = 1; i < row.size(); ++i) n += std::snprintf(buf + n, sizeof buf - n, ",%.15g", row[i] + 0.0);
     buf[n++] = '\n';
     out.write(buf, n);
+}
+
+std::vector<std::string> csvCells(const std::string& line) {
+    std::vector<std::string> out;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) out.push_back(cell);
+    if (!line.empty() && line.back() == ',') out.emplace_back();
+    return out;
 }
 
 }  // namespace gyro

@@ -6,6 +6,8 @@
 
 #include <array>
 #include <iosfwd>
+#include <string>
+#include <vector>
 
 namespace gyro {
 
@@ -25,5 +27,8 @@ CsvRow csvRow(const Sample& s);
 // One line, 15 significant digits a value, with the newline.
 void writeCsvRow(std::ostream& out, const CsvRow& row);
 inline void writeCsvRow(std::ostream& out, const Sample& s) { writeCsvRow(out, csvRow(s)); }
+// The cells of one line of gyrosphere's CSV files (no quoting: no cell holds a comma); a line
+// ending in a comma ends in an empty cell.
+std::vector<std::string> csvCells(const std::string& line);
 
 }  // namespace gyro

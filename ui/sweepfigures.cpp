@@ -2,6 +2,7 @@
 
 #include "figures.h"
 #include "plotpanel.h"
+#include "core/export.h"
 #include "core/parameters.h"
 
 #include <qcustomplot.h>
@@ -22,13 +23,8 @@ namespace {
 // lupdate files a tr() of a free function under its namespace, gyro::ui: so does this.
 QString tr(const char* text) { return QCoreApplication::translate("gyro::ui", text); }
 
-std::vector<std::string> split(const std::string& line) {
-    std::vector<std::string> out;
-    std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, ',');) out.push_back(cell);
-    if (!line.empty() && line.back() == ',') out.emplace_back();
-    return out;
-}
+// Half the width of the band a figure shows about a quantity with one value over the sweep.
+double constantBand(double value) { return std::max(1e-9, 0.05 * std::abs(value)); }
 
 double number(const std::string& text) {
     char* end = nullptr;
@@ -82,11 +78,11 @@ std::vector<WriteError> writeSweepFigures(const std::string& table, const std::v
     std::stringstream in(table);
     std::string line;
     std::getline(in, line);
-    const std::vector<std::string> header = split(line);
+    const std::vector<std::string> header = csvCells(line);
     std::vector<std::vector<double>> columns(header.size());
     while (std::getline(in, line)) {
         if (line.empty()) continue;
-        const auto cells = split(line);
+        const auto cells = csvCells(line);
         for (std::size_t c = 0; c < header.size(); ++c) columns[c].push_back(c < cells.size() ? number(cells[c]) : NAN);
     }
     if (axes.empty() || axes.size() > 2)
@@ -126,7 +122,7 @@ std::vector<WriteError> writeSweepFigures(const std::string& table, const std::v
             // A margin round the points; a constant quantity gets a band about its value.
             for (QCPAxis* axis : {plot.xAxis, plot.yAxis}) {
                 const QCPRange r = axis->range();
-                const double pad = r.size() > 0 ? 0.06 * r.size() : std::max(1e-9, 0.05 * std::abs(r.center()));
+                const double pad = r.size() > 0 ? 0.06 * r.size() : constantBand(r.center());
                 axis->setRange(r.lower - pad, r.upper + pad);
             }
         } else {
@@ -175,7 +171,7 @@ std::vector<WriteError> writeSweepFigures(const std::string& table, const std::v
                 if (std::isfinite(v)) lowest = std::min(lowest, v), highest = std::max(highest, v);
             if (std::isfinite(lowest)) {
                 if (!(highest - lowest > 1e-12 * std::max(1.0, std::abs(lowest)))) {
-                    const double pad = std::max(1e-9, 0.05 * std::abs(lowest));
+                    const double pad = constantBand(lowest);
                     lowest -= pad, highest += pad;
                 }
                 map->setDataRange(QCPRange(lowest, highest));
