@@ -55,241 +55,241 @@
 <context>
     <name>Parameters</name>
     <message>
-        <location filename="../core/physics/parameters.cpp" line="+31"/>
+        <location filename="../core/physics/parameters.cpp" line="+29"/>
         <source>shell mass</source>
         <translation>Masse der Schale</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>gyro case mass</source>
         <translation>Masse des Kreiselgehäuses</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>rotor mass</source>
         <translation>Masse des Rotors</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>shell principal inertia, shell frame</source>
         <translation>Hauptträgheitsmomente der Schale, Schalensystem</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>gyro case principal inertia, case frame</source>
         <translation>Hauptträgheitsmomente des Kreiselgehäuses, Gehäusesystem</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>rotor principal inertia, rotor frame</source>
         <translation>Hauptträgheitsmomente des Rotors, Rotorsystem</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <location line="+48"/>
+        <location line="+5"/>
+        <location line="+4"/>
         <source>shell radius</source>
         <translation>Radius der Schale</translation>
     </message>
     <message>
-        <location line="-47"/>
+        <location line="+1"/>
         <source>gravity</source>
         <translation>Schwerebeschleunigung</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>shell mass-centre offset, shell frame</source>
         <translation>Versatz des Massenmittelpunkts der Schale, Schalensystem</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>gyro case mass-centre offset, case frame</source>
         <translation>Versatz des Massenmittelpunkts des Kreiselgehäuses, Gehäusesystem</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>rotor mass-centre offset, case frame</source>
         <translation>Versatz des Massenmittelpunkts des Rotors, Gehäusesystem</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>static friction coefficient</source>
         <translation>Haftreibungskoeffizient</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>kinetic friction coefficient</source>
         <translation>Gleitreibungskoeffizient</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>rolling friction length</source>
         <translation>Rollreibungslänge</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>spin friction coefficient</source>
         <translation>Bohrreibungskoeffizient</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>internal drive friction</source>
         <translation>innere Reibung des Antriebs</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>rolling friction&apos;s speed at rest</source>
         <translation>Ruhegeschwindigkeit der Rollreibung</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>motor controller</source>
         <translation>Motorregler</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>velocity-error gain</source>
         <translation>Verstärkung des Geschwindigkeitsfehlers</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>nutation damping gain</source>
         <translation>Verstärkung der Nutationsdämpfung</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>initial rotor rate, relative to the case</source>
         <translation>anfängliche Rotordrehrate, relativ zum Gehäuse</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>desired shell angular velocity, floor frame</source>
         <translation>Soll-Winkelgeschwindigkeit der Schale, Bodensystem</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>desired velocity ends at</source>
         <translation>Sollgeschwindigkeit endet bei</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>kick torque, case frame</source>
         <translation>Stoß-Drehmoment, Gehäusesystem</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>kick duration</source>
         <translation>Stoßdauer</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>kick start time</source>
         <translation>Stoßbeginn</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>initial shell angular velocity, floor frame</source>
         <translation>anfängliche Winkelgeschwindigkeit der Schale, Bodensystem</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>stick/slip friction at the contact</source>
         <translation>Haft-/Gleitreibung am Kontakt</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <location line="+76"/>
+        <location line="+5"/>
+        <location line="+4"/>
         <source>rolling friction torque</source>
         <translation>Rollreibungsmoment</translation>
     </message>
     <message>
-        <location line="-75"/>
-        <location line="+77"/>
+        <location line="+1"/>
+        <location line="+4"/>
         <source>spin friction about the vertical</source>
         <translation>Bohrreibung um die Senkrechte</translation>
     </message>
     <message>
-        <location line="-76"/>
-        <location line="+78"/>
+        <location line="+1"/>
+        <location line="+4"/>
         <source>internal friction in the drive</source>
         <translation>innere Reibung im Antrieb</translation>
     </message>
     <message>
-        <location line="-63"/>
+        <location line="-150"/>
         <source>mass of the outer shell</source>
         <translation>Masse der äußeren Schale</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>mass of the gyro case (gimbal merged in)</source>
         <translation>Masse des Kreiselgehäuses (Kardanrahmen eingerechnet)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>mass of the gyro rotor</source>
         <translation>Masse des Kreiselrotors</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>principal inertia of the shell about its mass centre, shell frame a^(1)</source>
         <translation>Hauptträgheitsmomente der Schale um ihren Massenmittelpunkt, Schalensystem a^(1)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>principal inertia of the gyro case about its mass centre, case frame a^(2)</source>
         <translation>Hauptträgheitsmomente des Kreiselgehäuses um seinen Massenmittelpunkt, Gehäusesystem a^(2)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>principal inertia of the rotor about its mass centre, rotor frame a^(3); z is the spin axis</source>
         <translation>Hauptträgheitsmomente des Rotors um seinen Massenmittelpunkt, Rotorsystem a^(3); z ist die Drehachse</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+10"/>
         <source>gravity, along -a3^(0)</source>
         <translation>Schwerebeschleunigung, entlang -a3^(0)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>offset from the geometric centre to the shell&apos;s mass centre, shell frame a^(1)</source>
         <translation>Versatz vom geometrischen Mittelpunkt zum Massenmittelpunkt der Schale, Schalensystem a^(1)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>offset from the geometric centre to the gyro case&apos;s mass centre, case frame a^(2)</source>
         <translation>Versatz vom geometrischen Mittelpunkt zum Massenmittelpunkt des Kreiselgehäuses, Gehäusesystem a^(2)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>offset from the geometric centre to the rotor&apos;s mass centre, case frame a^(2)</source>
         <translation>Versatz vom geometrischen Mittelpunkt zum Massenmittelpunkt des Rotors, Gehäusesystem a^(2)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>static friction coefficient of the contact</source>
         <translation>Haftreibungskoeffizient des Kontakts</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>kinetic friction coefficient of the contact (at most mu)</source>
         <translation>Gleitreibungskoeffizient des Kontakts (höchstens mu)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>rolling friction: torque (mu_r/|r0_dot|) r0_dot x [0,0,lambda_Phi] on the shell; a large mu_r needs a larger v_eps (see v_eps)</source>
         <translation>Rollreibung: Drehmoment (mu_r/|r0_dot|) r0_dot x [0,0,lambda_Phi] auf die Schale; ein großes mu_r braucht ein größeres v_eps (siehe v_eps)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>spin friction: torque -mu_z lambda_Phi (vertical shell rate) about the vertical</source>
         <translation>Bohrreibung: Drehmoment -mu_z lambda_Phi (senkrechte Drehrate der Schale) um die Senkrechte</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>internal drive friction: torque -mu_i omega_21 on the gyro case, opposite on the shell</source>
         <translation>innere Antriebsreibung: Drehmoment -mu_i omega_21 auf das Kreiselgehäuse, entgegengesetzt auf die Schale</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>regularisation of the rolling friction at rest: |r0_dot| is taken as sqrt(|r0_dot|^2 + v_eps^2). Near rest the law damps on a time scale of about 0.017 v_eps/mu_r s; below about 1e-6 s (v_eps under about 6e-5 mu_r per s, so 6e-5 m/s at mu_r = 1) explicit steppers cannot follow it and the run stops as too stiff</source>
         <translation>Regularisierung der Rollreibung in Ruhe: |r0_dot| wird als sqrt(|r0_dot|^2 + v_eps^2) genommen. Nahe der Ruhe dämpft das Gesetz auf einer Zeitskala von etwa 0,017 v_eps/mu_r s; unter etwa 1e-6 s (v_eps unter etwa 6e-5 mu_r pro s, also 6e-5 m/s bei mu_r = 1) können explizite Integratoren ihm nicht folgen, und der Lauf endet als zu steif</translation>
     </message>
@@ -299,52 +299,52 @@
         <translation>Motorregler: keiner, Impuls (Regler 1) oder Rückführung (Regler 2)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>controller 2 gain on the shell&apos;s angular velocity error; gains act on a time scale of about 0.02/K s, and near 1000 that is too fast for the steppers (the run stops with that reason)</source>
         <translation>Verstärkung von Regler 2 auf den Fehler der Winkelgeschwindigkeit der Schale; die Verstärkungen wirken auf einer Zeitskala von etwa 0,02/K s, und nahe 1000 ist das zu schnell für die Integratoren (der Lauf endet mit diesem Grund)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>controller 2 gain damping the nutation of the inner subsystem</source>
         <translation>Verstärkung von Regler 2, die die Nutation des inneren Teilsystems dämpft</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>initial rotor rate relative to the gyro case; the nutation period is about 25/|theta_dot0| s, so near 1e4 rad/s a tight rtol (1e-14) needs more steps than a run may take and it stops as too fast</source>
         <translation>anfängliche Drehrate des Rotors relativ zum Kreiselgehäuse; die Nutationsperiode ist etwa 25/|theta_dot0| s, daher braucht nahe 1e4 rad/s eine enge rtol (1e-14) mehr Schritte, als ein Lauf machen darf, und er endet als zu schnell</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>desired shell angular velocity of controller 2 for t &lt; t_d, inertial a^(0); [0,w,0] rolls along +x at r w</source>
         <translation>Soll-Winkelgeschwindigkeit der Schale für Regler 2 bei t &lt; t_d, inertial a^(0); [0,w,0] rollt entlang +x mit r w</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>time at which controller 2&apos;s desired velocity steps to zero</source>
         <translation>Zeitpunkt, zu dem die Sollgeschwindigkeit von Regler 2 auf null springt</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>motor torque of controller 1 while the impulse lasts, case frame a^(2); over the default 0.08 s, 100 N m still runs, 300 N m spins the bodies faster than the steppers follow and the run stops</source>
         <translation>Motordrehmoment von Regler 1, solange der Impuls dauert, Gehäusesystem a^(2); über die voreingestellten 0,08 s läuft 100 N m noch, 300 N m dreht die Körper schneller, als die Integratoren folgen, und der Lauf endet</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>duration of controller 1&apos;s impulse</source>
         <translation>Dauer des Impulses von Regler 1</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>start time of controller 1&apos;s impulse</source>
         <translation>Beginn des Impulses von Regler 1</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>initial shell angular velocity, inertial; the centre starts with the matching rolling velocity</source>
         <translation>anfängliche Winkelgeschwindigkeit der Schale, inertial; der Mittelpunkt beginnt mit der passenden Rollgeschwindigkeit</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>stick/slip friction at the contact (off: frictionless contact)</source>
         <translation>Haft-/Gleitreibung am Kontakt (aus: reibungsfreier Kontakt)</translation>
     </message>
@@ -451,37 +451,37 @@
 <context>
     <name>SweepFigures</name>
     <message>
-        <location filename="../ui/plots/sweepfigures.cpp" line="+49"/>
+        <location filename="../core/files/sweeptable.cpp" line="+28"/>
         <source>end time (s)</source>
         <translation>Endzeit (s)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>final x (m)</source>
         <translation>End-x (m)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>final y (m)</source>
         <translation>End-y (m)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>peak tilt η (deg)</source>
         <translation>größte Neigung η (deg)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>relative drift of H, max |H - H(0)| / |H(0)|</source>
         <translation>relative Drift von H, max |H - H(0)| / |H(0)|</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>time slipping (s)</source>
         <translation>Zeit im Gleiten (s)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>time it comes to rest (s)</source>
         <translation>Zeitpunkt der Ruhe (s)</translation>
     </message>
@@ -489,7 +489,7 @@
 <context>
     <name>gyro::ui</name>
     <message>
-        <location line="+70"/>
+        <location filename="../ui/plots/sweepfigures.cpp" line="+114"/>
         <source> against </source>
         <translation> gegen </translation>
     </message>
@@ -1320,18 +1320,18 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::MainWindow</name>
     <message>
-        <location filename="../ui/window/mainwindow.cpp" line="+65"/>
-        <location line="+463"/>
+        <location filename="../ui/window/mainwindow.cpp" line="+64"/>
+        <location line="+461"/>
         <source>as fast as possible</source>
         <translation>so schnell wie möglich</translation>
     </message>
     <message>
-        <location line="-455"/>
+        <location line="-453"/>
         <source>gyrosphere: a gyro-driven spherical robot</source>
         <translation>gyrosphere: ein kreiselgetriebener Kugelroboter</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+25"/>
         <source>The 3D view is switched off for this run.</source>
         <translation>Die 3D-Ansicht ist für diesen Lauf abgeschaltet.</translation>
     </message>
@@ -1502,7 +1502,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Änderung von H seit dem Start %1 (relativ)</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+30"/>
         <source>Pinned: this run stays on the plots as pale curves and in the 3D view as a violet path</source>
         <translation>Angeheftet: dieser Lauf bleibt in den Diagrammen als blasse Kurven und in der 3D-Ansicht als violette Bahn</translation>
     </message>

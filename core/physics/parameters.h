@@ -63,24 +63,23 @@ using ParamField = std::variant<double Parameters::*, Vec3 Parameters::*, bool P
 
 struct ParamSpec {
     const char* name;         // as on the command line and in files
-    const char* symbol;       // as in MODEL.md
-    const char* unit;         // SI unit ("" for none)
-    ParamKind kind;
-    const char* defaultValue; // text, parsed like user input: one source for the defaults
-    double min;               // allowed range of each component
-    double max;
-    bool minExclusive;        // min itself is not allowed (masses, radius, inertias)
-    const char* description;
-    Applies applies;
-    ParamField field;
-    const char* group;        // where the GUI shows it: "controller", "mass centres", "friction", "bodies"
-    double sliderMin;         // the slider's span: the range worth exploring, inside [min, max]
-    double sliderMax;
     // For people: what the row is in a few words, with the frame of a vector ("kick torque,
-    // case frame"), and its symbol in rich text ("&mu;<sub>i</sub>"); "" for none. Filled from
-    // the words table in parameters.cpp.
+    // case frame"), and its symbol in rich text ("&mu;<sub>i</sub>"); "" for none.
     const char* words = "";
     const char* notation = "";
+    const char* symbol = "";  // as in MODEL.md
+    const char* unit = "";    // SI unit ("" for none)
+    ParamKind kind = ParamKind::Scalar;
+    const char* defaultValue = "";  // text, parsed like user input: one source for the defaults
+    double min = 0;           // allowed range of each component
+    double max = 0;
+    bool minExclusive = false;  // min itself is not allowed (masses, radius, inertias)
+    Applies applies = Applies::Live;
+    ParamField field;
+    const char* group = "";   // where the GUI shows it: "controller", "mass centres", "friction", "bodies"
+    double sliderMin = 0;     // the slider's span: the range worth exploring, inside [min, max]
+    double sliderMax = 0;
+    const char* description = "";
 };
 
 // Bad input: names the field, the value and what is allowed.
