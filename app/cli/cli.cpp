@@ -37,7 +37,7 @@ std::string presetList() {
 }
 
 // "K1=0.5:2.0:7" (7 values from 0.5 to 2.0) or "mu_i=0.05,0.2".
-CommandLine::SweepAxis parseSweep(const std::string& text) {
+SweepAxis parseSweep(const std::string& text) {
     const auto eq = text.find('=');
     const std::string name = text.substr(0, eq);
     const std::string where = "option --sweep '" + text + "'";
@@ -52,7 +52,7 @@ CommandLine::SweepAxis parseSweep(const std::string& text) {
     if (spec->kind != ParamKind::Scalar)
         throw InputError(where + ": " + name + " is not a single number; a sweep varies one scalar parameter");
     const std::string rest = text.substr(eq + 1);
-    CommandLine::SweepAxis axis{name, {}};
+    SweepAxis axis{name, {}};
     const auto number = [&](const std::string& t) {
         Parameters scratch = Parameters::defaults();
         try {
@@ -401,6 +401,14 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
     return cl;
 }
 
+SweepPlan planOf(const CommandLine& cl) {
+    return gridPlan(cl.preset->name, cl.parameters, cl.settings, cl.runDuration, cl.sweep);
+}
+
+namespace {
+const std::string& runDefault(const char* name) { return findRunSetting(name)->defaultValue; }
+}  // namespace
+
 std::string helpText() {
     std::ostringstream o;
     o << "gyrosphere: real-time simulator of a spherical rolling robot driven by a gyro inside its shell\n\n"
@@ -424,10 +432,11 @@ std::string helpText() {
          "  --preset NAME      " << presetList() << " (default case2)\n"
          "  --duration S       simulated time in s (default: the preset's: 10 s, 70 s for case3)\n"
          "  --set NAME=VALUE   change one parameter; vectors and diagonals as x,y,z; repeatable\n"
-         "  --stepper NAME     " << allowedText(*findRunSetting("stepper")) << " (default dopri5)\n"
-         "  --rtol X, --atol X tolerances of the adaptive steppers (default 1e-10, 1e-12)\n"
-         "  --dt S             rk4's fixed step; the adaptive steppers' first trial step (default 1e-3)\n"
-         "  --sample-dt S      sample interval of the exports (default 0.01)\n"
+         "  --stepper NAME     " << allowedText(*findRunSetting("stepper")) << " (default " << runDefault("stepper") << ")\n"
+         "  --rtol X, --atol X tolerances of the adaptive steppers (default " << runDefault("rtol") << ", "
+      << runDefault("atol") << ")\n"
+         "  --dt S             rk4's fixed step; the adaptive steppers' first trial step (default " << runDefault("dt") << ")\n"
+         "  --sample-dt S      sample interval of the exports (default " << runDefault("sample_dt") << ")\n"
          "  --csv FILE         one row per sample, SI units, vectors in inertial components\n"
          "  --summary FILE     JSON: parameters, stepper, counts, events, wall time, final state, drifts\n"
          "  --run-for S        window: run S simulated seconds at full speed, then pause\n"
@@ -490,7 +499,7 @@ std::string parameterListText() {
     o << line;
     for (const auto& spec : runSettingTable()) {
         std::snprintf(line, sizeof line, "%-18s %-12s %-10s %-22s %-8s %s\n", spec.name, spec.option, spec.unit,
-                      spec.defaultValue, "", allowedText(spec).c_str());
+                      spec.defaultValue.c_str(), "", allowedText(spec).c_str());
         o << line;
         o << std::string(73, ' ') << spec.description << "\n";
     }

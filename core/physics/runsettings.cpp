@@ -8,21 +8,24 @@ namespace gyro {
 
 namespace {
 
-// name, option, unit, default, min, max, minExclusive, maxExclusive, description. The ranges are
-// what the steppers integrate in bounded time (measured; docs/reference/parameter-table.md prints this table).
+const SimulationSettings kDefaults{};
+
+// name, option, unit, default, min, max, minExclusive, maxExclusive, description. The defaults are
+// SimulationSettings{}'s, the one place they are set. The ranges are what the steppers integrate in
+// bounded time (measured; docs/reference/parameter-table.md prints this table).
 const std::vector<RunSettingSpec> kRunTable = {
-    {"stepper", "--stepper", "", "dopri5", 0, 0, false, false,
+    {"stepper", "--stepper", "", stepperName(kDefaults.integrator.stepper), 0, 0, false, false,
      "odeint stepper: dopri5, rkck54, rkf78 and bulirsch_stoer adapt their step to rtol and atol; rk4 takes the "
      "fixed step dt"},
-    {"rtol", "--rtol", "", "1e-10", 1e-14, 1e-3, false, false,
+    {"rtol", "--rtol", "", formatNumber(kDefaults.integrator.rtol), 1e-14, 1e-3, false, false,
      "relative tolerance of the adaptive steppers; above 1e-3 case1's tilt comes out wrong by a factor of 3, "
      "below 1e-14 the results no longer change while the cost grows (case3: 0.08 s of wall time at 1e-10, 0.5 s at 1e-14)"},
-    {"atol", "--atol", "", "1e-12", 1e-16, 1e-3, false, false,
+    {"atol", "--atol", "", formatNumber(kDefaults.integrator.atol), 1e-16, 1e-3, false, false,
      "absolute tolerance of the adaptive steppers (same bounds, one hundredth below rtol's)"},
-    {"dt", "--dt", "s", "0.001", 1e-4, 0.02, false, false,
+    {"dt", "--dt", "s", formatNumber(kDefaults.integrator.dt), 1e-4, 0.02, false, false,
      "rk4's fixed step; the adaptive steppers' first trial step. Above 0.02 s rk4 loses the nutation at the "
      "default rotor rate; its period is about 25/theta_dot0 s, so take dt below a tenth of it"},
-    {"sample_dt", "--sample-dt", "s", "0.01", 1e-4, 100, false, false,
+    {"sample_dt", "--sample-dt", "s", formatNumber(kDefaults.sampleInterval), 1e-4, 100, false, false,
      "interval of the samples the exports and plots get, at exact multiples of it"},
     {"duration", "--duration", "s", "preset's", 0, 1e6, false, false,
      "simulated time a headless run covers (default: the preset's: 10 s, 70 s for case3); case3 takes about "

@@ -17,7 +17,7 @@ struct RunSettingSpec {
     const char* name;          // as in files and messages: "rtol", "sample_dt"
     const char* option;        // on the command line: "--rtol"
     const char* unit;          // SI unit ("" for none)
-    const char* defaultValue;  // text, as the user would give it
+    std::string defaultValue;  // text, as the user would give it: SimulationSettings{}'s, or "preset's"
     double min;                // allowed range (a number row; the stepper row has none)
     double max;
     bool minExclusive;
