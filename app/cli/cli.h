@@ -5,6 +5,7 @@
 #include "core/files/presets.h"
 #include "core/physics/session.h"
 #include "core/physics/simulation.h"
+#include "sweepplan.h"
 #include "videooptions.h"
 
 #include <memory>
@@ -13,10 +14,6 @@
 #include <vector>
 
 namespace gyro::app {
-
-// Most runs one sweep may have (the product of its axes' value counts); counted before any run
-// is planned, so that a sweep past it is refused at once.
-constexpr long kMaxSweepRuns = 10000;
 
 struct CommandLine {
     bool headless = false;
@@ -47,10 +44,6 @@ struct CommandLine {
     std::vector<std::pair<std::string, std::string>> options;
 
     // Filled by resolve() for a sweep: each axis's parameter and values, in the given order.
-    struct SweepAxis {
-        std::string name;
-        std::vector<double> values;
-    };
     std::vector<SweepAxis> sweep;
     std::optional<Session> session;  // read from sessionPath
     std::shared_ptr<Preset> loadedSet;  // read from paramsPath
@@ -65,6 +58,9 @@ struct CommandLine {
 // Parses and checks everything (and reads --session and --params files); throws InputError
 // naming the option or parameter (or the place in the file), the value and what is allowed.
 CommandLine parseCommandLine(const std::vector<std::string>& args);
+
+// The plan of the command line's sweep (gridPlan of its run and --sweep axes).
+SweepPlan planOf(const CommandLine& cl);
 
 std::string helpText();
 std::string parameterListText();

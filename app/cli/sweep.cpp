@@ -1,6 +1,7 @@
 #include "sweep.h"
 
 #include "headless.h"
+#include "runstats.h"
 #include "joblist.h"
 #include "sweepfolder.h"
 #include "windowlibrary.h"
@@ -15,6 +16,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -60,52 +62,10 @@ std::string clock(double seconds) {
 
 }  // namespace
 
-void HeadlineMeter::add(const Sample& s) {
-    if (m_first) {
-        m_H0 = s.diagnostics.angularMomentum;
-        m_first = false;
-    }
-    m_h.finalX = s.x[idx::r0];
-    m_h.finalY = s.x[idx::r0 + 1];
-    m_h.endTime = s.t;
-    m_h.peakEta = std::max(m_h.peakEta, s.diagnostics.tilt);
-    m_precession.add(s.t, s.diagnostics.spinAxis, precessionRateEstimate(m_params, s.diagnostics));
-    const double h0 = m_H0.norm();
-    const double drift = (s.diagnostics.angularMomentum - m_H0).norm();
-    m_h.hDriftRelative = std::max(m_h.hDriftRelative, h0 > 0 ? drift / h0 : drift);
-    if (vec3At(s.x, idx::v).norm() >= kRestSpeed) {
-        m_lastMoving = s.t;
-        m_everMoving = true;
-    }
-}
-
-RunHeadline HeadlineMeter::finish(const Simulation& sim) const {
-    RunHeadline h = m_h;
-    h.status = sim.status() == RunStatus::Running ? RunStatus::Finished : sim.status();
-    if (h.status != RunStatus::Finished) h.endTime = sim.endTime();  // else the last sample's time
-    // At rest at the end: it stopped after the last moving sample (or never moved).
-    const bool restingAtEnd = m_lastMoving < m_h.endTime || !m_everMoving;
-    h.stopTime = restingAtEnd ? (m_everMoving ? m_lastMoving : 0.0) : NAN;
-    double slipStart = NAN;
-    h.slipTime = 0;
-    for (const Event& e : sim.events()) {
-        if (e.kind == EventKind::StickToSlip) slipStart = e.t;
-        if (e.kind == EventKind::SlipToStick && std::isfinite(slipStart)) {
-            h.slipTime += e.t - slipStart;
-            slipStart = NAN;
-        }
-    }
-    if (std::isfinite(slipStart)) h.slipTime += h.endTime - slipStart;
-    h.precessionRate = m_precession.measuredRate();
-    h.precessionRateEstimate = m_precession.estimatedRate();
-    return h;
-}
-
-std::string sweepTableHeader(const std::vector<CommandLine::SweepAxis>& axes) {
+std::string sweepTableHeader(const std::vector<SweepAxis>& axes) {
     std::string header = "run";
     for (const auto& axis : axes) header += "," + axis.name;
-    header += ",status,end_time,final_x,final_y,peak_eta,H_drift_relative,slip_time,stop_time,precession_rate,"
-              "precession_rate_estimate,wall_time_s";
+    for (const SweepColumn& column : sweepColumns()) header.append(",").append(column.name);
     return header;
 }
 
@@ -115,13 +75,23 @@ int runSweep(const CommandLine& cl, std::ostream& out, std::ostream& err) {
     return runPlan(plan, SweepOptions{cl.outDir, cl.jobs, cl.resume, cl.shard, cl.shards, cl.figuresDir}, out, err);
 }
 
-int runPlan(const SweepPlan& plan, const SweepOptions& options, std::ostream& out, std::ostream& err) {
+namespace {
+
+//---- the folder: what it holds of this sweep, and the runs this invocation is for ----
+
+struct FolderState {
+    std::vector<std::size_t> mine;   // the runs of this invocation: a slice of the plan, or all of it
+    std::vector<Outcome> outcomes;   // one per run of the plan
+    std::size_t keptRuns = 0;        // finished before, kept
+    std::vector<std::string> stale;  // .part files of this invocation's runs (or of sweep.csv)
+};
+
+// Makes the folder, refuses another sweep's files, and with --resume (and for a slice, whose
+// folder the other slices share) keeps this sweep's finished runs; writes plan.json if missing.
+FolderState surveyFolder(const SweepPlan& plan, const SweepOptions& options, const std::string& header) {
     namespace fs = std::filesystem;
     const auto& runs = plan.runs;
-    const std::string header = sweepTableHeader(plan.axes);
     const bool sliced = options.shards > 0;
-
-    // Only now, with every run allowed, the folder.
     std::error_code ec;
     fs::create_directories(options.outDir, ec);
     if (ec || !fs::is_directory(options.outDir))
@@ -129,19 +99,17 @@ int runPlan(const SweepPlan& plan, const SweepOptions& options, std::ostream& ou
     const fs::path dir(options.outDir);
     const std::string table = (dir / "sweep.csv").string();
 
-    // The runs this invocation is for: a slice of the plan, or all of it.
-    std::vector<std::size_t> mine = sliced ? shardRuns(runs.size(), options.shard, options.shards) : shardRuns(runs.size(), 1, 1);
+    FolderState state;
+    state.mine = sliced ? shardRuns(runs.size(), options.shard, options.shards) : shardRuns(runs.size(), 1, 1);
     std::vector<bool> isMine(runs.size(), false);
-    for (std::size_t i : mine) isMine[i] = true;
+    for (std::size_t i : state.mine) isMine[i] = true;
 
-    // What the folder holds already: another sweep's files are refused; with --resume (and for
-    // a slice, whose folder the other slices share), this sweep's finished runs are kept.
-    std::vector<std::string> found, stale;
+    std::vector<std::string> found;
     for (const auto& entry : fs::directory_iterator(dir, ec)) {
         const std::string name = entry.path().filename().string();
         const auto partOf = name.size() > 5 && name.ends_with(".part") ? sweepFileIndex(name.substr(0, name.size() - 5)) : std::nullopt;
         if (partOf && (*partOf < 0 ? !sliced : *partOf < static_cast<long>(runs.size()) && isMine[static_cast<std::size_t>(*partOf)]))
-            stale.push_back(entry.path().string());
+            state.stale.push_back(entry.path().string());
         else if (sweepFileIndex(name))
             found.push_back(name);
     }
@@ -153,8 +121,7 @@ int runPlan(const SweepPlan& plan, const SweepOptions& options, std::ostream& ou
     const auto another = [&](const std::string& why) {
         throw InputError(where + "holds another sweep's files (" + why + "): give another folder");
     };
-    std::vector<Outcome> outcomes(runs.size());
-    std::size_t keptRuns = 0;
+    state.outcomes.resize(runs.size());
     if (!found.empty()) {
         if (fs::exists(table)) {
             std::string line;
@@ -175,42 +142,140 @@ int runPlan(const SweepPlan& plan, const SweepOptions& options, std::ostream& ou
             if (check.state == RunCheck::Foreign) another(check.why);
             if (check.state != RunCheck::Complete) continue;
             if (check.header != header) another(runName(i) + ".row has the columns " + check.header);
-            Outcome& o = outcomes[i];
+            Outcome& o = state.outcomes[i];
             o.done = o.kept = true;
             o.row = check.row;
-            ++keptRuns;
+            ++state.keptRuns;
         }
     }
     const std::optional<bool> planned = folderHoldsPlan(dir, plan);
     if (planned && !*planned) another("plan.json is the plan of another sweep");
     if (!planned) writePlan(dir, plan);
+    return state;
+}
 
-    // Each run to do is this process's once it holds the run's lock; a run another live process
-    // holds (the same slice started twice, a task resubmitted) is left to it. Only then are the
-    // .part files of a killed run removed: never those of a live owner.
-    RunLocks locks(dir);
+// Each run to do is this process's once it holds the run's lock; a run another live process
+// holds (the same slice started twice, a task resubmitted) is left to it. Only then are the
+// .part files of a killed run removed: never those of a live owner. Returns the runs left to
+// others, with their owners.
+std::vector<std::pair<std::size_t, std::string>> claimRuns(const SweepPlan& plan, const std::filesystem::path& dir,
+                                                           const std::string& header, RunLocks& locks, FolderState& state) {
+    namespace fs = std::filesystem;
     std::vector<std::pair<std::size_t, std::string>> leftToOthers;  // run, its owner
-    for (const std::size_t i : mine) {
-        if (outcomes[i].kept) continue;
+    for (const std::size_t i : state.mine) {
+        if (state.outcomes[i].kept) continue;
         if (std::string owner = locks.take(i); !owner.empty()) {
             leftToOthers.emplace_back(i, std::move(owner));
-            outcomes[i].elsewhere = true;
+            state.outcomes[i].elsewhere = true;
             continue;
         }
-        // Finished by its owner between the look above and the lock: kept.
+        // Finished by its owner between the survey and the lock: kept.
         if (const RunCheck again = checkRun(dir, plan, i); again.state == RunCheck::Complete && again.header == header) {
-            Outcome& o = outcomes[i];
+            Outcome& o = state.outcomes[i];
             o.done = o.kept = true;
             o.row = again.row;
-            ++keptRuns;
+            ++state.keptRuns;
             locks.release(i);
         }
     }
-    for (const std::string& path : stale) {
-        const auto index = sweepFileIndex(fs::path(path).filename().string().substr(0, fs::path(path).filename().string().size() - 5));
-        const bool held = index && *index >= 0 && !outcomes[static_cast<std::size_t>(*index)].elsewhere;
+    for (const std::string& path : state.stale) {
+        const std::string name = fs::path(path).filename().string();
+        const auto index = sweepFileIndex(name.substr(0, name.size() - 5));
+        const bool held = index && *index >= 0 && !state.outcomes[static_cast<std::size_t>(*index)].elsewhere;
         if (held || (index && *index < 0 && leftToOthers.empty())) removeAbandonedTemporary(path);  // left by a sweep that was killed
     }
+    return leftToOthers;
+}
+
+//---- one run: its CSV, its session, its row ----
+
+// Runs run i of the plan into dir (run-NNN.csv, .session.json, .row) and fills its outcome's
+// row; false when it was interrupted (its unfinished CSV removed) or a file failed (o.error).
+bool runOneOfPlan(const SweepPlan& plan, std::size_t i, const std::filesystem::path& dir, const std::string& header,
+                  Outcome& o) {
+    const auto runStart = std::chrono::steady_clock::now();
+    const std::string base = (dir / runName(i)).string();
+    const SweepRun& run = plan.runs[i];
+    ReplacingFile csv;
+    if (!csv.open(base + ".csv", &o.error)) return false;
+    csv.stream() << csvHeader() << '\n';
+    RunMeter meter(run.parameters);
+    Simulation sim(run.parameters, plan.settings);
+    const auto sink = [&](const Sample& s) {
+        writeCsvRow(csv.stream(), s);
+        meter.add(s);
+    };
+    // In slices, to answer Ctrl+C; the steps are those of one uninterrupted run.
+    for (double t = 0; t < plan.duration && !g_interrupted && sim.status() == RunStatus::Running;) {
+        t = std::min(plan.duration, t + 0.5);
+        sim.advanceTo(t, sink, false);
+    }
+    if (g_interrupted) return false;  // the unfinished CSV goes with csv
+    RunHeadline headline = meter.finish(sim).headline;
+    headline.wallTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - runStart).count();
+    std::string row = runName(i);
+    for (double v : run.values) row.append(",").append(formatNumber(v));
+    for (const SweepColumn& column : sweepColumns()) row.append(",").append(column.cell(headline));
+    // The CSV, then the session, then the row: a row always has both files whole.
+    if (!csv.commit(&o.error) ||
+        !writeFileAtomically(QString::fromStdString(base + ".session.json"), runSessionJson(plan, i), &o.error) ||
+        !writeFileAtomically(QString::fromStdString(base + ".row"), QByteArray::fromStdString(header + "\n" + row + "\n"),
+                             &o.error)) {
+        o.error.message = "cannot write the files of " + runName(i) + ": " + o.error.message;
+        return false;
+    }
+    o.row = std::move(row);
+    return true;
+}
+
+// Runs work() on `workers` threads while a heartbeat renews the locks held; SIGINT and SIGTERM
+// set g_interrupted meanwhile.
+void runWorkers(std::size_t workers, RunLocks& locks, const std::function<void()>& work) {
+    g_interrupted = 0;
+    struct sigaction action {}, previousInt {}, previousTerm {};
+    action.sa_handler = onInterrupt;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &previousInt);
+    sigaction(SIGTERM, &action, &previousTerm);
+    std::mutex beatMutex;
+    std::condition_variable beatWake;
+    bool allDone = false;
+    std::thread heartbeat([&] {
+        std::unique_lock lock(beatMutex);
+        while (!beatWake.wait_for(lock, std::chrono::seconds(kLockHeartbeatSeconds), [&] { return allDone; }))
+            locks.renewHeartbeats();
+    });
+    std::vector<std::thread> pool;
+    for (std::size_t w = 0; w < workers; ++w) pool.emplace_back(work);
+    for (auto& t : pool) t.join();
+    {
+        std::lock_guard lock(beatMutex);
+        allDone = true;
+    }
+    beatWake.notify_all();
+    heartbeat.join();
+    sigaction(SIGINT, &previousInt, nullptr);
+    sigaction(SIGTERM, &previousTerm, nullptr);
+}
+
+}  // namespace
+
+//---- the plan's runs ----
+
+int runPlan(const SweepPlan& plan, const SweepOptions& options, std::ostream& out, std::ostream& err) {
+    namespace fs = std::filesystem;
+    const auto& runs = plan.runs;
+    const std::string header = sweepTableHeader(plan.axes);
+    const bool sliced = options.shards > 0;
+    // Only now, with every run allowed, the folder.
+    FolderState state = surveyFolder(plan, options, header);
+    const fs::path dir(options.outDir);
+    const std::string table = (dir / "sweep.csv").string();
+    const std::vector<std::size_t>& mine = state.mine;
+    std::vector<Outcome>& outcomes = state.outcomes;
+    RunLocks locks(dir);
+    const auto leftToOthers = claimRuns(plan, dir, header, locks, state);
+    const std::size_t keptRuns = state.keptRuns;
 
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     const std::size_t toRun = mine.size() - keptRuns - leftToOthers.size();
@@ -223,12 +288,6 @@ int runPlan(const SweepPlan& plan, const SweepOptions& options, std::ostream& ou
     out << "\n";
     out.flush();
 
-    g_interrupted = 0;
-    struct sigaction action {}, previousInt {}, previousTerm {};
-    action.sa_handler = onInterrupt;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, &previousInt);
-    sigaction(SIGTERM, &action, &previousTerm);
     std::atomic<std::size_t> nextJob{0};
     std::mutex progressMutex;  // guards finished, the table and its error
     std::size_t finished = keptRuns;
@@ -266,89 +325,29 @@ int runPlan(const SweepPlan& plan, const SweepOptions& options, std::ostream& ou
         }
         std::fflush(stderr);
     };
-    const auto headlineRow = [&](std::size_t i, const RunHeadline& h, double wall) {
-        std::string row = runName(i);
-        for (double v : runs[i].values) row.append(",").append(formatNumber(v));
-        char line[512];
-        std::snprintf(line, sizeof line, ",%s,%.15g,%.15g,%.15g,%.15g,%.6g,%.15g,", runStatusName(h.status), h.endTime,
-                      h.finalX + 0.0, h.finalY + 0.0, h.peakEta, h.hDriftRelative, h.slipTime);
-        char stop[32] = "";
-        if (std::isfinite(h.stopTime)) std::snprintf(stop, sizeof stop, "%.12g", h.stopTime);
-        const auto orEmpty = [](double v) { return std::isfinite(v) ? formatNumber(v) : std::string(); };
-        return row + line + stop + "," + orEmpty(h.precessionRate) + "," + orEmpty(h.precessionRateEstimate) + "," +
-               formatNumber(wall);
-    };
-
-    const auto work = [&] {
+    runWorkers(workers, locks, [&] {
         for (std::size_t n = nextJob++; n < mine.size() && !g_interrupted; n = nextJob++) {
             const std::size_t i = mine[n];
             Outcome& o = outcomes[i];
             if (o.kept || o.elsewhere) continue;
-            const auto runStart = std::chrono::steady_clock::now();
-            const std::string base = (dir / runName(i)).string();
-            ReplacingFile csv;
-            if (!csv.open(base + ".csv", &o.error)) continue;
-            csv.stream() << csvHeader() << '\n';
-            HeadlineMeter meter(runs[i].parameters);
-            Simulation sim(runs[i].parameters, plan.settings);
-            const auto sink = [&](const Sample& s) {
-                writeCsvRow(csv.stream(), s);
-                meter.add(s);
-            };
-            // In slices, to answer Ctrl+C; the steps are those of one uninterrupted run.
-            for (double t = 0; t < plan.duration && !g_interrupted && sim.status() == RunStatus::Running;) {
-                t = std::min(plan.duration, t + 0.5);
-                sim.advanceTo(t, sink, false);
-            }
-            if (g_interrupted) break;  // the unfinished CSV goes with csv
-            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - runStart).count();
-            const std::string row = headlineRow(i, meter.finish(sim), wall);
-            // The CSV, then the session, then the row: a row always has both files whole.
-            if (!csv.commit(&o.error) ||
-                !writeFileAtomically(QString::fromStdString(base + ".session.json"), runSessionJson(plan, i), &o.error) ||
-                !writeFileAtomically(QString::fromStdString(base + ".row"), QByteArray::fromStdString(header + "\n" + row + "\n"),
-                                     &o.error)) {
-                o.error.message = "cannot write the files of " + runName(i) + ": " + o.error.message;
+            if (!runOneOfPlan(plan, i, dir, header, o)) {
+                if (g_interrupted) break;
                 continue;
             }
             std::lock_guard lock(progressMutex);
-            o.row = row;
             o.done = true;
             ++finished;
             if (!sliced && leftToOthers.empty()) writeTable();
             report(i);
             locks.release(i);
         }
-    };
-    // The heartbeat of the locks held, while the runs go on.
-    std::mutex beatMutex;
-    std::condition_variable beatWake;
-    bool allDone = false;
-    std::thread heartbeat([&] {
-        std::unique_lock lock(beatMutex);
-        while (!beatWake.wait_for(lock, std::chrono::seconds(kLockHeartbeatSeconds), [&] { return allDone; }))
-            locks.renewHeartbeats();
     });
-    std::vector<std::thread> pool;
-    for (std::size_t w = 0; w < workers; ++w) pool.emplace_back(work);
-    for (auto& t : pool) t.join();
-    {
-        std::lock_guard lock(beatMutex);
-        allDone = true;
-    }
-    beatWake.notify_all();
-    heartbeat.join();
-    sigaction(SIGINT, &previousInt, nullptr);
-    sigaction(SIGTERM, &previousTerm, nullptr);
     if (terminal) std::fprintf(stderr, "\n");
 
-    int failure = kExitOk;
-    const auto failed = [&](const WriteError& e) {
-        err << "gyrosphere: error: " << e.message << "\n";
-        failure = e.machine ? kExitIoFailure : std::max(failure, kExitBadInput);
-    };
+    //---- the end: sweep.csv, the report, the figures ----
+    ExitCode exit(err);
     for (const Outcome& o : outcomes)
-        if (!o.error.message.empty()) failed(o.error);
+        if (!o.error.message.empty()) exit.failed("", o.error);
     if (!leftToOthers.empty()) {
         // sweep.csv is left to the owner of the other runs, or to --merge once they are done.
         err << "gyrosphere: " << leftToOthers.size() << (leftToOthers.size() == 1 ? " run is" : " runs are")
@@ -362,22 +361,21 @@ int runPlan(const SweepPlan& plan, const SweepOptions& options, std::ostream& ou
             << " gathers them\n";
     } else if (!sliced) {
         writeTable();  // also when every run was kept, or none finished
-        if (!tableError.message.empty()) failed(WriteError{"option --out-dir: " + tableError.message, tableError.machine});
+        if (!tableError.message.empty()) exit.failed("option --out-dir", tableError);
         out << "sweep: " << finished << " of " << runs.size() << " runs finished in " << clock(elapsed()) << "; " << table << "\n";
     } else {
         out << "sweep: slice " << options.shard << " of " << options.shards << ": " << finished << " of " << mine.size()
             << " runs finished in " << clock(elapsed()) << "; --merge " << options.outDir << " gathers the slices\n";
     }
-    if (failure == kExitOk && !leftToOthers.empty()) return kExitStoppedEarly;
-    if (failure == kExitOk && !g_interrupted && !options.figuresDir.empty())
-        for (const WriteError& e : drawSweepFigures(tableText(), plan, options.figuresDir)) failed(e);
-    if (failure != kExitOk) return failure;
-    if (g_interrupted) {
+    if (exit.ok() && !leftToOthers.empty()) return kExitStoppedEarly;
+    if (exit.ok() && !g_interrupted && !options.figuresDir.empty())
+        for (const WriteError& e : drawSweepFigures(tableText(), plan, options.figuresDir)) exit.failed("", e);
+    if (exit.ok() && g_interrupted) {
         err << "gyrosphere: the sweep was interrupted: the " << finished
             << " finished runs are kept, the others were not written; --resume finishes it\n";
-        return kExitStoppedEarly;
+        exit.stoppedEarly();
     }
-    return kExitOk;
+    return exit.code();
 }
 
 std::vector<WriteError> drawSweepFigures(const std::string& table, const SweepPlan& plan, const std::string& dir) {

@@ -15,20 +15,26 @@ namespace gyro::app {
 namespace fs = std::filesystem;
 
 int runMerge(const CommandLine& cl, std::ostream& out, std::ostream& err) {
-    const fs::path dir(cl.mergeDir);
-    const std::string where = "option --merge: '" + cl.mergeDir + "'";
+    std::optional<SweepPlan> given;
+    if (!cl.sweep.empty()) given = planOf(cl);
+    return mergeSweep(cl.mergeDir, given, SweepOptions{cl.mergeDir, cl.jobs, cl.resume, 0, 0, cl.figuresDir}, out, err);
+}
+
+int mergeSweep(const std::string& folder, const std::optional<SweepPlan>& given, const SweepOptions& options, std::ostream& out,
+               std::ostream& err) {
+    const fs::path dir(folder);
+    const std::string where = "option --merge: '" + folder + "'";
     if (!fs::is_directory(dir)) throw InputError(where + " is not a folder");
     std::optional<SweepPlan> plan = folderPlan(dir);
-    if (!cl.sweep.empty()) {
-        const SweepPlan given = planOf(cl);
-        if (plan && !*folderHoldsPlan(dir, given))
+    if (given) {
+        if (plan && !*folderHoldsPlan(dir, *given))
             throw InputError(where + " holds another sweep: its plan.json is not the sweep of the options given");
         if (!plan) plan = given;
     }
     if (!plan)
         throw InputError(where + " has no plan.json, so it is no sweep's folder (--sweep, --shard and --emit-jobs "
                                  "write one)");
-    if (cl.resume) return runPlan(*plan, SweepOptions{cl.mergeDir, cl.jobs, true, 0, 0, cl.figuresDir}, out, err);
+    if (options.resume) return runPlan(*plan, SweepOptions{folder, options.jobs, true, 0, 0, options.figuresDir}, out, err);
 
     const auto another = [&](const std::string& why) {
         throw InputError(where + " holds another sweep's files (" + why + "): they are not merged");
@@ -61,22 +67,21 @@ int runMerge(const CommandLine& cl, std::ostream& out, std::ostream& err) {
     const std::string tablePath = (dir / "sweep.csv").string();
     WriteError error;
     if (!writeFileAtomically(QString::fromStdString(tablePath), QByteArray::fromStdString(table), &error)) {
-        err << "gyrosphere: error: option --merge: " << error.message << "\n";
-        return error.machine ? kExitIoFailure : kExitBadInput;
+        ExitCode exit(err);
+        exit.failed("option --merge", error);
+        return exit.code();
     }
     out << "gyrosphere merge: " << complete << " of " << plan->runs.size() << " runs complete; " << tablePath << "\n";
-    int code = kExitOk;
-    for (const WriteError& e : cl.figuresDir.empty() ? std::vector<WriteError>{} : drawSweepFigures(table, *plan, cl.figuresDir)) {
-        err << "gyrosphere: error: " << e.message << "\n";
-        code = e.machine ? kExitIoFailure : std::max(code, kExitBadInput);
-    }
-    if (code != kExitOk) return code;
+    ExitCode exit(err);
+    for (const WriteError& e : options.figuresDir.empty() ? std::vector<WriteError>{} : drawSweepFigures(table, *plan, options.figuresDir))
+        exit.failed("", e);
+    if (!exit.ok()) return exit.code();
     if (notComplete.empty()) return kExitOk;
     err << "gyrosphere: error: " << notComplete.size() << " of " << plan->runs.size() << " runs are not complete:\n";
     for (std::size_t k = 0; k < notComplete.size() && k < 20; ++k) err << "  " << notComplete[k] << "\n";
     if (notComplete.size() > 20) err << "  ... and " << notComplete.size() - 20 << " more\n";
     err << "sweep.csv lists the " << complete << " complete runs; run the others again with: gyrosphere --headless --merge "
-        << shellWord(cl.mergeDir) << " --resume\n";
+        << shellWord(folder) << " --resume\n";
     return kExitStoppedEarly;
 }
 

@@ -3,8 +3,11 @@
 #pragma once
 
 #include "cli.h"
+#include "sweep.h"
 
 #include <iosfwd>
+#include <optional>
+#include <string>
 
 namespace gyro::app {
 
@@ -12,5 +15,9 @@ namespace gyro::app {
 // are listed, and sweep.csv holds the complete ones); 2 when the folder holds another sweep's
 // files. With --resume the missing runs are run first (--jobs at a time).
 int runMerge(const CommandLine& cl, std::ostream& out, std::ostream& err);
+// The same for a folder: `given`, when there is one, must be the folder's plan (or is taken as
+// it when the folder has none); options.resume, jobs and figuresDir apply.
+int mergeSweep(const std::string& folder, const std::optional<SweepPlan>& given, const SweepOptions& options, std::ostream& out,
+               std::ostream& err);
 
 }  // namespace gyro::app

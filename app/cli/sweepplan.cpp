@@ -15,8 +15,10 @@ namespace {
 constexpr const char* kPlanFormat = "gyrosphere sweep plan";
 constexpr int kPlanFormatVersion = 1;
 
-SweepPlan makePlan(std::string presetName, const Parameters& base, const SimulationSettings& settings, double duration,
-                   std::vector<CommandLine::SweepAxis> axes) {
+}  // namespace
+
+SweepPlan gridPlan(std::string presetName, const Parameters& base, const SimulationSettings& settings, double duration,
+                   std::vector<SweepAxis> axes) {
     SweepPlan plan{std::move(presetName), base, settings, duration, std::move(axes), {}};
     plan.runs.assign(1, SweepRun{"", base, {}});
     for (const auto& axis : plan.axes) {
@@ -45,6 +47,8 @@ SweepPlan makePlan(std::string presetName, const Parameters& base, const Simulat
     return plan;
 }
 
+namespace {
+
 // A session's object without the version of the program that wrote it.
 QJsonObject withoutProgram(QJsonObject o) {
     o.remove("program");
@@ -57,10 +61,6 @@ std::string runName(std::size_t index) {
     char name[32];
     std::snprintf(name, sizeof name, "run-%03zu", index + 1);
     return name;
-}
-
-SweepPlan planOf(const CommandLine& cl) {
-    return makePlan(cl.preset->name, cl.parameters, cl.settings, cl.runDuration, cl.sweep);
 }
 
 QByteArray runSessionJson(const SweepPlan& plan, std::size_t index) {
@@ -122,7 +122,7 @@ SweepPlan planFromJson(const QByteArray& bytes, const std::string& where) {
     } catch (const InputError& e) {
         bad(std::string("\"base\": ") + e.what());
     }
-    std::vector<CommandLine::SweepAxis> axes;
+    std::vector<SweepAxis> axes;
     const QJsonArray axesJson = o["axes"].toArray();
     for (int a = 0; a < axesJson.size(); ++a) {
         const std::string key = "\"axes\"[" + std::to_string(a) + "]";
@@ -130,7 +130,7 @@ SweepPlan planFromJson(const QByteArray& bytes, const std::string& where) {
         const std::string name = axis["name"].toString().toStdString();
         const ParamSpec* spec = findParameter(name);
         if (spec == nullptr || spec->kind != ParamKind::Scalar) bad(key + ": '" + name + "' is not a scalar parameter");
-        CommandLine::SweepAxis read{name, {}};
+        SweepAxis read{name, {}};
         for (const QJsonValue& v : axis["values"].toArray()) {
             if (!v.isDouble()) bad(key + ".values: a value is not a number");
             read.values.push_back(v.toDouble());
@@ -144,7 +144,7 @@ SweepPlan planFromJson(const QByteArray& bytes, const std::string& where) {
     if (count > kMaxSweepRuns) bad("more than " + std::to_string(kMaxSweepRuns) + " runs");
     SweepPlan plan;
     try {
-        plan = makePlan(base.presetName, base.start, base.settings, base.duration, std::move(axes));
+        plan = gridPlan(base.presetName, base.start, base.settings, base.duration, std::move(axes));
     } catch (const InputError& e) {
         bad(e.what());
     }

@@ -4,7 +4,8 @@
 // on the folder agree on what each run is.
 #pragma once
 
-#include "cli.h"
+#include "core/physics/parameters.h"
+#include "core/physics/simulation.h"
 
 #include <QByteArray>
 
@@ -12,6 +13,16 @@
 #include <vector>
 
 namespace gyro::app {
+
+// Most runs one sweep may have (the product of its axes' value counts); counted before any run
+// is planned, so that a sweep past it is refused at once.
+constexpr long kMaxSweepRuns = 10000;
+
+// One swept parameter and its values, in the given order.
+struct SweepAxis {
+    std::string name;
+    std::vector<double> values;
+};
 
 struct SweepRun {
     std::string label;           // "K1=0.5 mu_i=0.05"
@@ -24,13 +35,15 @@ struct SweepPlan {
     Parameters base;  // the preset (or --params) with every --set, before the swept values
     SimulationSettings settings;
     double duration = 0;  // s
-    std::vector<CommandLine::SweepAxis> axes;
+    std::vector<SweepAxis> axes;
     std::vector<SweepRun> runs;
 };
 
-// The plan of the command line's sweep; throws InputError naming the first run the parameter
-// table refuses (a combination may be unphysical where each value alone is allowed).
-SweepPlan planOf(const CommandLine& cl);
+// The plan of every combination of the axes' values over a base run (the command line's --sweep,
+// or a script's); throws InputError naming the first run the parameter table refuses (a
+// combination may be unphysical where each value alone is allowed).
+SweepPlan gridPlan(std::string presetName, const Parameters& base, const SimulationSettings& settings, double duration,
+                   std::vector<SweepAxis> axes);
 
 std::string runName(std::size_t index);  // "run-001" for index 0
 

@@ -3,6 +3,7 @@
 #include "figures.h"
 #include "plotpanel.h"
 #include "core/files/export.h"
+#include "core/files/sweeptable.h"
 #include "core/physics/parameters.h"
 
 #include <qcustomplot.h>
@@ -41,21 +42,9 @@ struct Quantity {
 };
 
 Quantity quantityOf(const std::string& column) {
-    struct Known {
-        const char* label;
-        double scale;
-    };
-    static const std::map<std::string, Known> known = {
-        {"end_time", {QT_TRANSLATE_NOOP("SweepFigures", "end time (s)"), 1}},
-        {"final_x", {QT_TRANSLATE_NOOP("SweepFigures", "final x (m)"), 1}},
-        {"final_y", {QT_TRANSLATE_NOOP("SweepFigures", "final y (m)"), 1}},
-        {"peak_eta", {QT_TRANSLATE_NOOP("SweepFigures", "peak tilt \u03b7 (deg)"), 180.0 / M_PI}},
-        {"H_drift_relative", {QT_TRANSLATE_NOOP("SweepFigures", "relative drift of H, max |H - H(0)| / |H(0)|"), 1}},
-        {"slip_time", {QT_TRANSLATE_NOOP("SweepFigures", "time slipping (s)"), 1}},
-        {"stop_time", {QT_TRANSLATE_NOOP("SweepFigures", "time it comes to rest (s)"), 1}},
-    };
-    const auto it = known.find(column);
-    return it != known.end() ? Quantity{tr(it->second.label), it->second.scale} : Quantity{QString::fromStdString(column), 1};
+    const SweepColumn* known = findSweepColumn(column);
+    if (known == nullptr || *known->label == '\0') return Quantity{QString::fromStdString(column), 1};
+    return Quantity{QCoreApplication::translate("SweepFigures", known->label), known->shownScale};
 }
 
 QString parameterLabel(const std::string& name) {

@@ -1,0 +1,64 @@
+#include "runstats.h"
+
+#include "core/physics/events.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gyro::app {
+
+void RunMeter::add(const Sample& s) {
+    if (m_first) {
+        m_s.first = s;
+        m_first = false;
+    }
+    m_s.last = s;
+    const Diagnostics& d = s.diagnostics;
+    RunHeadline& h = m_s.headline;
+    h.finalX = s.x[idx::r0];
+    h.finalY = s.x[idx::r0 + 1];
+    h.endTime = s.t;
+    h.peakEta = std::max(h.peakEta, d.tilt);
+    m_s.hDriftMax = std::max(m_s.hDriftMax, (d.angularMomentum - m_s.first.diagnostics.angularMomentum).norm());
+    m_s.energyChangeMax = std::max(m_s.energyChangeMax, std::abs(d.energy - m_s.first.diagnostics.energy));
+    m_s.ledgerResidualMax = std::max(m_s.ledgerResidualMax, std::abs(s.ledger.residual));
+    m_s.ledgerLargestEntry = std::max(m_s.ledgerLargestEntry, s.ledger.largestEntry());
+    m_precession.add(s.t, d.spinAxis, precessionRateEstimate(m_params, d));
+    if (vec3At(s.x, idx::v).norm() >= kRestSpeed) {
+        m_lastMoving = s.t;
+        m_everMoving = true;
+    }
+}
+
+RunStatistics RunMeter::finish(const Simulation& sim) const {
+    RunStatistics s = m_s;
+    RunHeadline& h = s.headline;
+    // Each relative figure divides the largest change by a constant, so it is the largest of
+    // the relative changes too, to the bit.
+    const double h0 = s.first.diagnostics.angularMomentum.norm();
+    h.hDriftRelative = h0 > 0 ? s.hDriftMax / h0 : s.hDriftMax;
+    const double e0 = std::abs(s.first.diagnostics.energy);
+    s.energyDriftRelative = e0 > 0 ? s.energyChangeMax / e0 : s.energyChangeMax;
+    s.ledgerResidualRelative = s.ledgerLargestEntry > 0 ? s.ledgerResidualMax / s.ledgerLargestEntry : s.ledgerResidualMax;
+
+    h.status = sim.status() == RunStatus::Running ? RunStatus::Finished : sim.status();
+    if (h.status != RunStatus::Finished) h.endTime = sim.endTime();  // else the last sample's time
+    // At rest at the end: it stopped after the last moving sample (or never moved).
+    const bool restingAtEnd = m_lastMoving < m_s.headline.endTime || !m_everMoving;
+    h.stopTime = restingAtEnd ? (m_everMoving ? m_lastMoving : 0.0) : NAN;
+    double slipStart = NAN;
+    h.slipTime = 0;
+    for (const Event& e : sim.events()) {
+        if (e.kind == EventKind::StickToSlip) slipStart = e.t;
+        if (e.kind == EventKind::SlipToStick && std::isfinite(slipStart)) {
+            h.slipTime += e.t - slipStart;
+            slipStart = NAN;
+        }
+    }
+    if (std::isfinite(slipStart)) h.slipTime += h.endTime - slipStart;
+    h.precessionRate = m_precession.measuredRate();
+    h.precessionRateEstimate = m_precession.estimatedRate();
+    return s;
+}
+
+}  // namespace gyro::app
