@@ -379,14 +379,14 @@ void TestCli::refusesBadInput_data() {
     row("session-with-preset", {"--session", "x.json"},
         {"options --preset, --duration do not apply to a headless replay of a session", "the session fixes"});
     row("params-with-preset", {"--params", "x.json"}, {"--params", "not both"});
-    // Issue 9, defect 1: the run-settings table's ranges.
+    // The run-settings table's ranges.
     row("rk4-step-of-5-s", {"--stepper", "rk4", "--dt", "5"}, {"option --dt: dt = 5 is out of range (allowed: a time in s in [0.0001, 0.02])"});
     row("rtol-1e300", {"--rtol", "1e300"}, {"option --rtol: rtol = 1e+300 is out of range"});
     row("atol-2", {"--atol", "2"}, {"option --atol: atol = 2 is out of range (allowed: a number in [1e-16, 0.001])"});
     row("sample-dt-1e-300", {"--sample-dt", "1e-300"}, {"option --sample-dt: sample_dt = 1e-300 is out of range"});
     row("more-samples-than-a-run-holds", {"--sample-dt", "0.0001", "--duration", "10000"},
         {"run settings: sample_dt = 0.0001 over duration = 10000 s makes 100000000 samples; a run holds at most 10000000"});
-    // Issue 9, defects 3 and 4: v_eps below what any stepper integrates (and, at 1e-300, below
+    // v_eps below what any stepper integrates (and, at 1e-300, below
     // what its square holds: the forces came out NaN and were reported as lift-off).
     row("v_eps-1e-12-case2", {"--set", "mu_r=1", "--set", "v_eps=1e-12"},
         {"parameter v_eps = 1e-12 is out of range (allowed: a number in [1e-06, 1])"});
@@ -395,7 +395,7 @@ void TestCli::refusesBadInput_data() {
                               "--set", "v_eps=1e-300"},
         {"parameter v_eps = 1e-300 is out of range"});
     row("v_eps-1e-300-not-lift-off", {"--set", "mu_r=1", "--set", "v_eps=1e-300"}, {"parameter v_eps = 1e-300 is out of range"});
-    // Issue 9, defect 5: sweeps counted before anything is allocated, options held to their mode,
+    // Sweeps counted before anything is allocated, options held to their mode,
     // numbers read strictly.
     row("sweep-of-a-million-runs", {"--sweep", "K1=0:1:1000", "--sweep", "K2=0:1:1000", "--out-dir", out},
         {"option --sweep: 1000 x 1000 values make 1000000 runs; a sweep runs at most 10000", "use fewer values"});
@@ -494,7 +494,7 @@ void TestCli::liftOffStopsWithExit3AndKeepsData() {
 }
 
 void TestCli::unboundedRunsStop_data() {
-    // Issue 9, defect 3: allowed values, absurd together. Each run must end with exit 3 and a
+    // Allowed values, absurd together. Each run must end with exit 3 and a
     // reason a user can act on, within seconds, not after minutes or hours (the first three
     // took over 60 s each before the guard spanned restarts; the gains and the fast rotor over
     // 100 s).

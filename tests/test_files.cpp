@@ -198,7 +198,7 @@ void TestFiles::malformedSessionIsRefused_data() {
         << "integrator.rtol: rtol = -1 is out of range";
     QTest::newRow("zero sample interval") << with([](QJsonObject& o) { o["sample_dt"] = 0; }) << "sample_dt: sample_dt = 0 is out of range (allowed: a time in s in [0.0001, 100])";
     QTest::newRow("negative duration") << with([](QJsonObject& o) { o["duration"] = -1; }) << "duration: duration = -1 is out of range";
-    // Issue 9, defect 1: the run settings of a file are held to the command line's table.
+    // The run settings of a file are held to the command line's table.
     const auto integratorWith = [&](const char* stepper, double rtol, double atol, double dt) {
         return with([&](QJsonObject& o) {
             o["integrator"] = QJsonObject{{"stepper", stepper}, {"rtol", rtol}, {"atol", atol}, {"dt", dt}};
@@ -295,7 +295,7 @@ void TestFiles::malformedParameterSetIsRefused_data() {
     QTest::newRow("empty name") << with([](QJsonObject& o) { o["name"] = ""; }) << "name: must not be empty";
     QTest::newRow("negative duration") << with([](QJsonObject& o) { o["duration"] = -1; })
                                        << "duration: duration = -1 is out of range (allowed: a time in s in [0, 1000000])";
-    // Issue 9, defect 4: a v_eps whose square a double cannot hold made the forces NaN.
+    // A v_eps whose square a double cannot hold made the forces NaN.
     QTest::newRow("v_eps beyond what the law can take")
         << with([](QJsonObject& o) {
                QJsonObject p = o["parameters"].toObject();

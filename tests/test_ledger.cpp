@@ -250,7 +250,7 @@ void TestLedger::trajectoryIsUntouched() {
 }
 
 void TestLedger::csvColumnsAreTheLedger() {
-    // The exported columns carry the ledger under the names issue 11 gives, in joules.
+    // The exported columns carry the ledger under their names in core/physics/ledger.h, in joules.
     const char* names[] = {"ke_shell", "ke_case", "ke_rotor", "pe", "work_motor", "dissipated_sliding",
                            "dissipated_rolling", "dissipated_spin", "dissipated_internal"};
     const Run run = simulate(presetWith("case2"), 2.0);

@@ -5,7 +5,7 @@
 // undo, redo, pin). After every episode: no integrator failure or non-finite state on a valid
 // parameter set, Reset View brings the sphere into the frame (read from the view's pixels), and
 // the headless replay of the recorded session equals the window's own export in every column.
-// Along the way it checks what a user sees each action do (issue 8): a held key is one change at
+// Along the way it checks what a user sees each action do: a held key is one change at
 // press and one at release, the wheel over an unfocused control changes nothing, a kick and a
 // reset leave the run's start and the undo history alone, the time plots share one range, a run
 // stops at its preset's end.

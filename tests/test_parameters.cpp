@@ -87,11 +87,11 @@ void TestParameters::rules_data() {
     QTest::newRow("bad-switch") << "friction_spin=maybe" << "friction_spin" << "on or off";
     QTest::newRow("bad-controller") << "controller=pid" << "controller" << "none, impulse or feedback";
     QTest::newRow("zero-v_eps") << "v_eps=0" << "v_eps" << "out of range";
-    // Issue 9: v_eps below what explicit steppers integrate (1e-12) and below what its square
+    // v_eps below what explicit steppers integrate (1e-12) and below what its square
     // holds (1e-300, which made the forces NaN).
     QTest::newRow("v_eps-1e-12") << "v_eps=1e-12" << "v_eps" << "out of range (allowed: a number in [1e-06, 1])";
     QTest::newRow("v_eps-1e-300") << "v_eps=1e-300" << "v_eps" << "out of range";
-    // Issue 9, defect 5: numbers are read as decimals, whole.
+    // Numbers are read as decimals, whole.
     QTest::newRow("hex") << "K1=0x10" << "K1" << "'0x10' is not a number";
     QTest::newRow("hex-float") << "K1=0x1p3" << "K1" << "'0x1p3' is not a number";
     QTest::newRow("trailing-text") << "K1=2abc" << "K1" << "'2abc' is not a number";

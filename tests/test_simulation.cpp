@@ -28,7 +28,7 @@ private slots:
 };
 
 void TestSimulation::nonFiniteForcesAreAFailureNotLiftOff() {
-    // Issue 9, defect 4. v_eps = 1e-300 squares to 0: at rest the rolling law divides 0 by 0 and
+    // v_eps = 1e-300 squares to 0: at rest the rolling law divides 0 by 0 and
     // the normal force comes out NaN. The table refuses such a v_eps; a set that bypasses it
     // must still not be reported as the robot leaving the floor.
     Parameters p = presetWith("case2", {"mu_r=1"});
@@ -41,7 +41,7 @@ void TestSimulation::nonFiniteForcesAreAFailureNotLiftOff() {
 }
 
 void TestSimulation::stiffnessGuardSeesAcrossRestarts() {
-    // Issue 9, defect 3. Rolling friction mu_r = 1 m over v_eps = 1e-12 m/s damps on a time
+    // Rolling friction mu_r = 1 m over v_eps = 1e-12 m/s damps on a time
     // scale of ~1.7e-14 s; the stick/slip switches and drift corrections it causes restart the
     // stepper every few steps, which used to reset the guard's window so that it never judged
     // (the run went on for hours). The table now refuses such a v_eps; the guard must hold on

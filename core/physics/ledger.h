@@ -1,4 +1,4 @@
-// The energy ledger: where the mechanical energy is and where it went (issue 11).
+// The energy ledger: where the mechanical energy is and where it went.
 //
 // The motor work and the energy each friction takes are integrated as quadratures in the state
 // (slots idx::ledger + ledger::*), on the integrator's own steps, so that they are exact to its

@@ -220,7 +220,7 @@ void Model::derivative(const State& x, State& dxdt, const SegmentContext& ctx, C
     const Vec3 rs(0, 0, -p.r);  // contact point from the centre, inertial
     const double m1 = p.m1, m2 = p.m2, m3 = p.m3, Mt = m1 + m2 + m3;
 
-    // Mass matrix (MODEL.md section 4), speeds [v, w1, w2, thd].
+    //---- the mass matrix (MODEL.md section 4), speeds [v, w1, w2, thd] ----
     MassBlocks mass;
     mass.Mt = Mt;
     mass.m1S1 = skew(m1 * f.rho1);
@@ -232,13 +232,13 @@ void Model::derivative(const State& x, State& dxdt, const SegmentContext& ctx, C
     mass.I3e = f.I3 * f.e;
     mass.eI3e = f.e.dot(mass.I3e);
 
-    // Velocity terms h.
+    //---- the velocity terms h ----
     const Vec3 a1 = f.w1.cross(f.w1.cross(f.rho1));
     const Vec3 a2 = f.w2.cross(f.w2.cross(f.rho2));
     const Vec3 a3 = f.w2.cross(f.w2.cross(f.rho3));
     const Vec3 g3 = f.thd * (f.I3 * f.w2.cross(f.e)) + f.w3.cross(f.I3 * f.w3);
 
-    // Applied generalized forces Q, then rhs = Q - h.
+    //---- the applied generalized forces Q (gravity, the motor, the drive friction); rhs = Q - h ----
     const Vec3 tau2 = motorTorqueIn(x, f.C2, ctx);
     Vec3 internal = f.C2 * tau2;  // torque on the case from the shell, inertial
     if (p.friction_internal) internal -= p.mu_i * (f.w2 - f.w1);
@@ -249,13 +249,14 @@ void Model::derivative(const State& x, State& dxdt, const SegmentContext& ctx, C
                       (m2 * f.rho2.cross(a2) + m3 * f.rho3.cross(a3) + f.w2.cross(f.I2 * f.w2) + g3);
     rhs.rotorTorque = -f.e.dot(g3);
 
-    // Torques on the shell per newton of normal force: rolling and spin friction (inertial).
+    //---- the contact: torques on the shell per newton of normal force (rolling, spin friction; inertial) ----
     Vec3 rollingPerNormal = Vec3::Zero(), spinPerNormal = Vec3::Zero();
     if (p.friction_rolling)
         rollingPerNormal = p.mu_r / std::sqrt(f.v.squaredNorm() + p.v_eps * p.v_eps) * f.v.cross(kUp);
     if (p.friction_spin) spinPerNormal = -p.mu_z * f.w1.z() * kUp;
     const Vec3 torquePerNormal = rollingPerNormal + spinPerNormal;
 
+    //---- the accelerations and the contact force, sticking or slipping (MODEL.md sections 3 and 4) ----
     Accelerations acc;
     double normalForce = 0;
     Vec3 friction = Vec3::Zero();
@@ -283,7 +284,7 @@ void Model::derivative(const State& x, State& dxdt, const SegmentContext& ctx, C
         friction = normalForce * Vec3(forcePerNormal.x(), forcePerNormal.y(), 0);
     }
 
-    // Kinematics.
+    //---- the kinematics: the state's rates ----
     for (int i = 0; i < 3; ++i) dxdt[idx::r0 + i] = f.v[i];
     putQuat(dxdt, idx::p, eulerRate(quatAt(x, idx::p), f.C1.transpose() * f.w1));
     putQuat(dxdt, idx::q, eulerRate(quatAt(x, idx::q), f.C2.transpose() * (f.w2 - f.w1)));
@@ -295,6 +296,7 @@ void Model::derivative(const State& x, State& dxdt, const SegmentContext& ctx, C
     // The ledger's rates are stateDerivative's (core/physics/ledger.h); here every row of dxdt is defined.
     for (int k = 0; k < kLedgerSize; ++k) dxdt[idx::ledger + k] = 0;
 
+    //---- what the caller wants to see of the contact and the motor ----
     if (out != nullptr) {
         out->normalForce = normalForce;
         out->frictionForce = friction;
