@@ -102,46 +102,83 @@ const char* modeName(unsigned mode) {
     }
 }
 
+// What an option does with its value ("" for a flag); `option` as named in the table.
+using OptionAction = void (*)(CommandLine& cl, const std::string& option, const std::string& value);
+
+// A run setting's option: its value held to the run-settings table.
+double runSettingOption(const std::string& option, const char* setting, const std::string& text) {
+    try {
+        return parseRunSetting(*findRunSetting(setting), text);
+    } catch (const InputError& e) {
+        throw InputError("option " + option + ": " + e.what());
+    }
+}
+
+void parseShard(CommandLine& cl, const std::string& text) {
+    const std::string where = "option --shard '" + text + "'";
+    const auto slash = text.find('/');
+    if (slash == std::string::npos) throw InputError(where + ": expected K/N, slice K of N (1 <= K <= N), for example 2/3");
+    cl.shards = parseCount(where + ": N", text.substr(slash + 1), 1, kMaxSweepRuns,
+                           "a whole number of slices from 1 to the sweep's number of runs");
+    const std::string allowed = "a whole number from 1 to N = " + std::to_string(cl.shards);
+    cl.shard = parseCount(where + ": K", text.substr(0, slash), 1, cl.shards, allowed.c_str());
+}
+
+// Every option: the modes it applies to, whether it takes a value, whether it chooses the run
+// (a session fixes those; a merge takes them only with the sweep they describe), what it does.
 struct OptionRule {
     const char* name;
     unsigned modes;
     bool takesValue;
+    bool choosesRun;
+    OptionAction apply;
 };
 
+#define GYRO_OPTION(body) [](CommandLine & cl, const std::string& option, const std::string& value) { \
+    (void)cl, (void)option, (void)value;                                                             \
+    body;                                                                                              \
+}
 const OptionRule kOptions[] = {
-    {"--headless", Run | Replay | Sweep | Merge | Info, false},
-    {"--help", Window | Run | Replay | Sweep | Merge | Info, false},
-    {"--version", Info, false},
-    {"--list-params", Info, false},
-    {"--preset", Window | Run | Sweep | Merge, true},
-    {"--params", Window | Run | Sweep | Merge, true},
-    {"--set", Window | Run | Sweep | Merge, true},
-    {"--duration", Run | Sweep | Merge, true},
-    {"--stepper", Window | Run | Sweep | Merge, true},
-    {"--rtol", Window | Run | Sweep | Merge, true},
-    {"--atol", Window | Run | Sweep | Merge, true},
-    {"--dt", Window | Run | Sweep | Merge, true},
-    {"--sample-dt", Window | Run | Sweep | Merge, true},
-    {"--csv", Run | Replay, true},
-    {"--summary", Run | Replay, true},
-    {"--figures", Run | Replay | Sweep | Merge, true},
-    {"--figure-size", Run | Replay, true},  // WxH pixels, each side in [kMinPictureSide, kMaxPictureSide] (core/physics/runsettings.h)
-    {"--run-for", Window, true},
-    {"--screenshot", Window, true},
-    {"--video", Window, true},
-    {"--video-fps", Window, true},
-    {"--video-speed", Window, true},
-    {"--video-size", Window, true},
-    {"--video-view", Window, true},
-    {"--session", Window | Replay, true},
-    {"--sweep", Sweep | Merge, true},
-    {"--jobs", Sweep | Merge, true},
-    {"--out-dir", Sweep, true},
-    {"--resume", Sweep | Merge, false},
-    {"--emit-jobs", Sweep, true},
-    {"--shard", Sweep, true},
-    {"--merge", Merge, true},
+    {"--headless", Run | Replay | Sweep | Merge | Info, false, false, GYRO_OPTION(cl.headless = true)},
+    {"--help", Window | Run | Replay | Sweep | Merge | Info, false, false, GYRO_OPTION(cl.help = true)},
+    {"--version", Info, false, false, GYRO_OPTION(cl.version = true)},
+    {"--list-params", Info, false, false, GYRO_OPTION(cl.listParams = true)},
+    {"--preset", Window | Run | Sweep | Merge, true, true, GYRO_OPTION(cl.presetName = value)},
+    {"--params", Window | Run | Sweep | Merge, true, true, GYRO_OPTION(cl.paramsPath = value)},
+    {"--set", Window | Run | Sweep | Merge, true, true, GYRO_OPTION(cl.assignments.push_back(value))},
+    {"--duration", Run | Sweep | Merge, true, true, GYRO_OPTION(cl.duration = runSettingOption(option, "duration", value))},
+    {"--stepper", Window | Run | Sweep | Merge, true, true, GYRO_OPTION(try {
+         cl.settings.integrator.stepper = parseStepperSetting(value);
+     } catch (const InputError& e) { throw InputError("option --stepper: " + std::string(e.what())); })},
+    {"--rtol", Window | Run | Sweep | Merge, true, true, GYRO_OPTION(cl.settings.integrator.rtol = runSettingOption(option, "rtol", value))},
+    {"--atol", Window | Run | Sweep | Merge, true, true, GYRO_OPTION(cl.settings.integrator.atol = runSettingOption(option, "atol", value))},
+    {"--dt", Window | Run | Sweep | Merge, true, true, GYRO_OPTION(cl.settings.integrator.dt = runSettingOption(option, "dt", value))},
+    {"--sample-dt", Window | Run | Sweep | Merge, true, true,
+     GYRO_OPTION(cl.settings.sampleInterval = runSettingOption(option, "sample_dt", value))},
+    {"--csv", Run | Replay, true, false, GYRO_OPTION(cl.csvPath = value)},
+    {"--summary", Run | Replay, true, false, GYRO_OPTION(cl.summaryPath = value)},
+    {"--figures", Run | Replay | Sweep | Merge, true, false, GYRO_OPTION(cl.figuresDir = value)},
+    // WxH pixels, each side in [kMinPictureSide, kMaxPictureSide] (core/physics/runsettings.h)
+    {"--figure-size", Run | Replay, true, false, GYRO_OPTION(std::string error;
+     if (!parsePictureSize(value, cl.figureWidth, cl.figureHeight, &error)) throw InputError("option --figure-size: " + error))},
+    {"--run-for", Window, true, false, GYRO_OPTION(cl.runFor = parseTimeOption("--run-for", value, 1e6))},
+    {"--screenshot", Window, true, false, GYRO_OPTION(cl.screenshotPath = value)},
+    {"--video", Window, true, false, GYRO_OPTION(parseVideoOption(option, value, cl.video))},
+    {"--video-fps", Window, true, false, GYRO_OPTION(parseVideoOption(option, value, cl.video))},
+    {"--video-speed", Window, true, false, GYRO_OPTION(parseVideoOption(option, value, cl.video))},
+    {"--video-size", Window, true, false, GYRO_OPTION(parseVideoOption(option, value, cl.video))},
+    {"--video-view", Window, true, false, GYRO_OPTION(parseVideoOption(option, value, cl.video))},
+    {"--session", Window | Replay, true, true, GYRO_OPTION(cl.sessionPath = value)},
+    {"--sweep", Sweep | Merge, true, false, GYRO_OPTION(cl.sweepTexts.push_back(value))},
+    {"--jobs", Sweep | Merge, true, false,
+     GYRO_OPTION(cl.jobs = static_cast<int>(parseCount("option --jobs:", value, 1, 256, "a whole number of parallel runs, 1 to 256")))},
+    {"--out-dir", Sweep, true, false, GYRO_OPTION(cl.outDir = value)},
+    {"--resume", Sweep | Merge, false, false, GYRO_OPTION(cl.resume = true)},
+    {"--emit-jobs", Sweep, true, false, GYRO_OPTION(cl.emitJobsPath = value)},
+    {"--shard", Sweep, true, false, GYRO_OPTION(parseShard(cl, value))},
+    {"--merge", Merge, true, false, GYRO_OPTION(cl.mergeDir = value)},
 };
+#undef GYRO_OPTION
 
 const OptionRule* findOption(const std::string& name) {
     for (const auto& o : kOptions)
@@ -192,9 +229,12 @@ void checkOptionsApply(const std::vector<std::string>& given, unsigned mode) {
 
 }  // namespace
 
-CommandLine parseCommandLine(const std::vector<std::string>& args) {
-    CommandLine cl;
-    std::vector<std::string> given;  // every option, as named in the table
+namespace {
+
+//---- parsing: each option through its row of the table ----
+
+// Reads every option into cl; `given` gets each option's name as in the table, in order.
+void readOptions(const std::vector<std::string>& args, CommandLine& cl, std::vector<std::string>& given) {
     for (std::size_t i = 0; i < args.size(); ++i) {
         std::string arg = args[i];
         std::string value;
@@ -213,130 +253,44 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
         given.push_back(rule->name);
         const std::size_t optionIndex = cl.options.size();
         cl.options.emplace_back(rule->name, "");
-        const auto next = [&]() -> std::string {
+        if (rule->takesValue) {
             if (!hasInlineValue && i + 1 >= args.size()) throw InputError("option " + arg + " needs a value (see --help)");
             cl.options[optionIndex].second = hasInlineValue ? value : args[++i];
-            return cl.options[optionIndex].second;
-        };
-        const auto setting = [&](const char* name) {
-            const std::string text = next();
-            try {
-                return parseRunSetting(*findRunSetting(name), text);
-            } catch (const InputError& e) {
-                throw InputError("option " + arg + ": " + e.what());
-            }
-        };
-        if (arg == "--headless") cl.headless = true;
-        else if (arg == "--help" || arg == "-h") cl.help = true;
-        else if (arg == "--version") cl.version = true;
-        else if (arg == "--list-params") cl.listParams = true;
-        else if (arg == "--preset") cl.presetName = next();
-        else if (arg == "--duration") cl.duration = setting("duration");
-        else if (arg == "--set") cl.assignments.push_back(next());
-        else if (arg == "--stepper") {
-            const std::string name = next();
-            try {
-                cl.settings.integrator.stepper = parseStepperSetting(name);
-            } catch (const InputError& e) {
-                throw InputError("option --stepper: " + std::string(e.what()));
-            }
-        } else if (arg == "--rtol") cl.settings.integrator.rtol = setting("rtol");
-        else if (arg == "--atol") cl.settings.integrator.atol = setting("atol");
-        else if (arg == "--dt") cl.settings.integrator.dt = setting("dt");
-        else if (arg == "--sample-dt") cl.settings.sampleInterval = setting("sample_dt");
-        else if (arg == "--csv") cl.csvPath = next();
-        else if (arg == "--run-for") cl.runFor = parseTimeOption("--run-for", next(), 1e6);
-        else if (arg == "--screenshot") cl.screenshotPath = next();
-        else if (isVideoOption(arg)) parseVideoOption(arg, next(), cl.video);
-        else if (arg == "--summary") cl.summaryPath = next();
-        else if (arg == "--params") cl.paramsPath = next();
-        else if (arg == "--session") cl.sessionPath = next();
-        else if (arg == "--figures") cl.figuresDir = next();
-        else if (arg == "--figure-size") {
-            std::string error;
-            if (!parsePictureSize(next(), cl.figureWidth, cl.figureHeight, &error))
-                throw InputError("option --figure-size: " + error);
         }
-        else if (arg == "--sweep") cl.sweepTexts.push_back(next());
-        else if (arg == "--jobs")
-            cl.jobs = static_cast<int>(parseCount("option --jobs:", next(), 1, 256, "a whole number of parallel runs, 1 to 256"));
-        else if (arg == "--out-dir") cl.outDir = next();
-        else if (arg == "--resume") cl.resume = true;
-        else if (arg == "--emit-jobs") cl.emitJobsPath = next();
-        else if (arg == "--merge") cl.mergeDir = next();
-        else if (arg == "--shard") {
-            const std::string text = next();
-            const std::string where = "option --shard '" + text + "'";
-            const auto slash = text.find('/');
-            if (slash == std::string::npos)
-                throw InputError(where + ": expected K/N, slice K of N (1 <= K <= N), for example 2/3");
-            cl.shards = parseCount(where + ": N", text.substr(slash + 1), 1, kMaxSweepRuns,
-                                   "a whole number of slices from 1 to the sweep's number of runs");
-            const std::string allowed = "a whole number from 1 to N = " + std::to_string(cl.shards);
-            cl.shard = parseCount(where + ": K", text.substr(0, slash), 1, cl.shards, allowed.c_str());
-        }
+        rule->apply(cl, rule->name, cl.options[optionIndex].second);
     }
-    if (cl.help) return cl;
-    // A merge and a sweep have no window: --merge and --sweep imply --headless.
-    if (!cl.listParams && !cl.version && (!cl.mergeDir.empty() || !cl.sweepTexts.empty())) cl.headless = true;
-    const unsigned mode = cl.listParams || cl.version ? Info
-                          : !cl.headless             ? Window
-                          : !cl.sessionPath.empty()  ? Replay
-                          : !cl.mergeDir.empty()     ? Merge
-                          : !cl.sweepTexts.empty()   ? Sweep
-                                                     : Run;
-    checkOptionsApply(given, mode);
-    if (mode == Info) return cl;
-    checkVideoOptions(cl.video, cl.runFor, given);
-    static const char* const choosesRun[] = {"--preset", "--params", "--set", "--duration", "--stepper",
-                                             "--rtol", "--atol", "--dt", "--sample-dt", "--session"};
-    cl.runGiven = std::any_of(given.begin(), given.end(), [](const std::string& o) {
-        return std::find_if(std::begin(choosesRun), std::end(choosesRun), [&](const char* c) { return o == c; }) !=
-               std::end(choosesRun);
-    });
+}
+
+//---- resolving: the run the options choose, read and checked ----
+
+// --session FILE: the session is the run.
+void resolveSession(CommandLine& cl, const std::vector<std::string>& given) {
+    if (std::any_of(given.begin(), given.end(), [](const std::string& o) { return o != "--session" && findOption(o)->choosesRun; }))
+        throw InputError("option --session: the session fixes the preset, parameters, integrator and duration, so "
+                         "--preset, --params, --set, --duration and the integrator options cannot be given with it");
+    const QString path = QString::fromStdString(cl.sessionPath);
+    try {
+        cl.session = sessionFromJson(readFile(path));
+    } catch (const InputError& e) {
+        throw InputError("option --session: " + cl.sessionPath + ": " + e.what());
+    } catch (const IoError& e) {
+        throw IoError(std::string("option --session: ") + e.what());
+    }
+    cl.presetName = cl.session->presetName;
+    cl.parameters = cl.session->start;
+    cl.settings = cl.session->settings;
+    cl.runDuration = cl.session->duration;
+    // The preset only names the run; a session from a user's own set still replays.
+    cl.preset = findPreset(cl.presetName);
+    if (cl.preset == nullptr) {
+        cl.loadedSet = std::make_shared<Preset>(Preset{cl.presetName, cl.presetName, "", cl.runDuration, {}});
+        cl.preset = cl.loadedSet.get();
+    }
+}
+
+// A preset or a parameter-set file, with every --set applied and checked.
+void resolveRun(CommandLine& cl, unsigned mode, const std::vector<std::string>& given) {
     const auto wasGiven = [&](const char* o) { return std::find(given.begin(), given.end(), o) != given.end(); };
-    if (!cl.emitJobsPath.empty())
-        for (const char* other : {"--shard", "--resume", "--jobs", "--figures"})
-            if (wasGiven(other))
-                throw InputError(std::string("option --emit-jobs: ") + other +
-                                 " cannot be given with it: it writes the plan and the runs' command lines and runs "
-                                 "nothing (the engine that runs the lines decides how many at a time; --merge draws "
-                                 "the figures)");
-    if (mode == Merge && cl.runGiven && cl.sweepTexts.empty())
-        throw InputError("option --merge: the options that choose the run (--preset, --params, --set, --duration, "
-                         "the integrator options) describe a sweep: give its --sweep too, or leave them out (the "
-                         "folder's plan.json holds the sweep)");
-    if (cl.shards > 0 && wasGiven("--figures"))
-        throw InputError("option --shard: --figures cannot be given with it: a slice has part of the results; "
-                         "--merge DIR --figures FIG draws the whole sweep");
-    if (wasGiven("--figure-size") && cl.figuresDir.empty())
-        throw InputError("option --figure-size: it sizes the pictures of --figures DIR, which was not given");
-    if (!cl.sessionPath.empty()) {
-        if (wasGiven("--preset") || wasGiven("--params") || wasGiven("--set") || wasGiven("--duration") ||
-            wasGiven("--stepper") || wasGiven("--rtol") || wasGiven("--atol") || wasGiven("--dt") ||
-            wasGiven("--sample-dt"))
-            throw InputError("option --session: the session fixes the preset, parameters, integrator and duration, so "
-                             "--preset, --params, --set, --duration and the integrator options cannot be given with it");
-        const QString path = QString::fromStdString(cl.sessionPath);
-        try {
-            cl.session = sessionFromJson(readFile(path));
-        } catch (const InputError& e) {
-            throw InputError("option --session: " + cl.sessionPath + ": " + e.what());
-        } catch (const IoError& e) {
-            throw IoError(std::string("option --session: ") + e.what());
-        }
-        cl.presetName = cl.session->presetName;
-        cl.parameters = cl.session->start;
-        cl.settings = cl.session->settings;
-        cl.runDuration = cl.session->duration;
-        // The preset only names the run; a session from a user's own set still replays.
-        cl.preset = findPreset(cl.presetName);
-        if (cl.preset == nullptr) {
-            cl.loadedSet = std::make_shared<Preset>(Preset{cl.presetName, cl.presetName, "", cl.runDuration, {}});
-            cl.preset = cl.loadedSet.get();
-        }
-        return cl;
-    }
     if (!cl.paramsPath.empty()) {
         if (wasGiven("--preset"))
             throw InputError("option --params: give a preset or a parameter-set file, not both (--preset was given too)");
@@ -365,6 +319,10 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
             throw InputError(std::string("run settings: ") + e.what());
         }
     }
+}
+
+// The sweep's axes, counted before anything is allocated, and what goes with them.
+void resolveSweep(CommandLine& cl, unsigned mode) {
     // The number of runs first: a sweep past the cap is refused before anything is allocated.
     std::vector<std::pair<std::string, std::size_t>> counts;
     double runs = 1;
@@ -398,6 +356,50 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
         throw InputError("option --shard '" + std::to_string(cl.shard) + "/" + std::to_string(cl.shards) + "': N = " +
                          std::to_string(cl.shards) + " slices of a sweep of " + formatNumber(runs) +
                          " runs (allowed: N from 1 to " + formatNumber(runs) + ", at least one run a slice)");
+}
+
+}  // namespace
+
+CommandLine parseCommandLine(const std::vector<std::string>& args) {
+    CommandLine cl;
+    std::vector<std::string> given;  // every option, as named in the table
+    readOptions(args, cl, given);
+    if (cl.help) return cl;
+    // A merge and a sweep have no window: --merge and --sweep imply --headless.
+    if (!cl.listParams && !cl.version && (!cl.mergeDir.empty() || !cl.sweepTexts.empty())) cl.headless = true;
+    const unsigned mode = cl.listParams || cl.version ? Info
+                          : !cl.headless             ? Window
+                          : !cl.sessionPath.empty()  ? Replay
+                          : !cl.mergeDir.empty()     ? Merge
+                          : !cl.sweepTexts.empty()   ? Sweep
+                                                     : Run;
+    checkOptionsApply(given, mode);
+    if (mode == Info) return cl;
+    checkVideoOptions(cl.video, cl.runFor, given);
+    cl.runGiven = std::any_of(given.begin(), given.end(), [](const std::string& o) { return findOption(o)->choosesRun; });
+    const auto wasGiven = [&](const char* o) { return std::find(given.begin(), given.end(), o) != given.end(); };
+    if (!cl.emitJobsPath.empty())
+        for (const char* other : {"--shard", "--resume", "--jobs", "--figures"})
+            if (wasGiven(other))
+                throw InputError(std::string("option --emit-jobs: ") + other +
+                                 " cannot be given with it: it writes the plan and the runs' command lines and runs "
+                                 "nothing (the engine that runs the lines decides how many at a time; --merge draws "
+                                 "the figures)");
+    if (mode == Merge && cl.runGiven && cl.sweepTexts.empty())
+        throw InputError("option --merge: the options that choose the run (--preset, --params, --set, --duration, "
+                         "the integrator options) describe a sweep: give its --sweep too, or leave them out (the "
+                         "folder's plan.json holds the sweep)");
+    if (cl.shards > 0 && wasGiven("--figures"))
+        throw InputError("option --shard: --figures cannot be given with it: a slice has part of the results; "
+                         "--merge DIR --figures FIG draws the whole sweep");
+    if (wasGiven("--figure-size") && cl.figuresDir.empty())
+        throw InputError("option --figure-size: it sizes the pictures of --figures DIR, which was not given");
+    if (!cl.sessionPath.empty()) {
+        resolveSession(cl, given);
+        return cl;
+    }
+    resolveRun(cl, mode, given);
+    resolveSweep(cl, mode);
     return cl;
 }
 
