@@ -43,12 +43,7 @@ SweepAxis parseSweep(const std::string& text) {
     const std::string where = "option --sweep '" + text + "'";
     if (eq == std::string::npos || name.empty())
         throw InputError(where + ": expected NAME=FROM:TO:COUNT or NAME=V1,V2,...");
-    const ParamSpec* spec = findParameter(name);
-    if (spec == nullptr) {
-        std::string msg = where + ": unknown parameter '" + name + "'";
-        if (const auto s = suggestParameter(name)) msg += " (did you mean " + *s + "?)";
-        throw InputError(msg);
-    }
+    const ParamSpec* spec = &parameterNamed(where, name);
     if (spec->kind != ParamKind::Scalar)
         throw InputError(where + ": " + name + " is not a single number; a sweep varies one scalar parameter");
     const std::string rest = text.substr(eq + 1);
@@ -124,6 +119,13 @@ void parseShard(CommandLine& cl, const std::string& text) {
     cl.shard = parseCount(where + ": K", text.substr(0, slash), 1, cl.shards, allowed.c_str());
 }
 
+std::uint64_t parseSeed(const std::string& text) {
+    const bool digits = !text.empty() && text.size() <= 18 &&
+                        std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+    if (!digits) throw InputError("option --seed '" + text + "' is not allowed (allowed: a whole number of up to 18 digits)");
+    return std::stoull(text);
+}
+
 // Every option: the modes it applies to, whether it takes a value, whether it chooses the run
 // (a session fixes those; a merge takes them only with the sweep they describe), what it does.
 struct OptionRule {
@@ -170,6 +172,11 @@ const OptionRule kOptions[] = {
     {"--video-view", Window, true, false, GYRO_OPTION(parseVideoOption(option, value, cl.video))},
     {"--session", Window | Replay, true, true, GYRO_OPTION(cl.sessionPath = value)},
     {"--sweep", Sweep | Merge, true, false, GYRO_OPTION(cl.sweepTexts.push_back(value))},
+    {"--sample", Sweep | Merge, true, false, GYRO_OPTION(cl.sampleTexts.push_back(value))},
+    {"--runs", Sweep | Merge, true, false,
+     GYRO_OPTION(cl.sampleRuns = parseCount("option --runs:", value, 1, kMaxSweepRuns,
+                                            "a whole number of runs from 1 to the most a sweep may have, 10000"))},
+    {"--seed", Sweep | Merge, true, false, GYRO_OPTION(cl.seed = parseSeed(value))},
     {"--jobs", Sweep | Merge, true, false,
      GYRO_OPTION(cl.jobs = static_cast<int>(parseCount("option --jobs:", value, 1, 256, "a whole number of parallel runs, 1 to 256")))},
     {"--out-dir", Sweep, true, false, GYRO_OPTION(cl.outDir = value)},
@@ -191,6 +198,7 @@ std::string hint(const std::string& option, unsigned mode) {
     if (mode == Merge && option == "--out-dir") return "--merge DIR names the sweep's folder";
     if (mode == Merge && (option == "--emit-jobs" || option == "--shard"))
         return "a merge gathers the runs that a sweep's shards or job list made; run those without --merge";
+    if (option == "--runs" || option == "--seed") return "it belongs to a seeded random plan: add --sample NAME=FROM:TO";
     if (option == "--jobs" || option == "--out-dir" || option == "--resume" || option == "--emit-jobs" ||
         option == "--shard")
         return "it belongs to a sweep: add --sweep NAME=...";
@@ -322,10 +330,30 @@ void resolveRun(CommandLine& cl, unsigned mode, const std::vector<std::string>& 
 }
 
 // The sweep's axes, counted before anything is allocated, and what goes with them.
-void resolveSweep(CommandLine& cl, unsigned mode) {
+void resolveSweep(CommandLine& cl, unsigned mode, const std::vector<std::string>& given) {
+    const auto wasGiven = [&](const char* o) { return std::find(given.begin(), given.end(), o) != given.end(); };
+    if (!cl.sampleTexts.empty() && !cl.sweepTexts.empty())
+        throw InputError("options --sample and --sweep: a plan is either every combination of swept values (--sweep) "
+                         "or seeded random draws (--sample): give one of them");
+    if (cl.sampleTexts.empty() && (wasGiven("--runs") || wasGiven("--seed")))
+        throw InputError(std::string("option ") + (wasGiven("--runs") ? "--runs" : "--seed") +
+                         ": it belongs to a seeded random plan: add --sample NAME=FROM:TO");
+    if (!cl.sampleTexts.empty() && cl.sampleRuns == 0)
+        throw InputError("option --sample needs --runs N, the number of random runs (and --seed S to draw another set; "
+                         "default 1)");
+    std::size_t sampledColumns = 0;
+    for (const auto& text : cl.sampleTexts) {
+        cl.samples.push_back(parseSample(text));
+        for (const auto& other : cl.samples)
+            if (&other != &cl.samples.back() && other.name == cl.samples.back().name)
+                throw InputError("option --sample '" + text + "': " + other.name + " is drawn twice");
+        sampledColumns += cl.samples.back().kind == SampleSpec::Kind::Uniform ? 1 : 3;
+    }
+    if (!cl.figuresDir.empty() && sampledColumns > 1)
+        throw InputError("option --figures: a random plan drawing " + std::to_string(sampledColumns) +
+                         " values a run has no figures (one drawn scalar: each result against it)");
     // The number of runs first: a sweep past the cap is refused before anything is allocated.
-    std::vector<std::pair<std::string, std::size_t>> counts;
-    double runs = 1;
+    double runs = cl.samples.empty() ? 1 : static_cast<double>(cl.sampleRuns);
     for (const auto& text : cl.sweepTexts) {
         cl.sweep.push_back(parseSweep(text));
         for (const auto& other : cl.sweep)
@@ -350,8 +378,9 @@ void resolveSweep(CommandLine& cl, unsigned mode) {
         throw InputError("option --figures: a sweep over " + std::to_string(cl.sweep.size()) +
                          " parameters has no figures (one swept parameter: each result against it; two: a heat map "
                          "of each result)");
-    if (!cl.sweep.empty() && cl.outDir.empty() && mode == Sweep)
-        throw InputError("option --sweep needs --out-dir DIR for the runs' files");
+    if (cl.sweeps() && cl.outDir.empty() && mode == Sweep)
+        throw InputError(std::string("option ") + (cl.samples.empty() ? "--sweep" : "--sample") +
+                         " needs --out-dir DIR for the runs' files");
     if (cl.shards > 0 && static_cast<double>(cl.shards) > runs)
         throw InputError("option --shard '" + std::to_string(cl.shard) + "/" + std::to_string(cl.shards) + "': N = " +
                          std::to_string(cl.shards) + " slices of a sweep of " + formatNumber(runs) +
@@ -366,12 +395,13 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
     readOptions(args, cl, given);
     if (cl.help) return cl;
     // A merge and a sweep have no window: --merge and --sweep imply --headless.
-    if (!cl.listParams && !cl.version && (!cl.mergeDir.empty() || !cl.sweepTexts.empty())) cl.headless = true;
+    if (!cl.listParams && !cl.version && (!cl.mergeDir.empty() || !cl.sweepTexts.empty() || !cl.sampleTexts.empty()))
+        cl.headless = true;
     const unsigned mode = cl.listParams || cl.version ? Info
                           : !cl.headless             ? Window
                           : !cl.sessionPath.empty()  ? Replay
                           : !cl.mergeDir.empty()     ? Merge
-                          : !cl.sweepTexts.empty()   ? Sweep
+                          : !cl.sweepTexts.empty() || !cl.sampleTexts.empty() ? Sweep
                                                      : Run;
     checkOptionsApply(given, mode);
     if (mode == Info) return cl;
@@ -385,7 +415,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
                                  " cannot be given with it: it writes the plan and the runs' command lines and runs "
                                  "nothing (the engine that runs the lines decides how many at a time; --merge draws "
                                  "the figures)");
-    if (mode == Merge && cl.runGiven && cl.sweepTexts.empty())
+    if (mode == Merge && cl.runGiven && cl.sweepTexts.empty() && cl.sampleTexts.empty())
         throw InputError("option --merge: the options that choose the run (--preset, --params, --set, --duration, "
                          "the integrator options) describe a sweep: give its --sweep too, or leave them out (the "
                          "folder's plan.json holds the sweep)");
@@ -399,11 +429,14 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
         return cl;
     }
     resolveRun(cl, mode, given);
-    resolveSweep(cl, mode);
+    resolveSweep(cl, mode, given);
     return cl;
 }
 
 SweepPlan planOf(const CommandLine& cl) {
+    if (!cl.samples.empty())
+        return samplePlan(cl.preset->name, cl.parameters, cl.settings, cl.runDuration, cl.samples,
+                          static_cast<std::size_t>(cl.sampleRuns), cl.seed);
     return gridPlan(cl.preset->name, cl.parameters, cl.settings, cl.runDuration, cl.sweep);
 }
 
@@ -426,6 +459,9 @@ std::string helpText() {
          "             [--figure-size WxH]\n"
          "  gyrosphere --headless [--preset NAME] --sweep NAME=FROM:TO:COUNT|NAME=V1,V2,...\n"
          "             [--sweep ...]... [--jobs N] --out-dir DIR [--resume] [--figures DIR]\n"
+         "             [--shard K/N | --emit-jobs FILE]\n"
+         "  gyrosphere --headless [--preset NAME] --sample NAME=FROM:TO|NAME=sphere:FROM:TO|NAME=circle:FROM:TO\n"
+         "             [--sample ...]... --runs N [--seed S] [--jobs N] --out-dir DIR [--resume]\n"
          "             [--shard K/N | --emit-jobs FILE]\n"
          "  gyrosphere --headless --merge DIR [--resume [--jobs N]] [--figures DIR] [sweep options]\n"
          "  gyrosphere --list-params | --help | --version\n\n"
@@ -454,6 +490,13 @@ std::string helpText() {
          "                     (default 1000x560, the planar plots 800x800)\n"
          "  --sweep SPEC       run every combination of the swept values (one scalar parameter\n"
          "                     a --sweep); each run's CSV and session, and sweep.csv, go to --out-dir\n"
+         "  --sample SPEC      a seeded random plan instead of --sweep: each run draws the parameter\n"
+         "                     uniformly from FROM to TO (a scalar), or a vector's direction uniformly in\n"
+         "                     space (sphere:FROM:TO) or in the floor's plane (circle:FROM:TO, z kept) with\n"
+         "                     a length uniform from FROM to TO; repeatable\n"
+         "  --runs N           the random plan's number of runs\n"
+         "  --seed S           its generator's seed, a whole number (default 1): the same seed draws the\n"
+         "                     same runs on every machine\n"
          "  --jobs N           parallel runs of a sweep (default: one per core)\n"
          "  --out-dir DIR      the folder of a sweep's files (made if missing; one holding another\n"
          "                     sweep's files is refused)\n"

@@ -34,6 +34,9 @@ struct CommandLine {
     std::string figuresDir;      // headless: PNG and SVG of the standard plots
     int figureWidth = 0, figureHeight = 0;  // pixels, --figure-size; 0: each figure's own size
     std::vector<std::string> sweepTexts;  // headless: NAME=A:B:N or NAME=V1,V2,...
+    std::vector<std::string> sampleTexts; // headless: NAME=FROM:TO, NAME=sphere:FROM:TO, NAME=circle:FROM:TO
+    long sampleRuns = 0;         // --runs: the seeded random plan's runs
+    std::uint64_t seed = 1;      // --seed: its generator's seed
     int jobs = 0;                // sweep: parallel runs (0: one per core)
     std::string outDir;          // sweep: where run-NNN.csv, run-NNN.session.json and sweep.csv go
     bool resume = false;         // sweep: finish the interrupted sweep in outDir
@@ -45,6 +48,8 @@ struct CommandLine {
 
     // Filled by resolve() for a sweep: each axis's parameter and values, in the given order.
     std::vector<SweepAxis> sweep;
+    std::vector<SampleSpec> samples;  // ... or what a seeded random plan draws
+    bool sweeps() const { return !sweep.empty() || !samples.empty(); }
     std::optional<Session> session;  // read from sessionPath
     std::shared_ptr<Preset> loadedSet;  // read from paramsPath
     bool runGiven = false;  // the command line chose the run (a preset, a file, a --set...)
@@ -59,7 +64,8 @@ struct CommandLine {
 // naming the option or parameter (or the place in the file), the value and what is allowed.
 CommandLine parseCommandLine(const std::vector<std::string>& args);
 
-// The plan of the command line's sweep (gridPlan of its run and --sweep axes).
+// The plan of the command line's sweep: gridPlan of its run and --sweep axes, or samplePlan of
+// its --sample, --runs and --seed.
 SweepPlan planOf(const CommandLine& cl);
 
 std::string helpText();

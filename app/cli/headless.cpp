@@ -68,7 +68,7 @@ RunOutputs outputsOf(const CommandLine& cl) {
 
 int runHeadless(const CommandLine& cl, std::ostream& stdOut, std::ostream& err) {
     if (!cl.mergeDir.empty()) return runMerge(cl, stdOut, err);
-    if (!cl.sweep.empty()) return runSweep(cl, stdOut, err);
+    if (cl.sweeps()) return runSweep(cl, stdOut, err);
     return runSingle(runOf(cl), outputsOf(cl), stdOut, err);
 }
 

@@ -62,9 +62,9 @@ std::string clock(double seconds) {
 
 }  // namespace
 
-std::string sweepTableHeader(const std::vector<SweepAxis>& axes) {
+std::string sweepTableHeader(const std::vector<std::string>& columns) {
     std::string header = "run";
-    for (const auto& axis : axes) header += "," + axis.name;
+    for (const auto& column : columns) header += "," + column;
     for (const SweepColumn& column : sweepColumns()) header.append(",").append(column.name);
     return header;
 }
@@ -265,7 +265,7 @@ void runWorkers(std::size_t workers, RunLocks& locks, const std::function<void()
 int runPlan(const SweepPlan& plan, const SweepOptions& options, std::ostream& out, std::ostream& err) {
     namespace fs = std::filesystem;
     const auto& runs = plan.runs;
-    const std::string header = sweepTableHeader(plan.axes);
+    const std::string header = sweepTableHeader(plan.columns);
     const bool sliced = options.shards > 0;
     // Only now, with every run allowed, the folder.
     FolderState state = surveyFolder(plan, options, header);
@@ -382,9 +382,7 @@ std::vector<WriteError> drawSweepFigures(const std::string& table, const SweepPl
     std::string error;
     const WindowEntryPoints& window = windowLibrary();  // the figures are drawn by the window's plots
     if (!window.prepareFigureFolder(dir, error)) return {WriteError{"option --figures: " + error, false}};
-    std::vector<std::string> axes;
-    for (const auto& axis : plan.axes) axes.push_back(axis.name);
-    auto failures = window.writeSweepFigures(table, axes, dir);
+    auto failures = window.writeSweepFigures(table, plan.columns, dir);
     for (auto& f : failures) f.message = "option --figures: " + f.message;
     return failures;
 }

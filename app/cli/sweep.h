@@ -13,8 +13,8 @@
 
 namespace gyro::app {
 
-// sweep.csv's header line: the run, the swept values, then the headline results.
-std::string sweepTableHeader(const std::vector<SweepAxis>& axes);  // core/files/sweeptable.h's columns
+// sweep.csv's header line: the run, the swept (or drawn) values' columns, then the headline results.
+std::string sweepTableHeader(const std::vector<std::string>& columns);  // core/files/sweeptable.h's columns
 
 int runSweep(const CommandLine& cl, std::ostream& out, std::ostream& err);
 

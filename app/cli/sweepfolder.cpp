@@ -140,13 +140,13 @@ RunCheck checkRun(const fs::path& dir, const SweepPlan& plan, std::size_t index)
             header = text.substr(0, firstEnd);
             row = text.substr(firstEnd + 1, secondEnd - firstEnd - 1);
             names = csvCells(header), values = csvCells(row);
-            if (names.size() != values.size() || names.size() <= plan.axes.size() + 1 || names[0] != "run") {
+            if (names.size() != values.size() || names.size() <= plan.columns.size() + 1 || names[0] != "run") {
                 if (defect.empty()) defect = name + ".row is cut short or garbled (its row does not fit its header)";
                 names.clear();
             } else {
                 bool same = values[0] == name;
-                for (std::size_t a = 0; same && a < plan.axes.size(); ++a)
-                    same = names[a + 1] == plan.axes[a].name && std::strtod(values[a + 1].c_str(), nullptr) == plan.runs[index].values[a];
+                for (std::size_t a = 0; same && a < plan.columns.size(); ++a)
+                    same = names[a + 1] == plan.columns[a] && std::strtod(values[a + 1].c_str(), nullptr) == plan.runs[index].values[a];
                 if (!same) return foreign(name + ".row is not the row of this sweep's " + name + ": " + plan.runs[index].label);
             }
         }
@@ -187,7 +187,7 @@ RunCheck checkRun(const fs::path& dir, const SweepPlan& plan, std::size_t index)
         check.why = name + ".row has the end time '" + *endText + "', not a time";
         return check;
     }
-    for (std::size_t c = plan.axes.size() + 1; c < names.size(); ++c)
+    for (std::size_t c = plan.columns.size() + 1; c < names.size(); ++c)
         if (names[c] != "status" && !values[c].empty() && !std::isfinite(number(values[c]))) {
             check.why = name + ".row has " + names[c] + " = '" + values[c] + "', not a number";
             return check;

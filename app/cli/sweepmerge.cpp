@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 int runMerge(const CommandLine& cl, std::ostream& out, std::ostream& err) {
     std::optional<SweepPlan> given;
-    if (!cl.sweep.empty()) given = planOf(cl);
+    if (cl.sweeps()) given = planOf(cl);
     return mergeSweep(cl.mergeDir, given, SweepOptions{cl.mergeDir, cl.jobs, cl.resume, 0, 0, cl.figuresDir}, out, err);
 }
 
@@ -62,7 +62,7 @@ int mergeSweep(const std::string& folder, const std::optional<SweepPlan>& given,
         rows += check.row + "\n";
         ++complete;
     }
-    if (header.empty()) header = sweepTableHeader(plan->axes);
+    if (header.empty()) header = sweepTableHeader(plan->columns);
     const std::string table = header + "\n" + rows;
     const std::string tablePath = (dir / "sweep.csv").string();
     WriteError error;

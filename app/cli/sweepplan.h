@@ -9,6 +9,7 @@
 
 #include <QByteArray>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -24,10 +25,20 @@ struct SweepAxis {
     std::vector<double> values;
 };
 
+// One sampled parameter of a seeded random plan: a scalar uniform in [from, to]; a vector of
+// uniformly random direction in space (Sphere) or in the floor's plane (Circle, its z kept) with
+// a length uniform in [from, to].
+struct SampleSpec {
+    enum class Kind { Uniform, Sphere, Circle };
+    std::string name;
+    Kind kind = Kind::Uniform;
+    double from = 0, to = 0;
+};
+
 struct SweepRun {
     std::string label;           // "K1=0.5 mu_i=0.05"
     Parameters parameters;       // the base set with this run's values
-    std::vector<double> values;  // one per axis, in the axes' order
+    std::vector<double> values;  // one per column of the plan, in its order
 };
 
 struct SweepPlan {
@@ -35,7 +46,10 @@ struct SweepPlan {
     Parameters base;  // the preset (or --params) with every --set, before the swept values
     SimulationSettings settings;
     double duration = 0;  // s
-    std::vector<SweepAxis> axes;
+    std::vector<SweepAxis> axes;       // a grid: its axes (every combination of their values)
+    std::vector<SampleSpec> samples;   // a seeded random plan: what is drawn for each run
+    std::uint64_t seed = 0;            // the random plan's seed
+    std::vector<std::string> columns;  // sweep.csv's columns of the run's values: the axes, or each sampled component
     std::vector<SweepRun> runs;
 };
 
@@ -44,6 +58,22 @@ struct SweepPlan {
 // combination may be unphysical where each value alone is allowed).
 SweepPlan gridPlan(std::string presetName, const Parameters& base, const SimulationSettings& settings, double duration,
                    std::vector<SweepAxis> axes);
+
+// `count` runs of the base run, each with the samples drawn from a generator seeded with `seed`
+// (the same seed gives the same plan on every machine: the draws are the program's own, not the
+// standard library's distributions). A vector's sample makes three columns NAME_x, NAME_y, NAME_z.
+// Throws InputError naming the first run the parameter table refuses.
+SweepPlan samplePlan(std::string presetName, const Parameters& base, const SimulationSettings& settings, double duration,
+                     std::vector<SampleSpec> samples, std::size_t count, std::uint64_t seed);
+
+// The row named by a sweep's or sample's text; throws InputError naming `where`, with the likely
+// name of a mistyped one.
+const ParamSpec& parameterNamed(const std::string& where, const std::string& name);
+
+// "mu=0.3:0.8" (uniform), "R2=sphere:0:0.007" (a direction in space, a length uniform in [0, 7 mm]),
+// "goal=circle:0.5:1.5" (a direction in the floor's plane); throws InputError naming the option,
+// the text and what is allowed.
+SampleSpec parseSample(const std::string& text);
 
 std::string runName(std::size_t index);  // "run-001" for index 0
 

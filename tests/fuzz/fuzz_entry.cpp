@@ -26,15 +26,7 @@ namespace {
 // The plan whose run-001 the run files are judged against: case1 for 1 s, mu swept over 0.5.
 const app::SweepPlan& runPlan() {
     static const app::SweepPlan plan = [] {
-        app::SweepPlan p;
-        p.presetName = "case1";
-        p.base = presetParameters(*findPreset("case1"));
-        p.duration = 1;
-        p.axes = {{"mu", {0.5}}};
-        app::SweepRun run{"mu=0.5", p.base, {0.5}};
-        setParameter(run.parameters, "mu", "0.5");
-        p.runs = {run};
-        return p;
+        return app::gridPlan("case1", presetParameters(*findPreset("case1")), SimulationSettings{}, 1, {{"mu", {0.5}}});
     }();
     return plan;
 }
