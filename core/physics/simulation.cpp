@@ -303,9 +303,8 @@ bool Simulation::staysNegative(int i, double t0, double t1, const double (&gMid)
 }
 
 bool Simulation::handleEvents(const SampleSink& sink) {
-    const double t0 = m_stepper->previousTime(), t1 = m_stepper->time();
-    const Rhs rhs{&m_context, &m_evaluations, m_settings.energyLedger};
-    double g1[kEventCount], g[kEventCount];
+    const double t1 = m_stepper->time();
+    double g1[kEventCount];
     eventValues(m_stepper->state(), g1);
     if (!std::all_of(g1, g1 + kEventCount, [](double g) { return std::isfinite(g); })) {
         // A non-finite force is no lift-off and no switch: the model has failed at this state.
@@ -313,8 +312,20 @@ bool Simulation::handleEvents(const SampleSink& sink) {
              fmt("the model is not defined at t = %.9f s: the contact forces come out non-finite", t1), t1);
         return true;
     }
-    double tEvent = INFINITY;
-    int which = -1;
+    const EventCrossing first = firstCrossing(g1);
+    m_firstStepOfSegment = false;
+    if (first.which < 0) {
+        keepEventValues(g1);
+        return false;
+    }
+    return switchAt(first, sink);
+}
+
+Simulation::EventCrossing Simulation::firstCrossing(const double (&g1)[kEventCount]) {
+    const double t0 = m_stepper->previousTime(), t1 = m_stepper->time();
+    const Rhs rhs{&m_context, &m_evaluations, m_settings.energyLedger};
+    double g[kEventCount];
+    EventCrossing first{INFINITY, -1};
     State x;
     // The event functions inside the step too, every kEventScan at most: a long step (Bulirsch-
     // Stoer's, say) can carry the stick force out of the cone and back in between its ends. A
@@ -342,6 +353,7 @@ bool Simulation::handleEvents(const SampleSink& sink) {
     }
     scanTime[scans] = t1;
     std::copy(g1, g1 + kEventCount, scanned[scans]);
+    // Each watched function's first sign change, bisected on the dense output.
     for (int i = 0; i < kEventCount; ++i) {
         if (!watched(i)) continue;
         int k = 1;
@@ -355,30 +367,33 @@ bool Simulation::handleEvents(const SampleSink& sink) {
             eventValues(x, g);
             (g[i] >= 0 ? hi : lo) = mid;
         }
-        if (hi < tEvent) {
-            tEvent = hi;
-            which = i;
-        }
+        if (hi < first.t) first = EventCrossing{hi, i};
     }
-    m_firstStepOfSegment = false;
-    if (which < 0) {
-        if (m_context.mode == ContactMode::Slip) {
-            // The next step continues the friction direction from here.
-            const Vec3 psi = Model::contactSlipVelocity(m_stepper->state(), m_params);
-            const double speed = std::hypot(psi.x(), psi.y());
-            if (speed > kSlipSpeedFloor) {
-                m_context.slipReference = Vec3(psi.x(), psi.y(), 0) / speed;
-                g1[kContactSwitch] = -psi.dot(m_context.slipReference);  // its value with the new reference
-            }
-        }
-        std::copy(m_eventStart, m_eventStart + kEventCount, m_eventPrevious);
-        m_eventPreviousTime = t0;
-        m_eventPreviousValid = true;
-        std::copy(g1, g1 + kEventCount, m_eventStart);
-        m_eventsAtOneInstant = 0;
-        return false;
-    }
+    return first;
+}
 
+void Simulation::keepEventValues(double (&g1)[kEventCount]) {
+    if (m_context.mode == ContactMode::Slip) {
+        // The next step continues the friction direction from here.
+        const Vec3 psi = Model::contactSlipVelocity(m_stepper->state(), m_params);
+        const double speed = std::hypot(psi.x(), psi.y());
+        if (speed > kSlipSpeedFloor) {
+            m_context.slipReference = Vec3(psi.x(), psi.y(), 0) / speed;
+            g1[kContactSwitch] = -psi.dot(m_context.slipReference);  // its value with the new reference
+        }
+    }
+    std::copy(m_eventStart, m_eventStart + kEventCount, m_eventPrevious);
+    m_eventPreviousTime = m_stepper->previousTime();
+    m_eventPreviousValid = true;
+    std::copy(g1, g1 + kEventCount, m_eventStart);
+    m_eventsAtOneInstant = 0;
+}
+
+bool Simulation::switchAt(EventCrossing event, const SampleSink& sink) {
+    const Rhs rhs{&m_context, &m_evaluations, m_settings.energyLedger};
+    double tEvent = event.t;
+    int which = event.which;
+    State x;
     holdPendingSamples(tEvent);  // the restart at the event forgets this step
     m_stepper->stateAt(rhs, tEvent, x);
     ContactSolution c;

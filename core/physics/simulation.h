@@ -135,7 +135,16 @@ private:
     };
     static constexpr int kEventCount = 3;
     void eventValues(const State& x, double (&g)[kEventCount]) const;
+    // After a step: finds the first event in it and switches there (true), or keeps the event
+    // functions' values for the next step (false).
     bool handleEvents(const SampleSink& sink);
+    struct EventCrossing {
+        double t;   // s
+        int which;  // the event function's index; -1: none in the step
+    };
+    EventCrossing firstCrossing(const double (&g1)[kEventCount]);  // g1: the values at the step's end
+    void keepEventValues(double (&g1)[kEventCount]);
+    bool switchAt(EventCrossing event, const SampleSink& sink);  // the contact switch or the run's end there
     // True when event i cannot reach zero inside the step [t0, t1] from the values at its start,
     // middle and end (and the previous step's start): see handleEvents.
     bool staysNegative(int i, double t0, double t1, const double (&gMid)[kEventCount],
