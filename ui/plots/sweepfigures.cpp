@@ -70,7 +70,90 @@ QSharedPointer<QCPAxisTickerText> valueTicker(const std::vector<double>& values)
     return ticker;
 }
 
+// One swept parameter: the quantity against it, a point a run.
+void drawAgainst(QCustomPlot& plot, const QString& quantity, const std::string& axis, const std::vector<double>& x,
+                 const std::vector<double>& values) {
+    styleAxes(&plot, quantity + tr(" against ") + QString::fromStdString(axis), parameterLabel(axis), quantity);
+    plot.legend->setVisible(false);
+    QCPGraph* graph = plot.addGraph();
+    graph->setPen(QPen(QColor(30, 80, 200), 1.5));
+    graph->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, 6));
+    for (std::size_t r = 0; r < x.size(); ++r)
+        if (std::isfinite(values[r])) graph->addData(x[r], values[r]);
+    plot.rescaleAxes();
+    // A margin round the points; a constant quantity gets a band about its value.
+    for (QCPAxis* plotAxis : {plot.xAxis, plot.yAxis}) {
+        const QCPRange r = plotAxis->range();
+        const double pad = r.size() > 0 ? 0.06 * r.size() : constantBand(r.center());
+        plotAxis->setRange(r.lower - pad, r.upper + pad);
+    }
+}
+
+// Two swept parameters: a heat map of the quantity over their grid, one cell a run.
+void drawHeatMap(QCustomPlot& plot, const QString& quantity, const std::vector<std::string>& axes,
+                 const std::vector<double>& xColumn, const std::vector<double>& yColumn, const std::vector<double>& values) {
+    styleAxes(&plot, quantity + tr(" over ") + QString::fromStdString(axes[0]) + tr(" and ") +
+                         QString::fromStdString(axes[1]),
+              parameterLabel(axes[0]), parameterLabel(axes[1]));
+    plot.legend->setVisible(false);
+    const std::vector<double> xs = distinct(xColumn), ys = distinct(yColumn);
+    auto* map = new QCPColorMap(plot.xAxis, plot.yAxis);
+    // Grid cell (i, j) spans [i - 1/2, i + 1/2] x [j - 1/2, j + 1/2], drawn as rep x rep
+    // pixels of the map's picture: an SVG viewer scales that picture smoothly, and a
+    // picture of a few hundred pixels keeps the cells' edges sharp there.
+    const int nx = static_cast<int>(xs.size()), ny = static_cast<int>(ys.size());
+    const int rep = std::max(1, 400 / std::max(nx, ny));
+    map->data()->setSize(nx * rep, ny * rep);
+    const double half = 0.5 / rep;
+    map->data()->setRange(QCPRange(-0.5 + half, nx - 0.5 - half), QCPRange(-0.5 + half, ny - 0.5 - half));
+    map->data()->fill(NAN);  // a run not in the table (a merge with runs missing) stays blank
+    for (std::size_t r = 0; r < values.size(); ++r) {
+        const int ix = static_cast<int>(std::find(xs.begin(), xs.end(), xColumn[r]) - xs.begin());
+        const int iy = static_cast<int>(std::find(ys.begin(), ys.end(), yColumn[r]) - ys.begin());
+        for (int a = 0; a < rep; ++a)
+            for (int b = 0; b < rep; ++b) map->data()->setCell(ix * rep + a, iy * rep + b, values[r]);
+    }
+    map->setInterpolate(false);
+    auto* scale = new QCPColorScale(&plot);
+    plot.plotLayout()->addElement(2, 1, scale);  // right of the axes (rows: title, legend, axes)
+    scale->setType(QCPAxis::atRight);
+    scale->axis()->setLabel(quantity);
+    map->setColorScale(scale);
+    // Viridis: lightness rises evenly from dark violet to yellow, and no colour is the
+    // white of a blank (missing) cell.
+    QCPColorGradient gradient;
+    gradient.setColorStops({{0.0, QColor(68, 1, 84)},
+                            {0.25, QColor(59, 82, 139)},
+                            {0.5, QColor(33, 145, 140)},
+                            {0.75, QColor(94, 201, 98)},
+                            {1.0, QColor(253, 231, 37)}});
+    gradient.setNanHandling(QCPColorGradient::nhTransparent);
+    map->setGradient(gradient);
+    // The scale spans the values; one value everywhere gets a band about it (QCustomPlot
+    // refuses a range of zero width and would keep its default scale).
+    double lowest = INFINITY, highest = -INFINITY;
+    for (const double v : values)
+        if (std::isfinite(v)) lowest = std::min(lowest, v), highest = std::max(highest, v);
+    if (std::isfinite(lowest)) {
+        if (!(highest - lowest > 1e-12 * std::max(1.0, std::abs(lowest)))) {
+            const double pad = constantBand(lowest);
+            lowest -= pad, highest += pad;
+        }
+        map->setDataRange(QCPRange(lowest, highest));
+    }
+    // The colour scale as tall as the axes.
+    auto* group = new QCPMarginGroup(&plot);
+    plot.axisRect()->setMarginGroup(QCP::msBottom | QCP::msTop, group);
+    scale->setMarginGroup(QCP::msBottom | QCP::msTop, group);
+    plot.xAxis->setTicker(valueTicker(xs));
+    plot.yAxis->setTicker(valueTicker(ys));
+    plot.xAxis->setRange(-0.5, static_cast<double>(xs.size()) - 0.5);
+    plot.yAxis->setRange(-0.5, static_cast<double>(ys.size()) - 0.5);
+
+}
+
 }  // namespace
+
 
 std::vector<WriteError> writeSweepFigures(const std::string& table, const std::vector<std::string>& axes,
                                           const std::string& dir) {
@@ -111,80 +194,10 @@ std::vector<WriteError> writeSweepFigures(const std::string& table, const std::v
         const QString quantity = shown.label;
         int width = 1000, height = 600;
         if (axes.size() == 1) {
-            styleAxes(&plot, quantity + tr(" against ") + QString::fromStdString(axes[0]), parameterLabel(axes[0]), quantity);
-            plot.legend->setVisible(false);
-            QCPGraph* graph = plot.addGraph();
-            graph->setPen(QPen(QColor(30, 80, 200), 1.5));
-            graph->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, 6));
-            const auto& x = columns[axisColumn[0]];
-            for (std::size_t r = 0; r < x.size(); ++r)
-                if (std::isfinite(values[r])) graph->addData(x[r], values[r]);
-            plot.rescaleAxes();
-            // A margin round the points; a constant quantity gets a band about its value.
-            for (QCPAxis* axis : {plot.xAxis, plot.yAxis}) {
-                const QCPRange r = axis->range();
-                const double pad = r.size() > 0 ? 0.06 * r.size() : constantBand(r.center());
-                axis->setRange(r.lower - pad, r.upper + pad);
-            }
+            drawAgainst(plot, quantity, axes[0], columns[axisColumn[0]], values);
         } else {
             width = 900, height = 760;
-            styleAxes(&plot, quantity + tr(" over ") + QString::fromStdString(axes[0]) + tr(" and ") +
-                                 QString::fromStdString(axes[1]),
-                      parameterLabel(axes[0]), parameterLabel(axes[1]));
-            plot.legend->setVisible(false);
-            const std::vector<double> xs = distinct(columns[axisColumn[0]]), ys = distinct(columns[axisColumn[1]]);
-            auto* map = new QCPColorMap(plot.xAxis, plot.yAxis);
-            // Grid cell (i, j) spans [i - 1/2, i + 1/2] x [j - 1/2, j + 1/2], drawn as rep x rep
-            // pixels of the map's picture: an SVG viewer scales that picture smoothly, and a
-            // picture of a few hundred pixels keeps the cells' edges sharp there.
-            const int nx = static_cast<int>(xs.size()), ny = static_cast<int>(ys.size());
-            const int rep = std::max(1, 400 / std::max(nx, ny));
-            map->data()->setSize(nx * rep, ny * rep);
-            const double half = 0.5 / rep;
-            map->data()->setRange(QCPRange(-0.5 + half, nx - 0.5 - half), QCPRange(-0.5 + half, ny - 0.5 - half));
-            map->data()->fill(NAN);  // a run not in the table (a merge with runs missing) stays blank
-            for (std::size_t r = 0; r < values.size(); ++r) {
-                const int ix = static_cast<int>(std::find(xs.begin(), xs.end(), columns[axisColumn[0]][r]) - xs.begin());
-                const int iy = static_cast<int>(std::find(ys.begin(), ys.end(), columns[axisColumn[1]][r]) - ys.begin());
-                for (int a = 0; a < rep; ++a)
-                    for (int b = 0; b < rep; ++b) map->data()->setCell(ix * rep + a, iy * rep + b, values[r]);
-            }
-            map->setInterpolate(false);
-            auto* scale = new QCPColorScale(&plot);
-            plot.plotLayout()->addElement(2, 1, scale);  // right of the axes (rows: title, legend, axes)
-            scale->setType(QCPAxis::atRight);
-            scale->axis()->setLabel(quantity);
-            map->setColorScale(scale);
-            // Viridis: lightness rises evenly from dark violet to yellow, and no colour is the
-            // white of a blank (missing) cell.
-            QCPColorGradient gradient;
-            gradient.setColorStops({{0.0, QColor(68, 1, 84)},
-                                    {0.25, QColor(59, 82, 139)},
-                                    {0.5, QColor(33, 145, 140)},
-                                    {0.75, QColor(94, 201, 98)},
-                                    {1.0, QColor(253, 231, 37)}});
-            gradient.setNanHandling(QCPColorGradient::nhTransparent);
-            map->setGradient(gradient);
-            // The scale spans the values; one value everywhere gets a band about it (QCustomPlot
-            // refuses a range of zero width and would keep its default scale).
-            double lowest = INFINITY, highest = -INFINITY;
-            for (const double v : values)
-                if (std::isfinite(v)) lowest = std::min(lowest, v), highest = std::max(highest, v);
-            if (std::isfinite(lowest)) {
-                if (!(highest - lowest > 1e-12 * std::max(1.0, std::abs(lowest)))) {
-                    const double pad = constantBand(lowest);
-                    lowest -= pad, highest += pad;
-                }
-                map->setDataRange(QCPRange(lowest, highest));
-            }
-            // The colour scale as tall as the axes.
-            auto* group = new QCPMarginGroup(&plot);
-            plot.axisRect()->setMarginGroup(QCP::msBottom | QCP::msTop, group);
-            scale->setMarginGroup(QCP::msBottom | QCP::msTop, group);
-            plot.xAxis->setTicker(valueTicker(xs));
-            plot.yAxis->setTicker(valueTicker(ys));
-            plot.xAxis->setRange(-0.5, static_cast<double>(xs.size()) - 0.5);
-            plot.yAxis->setRange(-0.5, static_cast<double>(ys.size()) - 0.5);
+            drawHeatMap(plot, quantity, axes, columns[axisColumn[0]], columns[axisColumn[1]], values);
         }
         plot.resize(width, height);
         plot.replot();
