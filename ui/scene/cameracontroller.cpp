@@ -90,6 +90,19 @@ double CameraController::maxPan() const {
     return 0.6 * m_distance * std::tan(qDegreesToRadians(m_camera->fieldOfView() / 2)) * aspect;
 }
 
+double CameraController::floorMetresPerPixelAtHome(double viewportHeight) const {
+    const View home = presetView(CameraPreset::Follow);
+    const double distance = std::clamp(home.distanceInRadii * m_radius, minDistance(), maxDistance());
+    const double elevation = qDegreesToRadians(home.elevation);
+    // The camera over the contact point: the focus is the sphere's centre, a radius above it.
+    const double along = distance * std::cos(elevation), up = m_radius + distance * std::sin(elevation);
+    const double sight = std::hypot(along, up);
+    const double pixelsPerRadian = std::max(1.0, viewportHeight) / (2 * std::tan(qDegreesToRadians(m_camera->fieldOfView() / 2)));
+    // A floor length w across the sight line subtends w sin(g) / sight, g the sight line's angle
+    // with the floor (sin g = up / sight).
+    return sight * sight / (up * pixelsPerRadian);
+}
+
 void CameraController::update() {
     if (m_pan.length() > maxPan()) m_pan *= static_cast<float>(maxPan() / m_pan.length());
     const double a = qDegreesToRadians(m_azimuth), e = qDegreesToRadians(m_elevation);

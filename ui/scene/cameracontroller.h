@@ -57,6 +57,9 @@ public:
     // m: the focus stays this close to the anchor, which keeps the sphere inside the frame
     // (0.6 of the view's half-extent at the focus's depth, across its narrower side).
     double maxPan() const;
+    // m per px: a short length on the floor across the line of sight at the contact point, seen
+    // from the view the window opens with (CameraPreset::Follow) on a view viewportHeight px high.
+    double floorMetresPerPixelAtHome(double viewportHeight) const;
 
     // The same moves as the mouse makes, in pixels and wheel notches (tests, the keyboard).
     void orbit(double dxPixels, double dyPixels);

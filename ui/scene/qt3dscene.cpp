@@ -40,7 +40,6 @@ namespace gyro::ui {
 
 namespace {
 
-constexpr std::size_t kTrailPoints = 20000;
 const QColor kShellColour(120, 170, 230);
 const QColor kFloorColour(228, 231, 236);
 const QColor kGridColour(172, 178, 188);
@@ -108,20 +107,23 @@ Qt3DRender::QGeometryRenderer* addGeometryEntity(Qt3DCore::QEntity* entity, Qt3D
 
 }  // namespace
 
-// A line strip on the floor that grows point by point (the contact trail, a reference path).
-// The vertex buffer is allocated once at full capacity and only the new points are uploaded;
-// the bounding volume is fixed, so that Qt3D does not read the whole strip again each frame.
-// When full, the older half is dropped.
-class Polyline {
+// A ribbon on the floor that grows point by point (the contact trail, a reference path): a
+// triangle strip of two vertices a point, half the width either side of the path, across its
+// direction there. Qt3D draws GL lines one pixel wide whatever width they ask for (Mesa, core
+// profiles); a ribbon has the width it is given. The vertex buffer is allocated once at full
+// capacity and only the new points are uploaded, with the last one before them, whose direction
+// the next point changes; the bounding volume is fixed, so that Qt3D does not read the whole
+// ribbon again each frame. When full, the older half is dropped.
+class FloorRibbon {
 public:
-    Polyline(Qt3DCore::QEntity* parent, const QColor& colour, std::size_t capacity) : m_capacity(capacity) {
+    FloorRibbon(Qt3DCore::QEntity* parent, const QColor& colour, std::size_t capacity) : m_capacity(capacity) {
         m_entity = new Qt3DCore::QEntity(parent);
         auto* geometry = new Qt3DCore::QGeometry(m_entity);
         m_buffer = new Qt3DCore::QBuffer(geometry);
-        m_buffer->setData(QByteArray(static_cast<int>(capacity * sizeof(QVector3D)), '\0'));
+        m_buffer->setData(QByteArray(static_cast<int>(2 * capacity * sizeof(QVector3D)), '\0'));
         addVec3Attribute(geometry, Qt3DCore::QAttribute::defaultPositionAttributeName(), m_buffer, 0);
         m_position = geometry->attributes().first();
-        addGeometryEntity(m_entity, geometry, Qt3DRender::QGeometryRenderer::LineStrip);
+        addGeometryEntity(m_entity, geometry, Qt3DRender::QGeometryRenderer::TriangleStrip);
         m_entity->addComponent(flatMaterial(m_entity, colour));
         auto* bounds = new Qt3DCore::QBoundingVolume(m_entity);
         bounds->setMinPoint(QVector3D(-1e4f, -1e4f, -1));
@@ -129,6 +131,15 @@ public:
         m_entity->addComponent(bounds);
         m_entity->setEnabled(false);
     }
+    // m: across the path, on the floor; every point is laid out again.
+    void setWidth(float width) {
+        if (width == 2 * m_halfWidth) return;
+        m_halfWidth = width / 2;
+        m_uploaded = 0;
+        m_changed = true;
+        flush();
+    }
+    std::size_t points() const { return m_points.size(); }
     void clear() {
         m_points.clear();
         m_uploaded = 0;
@@ -151,21 +162,45 @@ public:
     void flush() {
         if (!m_changed) return;
         m_changed = false;
-        if (m_points.size() > m_uploaded)
-            m_buffer->updateData(static_cast<int>(m_uploaded * sizeof(QVector3D)),
-                                 QByteArray(reinterpret_cast<const char*>(m_points.data() + m_uploaded),
-                                            static_cast<int>((m_points.size() - m_uploaded) * sizeof(QVector3D))));
+        const std::size_t from = m_uploaded == 0 ? 0 : m_uploaded - 1;
+        if (m_points.size() > from) {
+            std::vector<QVector3D> vertices;
+            vertices.reserve(2 * (m_points.size() - from));
+            for (std::size_t i = from; i < m_points.size(); ++i) {
+                // Left of the path, then right of it: counter-clockwise seen from above, the
+                // front face that the renderer does not cull.
+                const QVector3D left = acrossAt(i) * m_halfWidth;
+                vertices.push_back(m_points[i] + left);
+                vertices.push_back(m_points[i] - left);
+            }
+            m_buffer->updateData(static_cast<int>(2 * from * sizeof(QVector3D)),
+                                 QByteArray(reinterpret_cast<const char*>(vertices.data()),
+                                            static_cast<int>(vertices.size() * sizeof(QVector3D))));
+        }
         m_uploaded = m_points.size();
-        m_position->setCount(static_cast<uint>(m_points.size()));
+        m_position->setCount(static_cast<uint>(2 * m_points.size()));
         m_entity->setEnabled(m_visible && m_points.size() >= 2);
     }
 
 private:
+    // The unit vector across the path at point i to its left, on the floor: the direction from
+    // the point before it to the point after it, turned a quarter (at the ends, to and from the end).
+    QVector3D acrossAt(std::size_t i) const {
+        const std::size_t last = m_points.size() - 1;
+        QVector3D along = m_points[std::min(i + 1, last)] - m_points[i == 0 ? 0 : i - 1];
+        along.setZ(0);
+        if (along.lengthSquared() < 1e-12f && i > 0) along = m_points[i] - m_points[i - 1];  // the path turns back
+        along.setZ(0);
+        along.normalize();
+        return {-along.y(), along.x(), 0};
+    }
+
     Qt3DCore::QEntity* m_entity;
     Qt3DCore::QBuffer* m_buffer;
     Qt3DCore::QAttribute* m_position;
     std::vector<QVector3D> m_points;
     std::size_t m_capacity, m_uploaded = 0;
+    float m_halfWidth = 0.002f;
     bool m_changed = false, m_visible = true;
 };
 
@@ -279,6 +314,8 @@ Qt3DSceneView::Qt3DSceneView() {
     m_camera = std::make_unique<CameraController>(camera, m_radius);
     m_window->installEventFilter(m_camera.get());
     m_window->setRootEntity(m_root);
+    layOutPaths();
+    QObject::connect(m_window, &QWindow::heightChanged, m_container, [this] { layOutPaths(); });
     m_captureBottomUp = captureIsBottomUp();
 }
 
@@ -333,8 +370,8 @@ void Qt3DSceneView::buildScene(double radius) {
         entity->addComponent(vertexColourMaterial(entity));
     }
 
-    m_trail = std::make_unique<Polyline>(m_world, sceneColours().trail, kTrailPoints);
-    m_reference = std::make_unique<Polyline>(m_world, sceneColours().reference, kTrailPoints);
+    m_trail = std::make_unique<FloorRibbon>(m_world, sceneColours().trail, kPathCapacity);
+    m_reference = std::make_unique<FloorRibbon>(m_world, sceneColours().reference, kPathCapacity);
 
     // The shell: translucent sphere with three great circles fixed in it, so rolling shows.
     auto* shellEntity = new Qt3DCore::QEntity(m_world);
@@ -434,12 +471,29 @@ void Qt3DSceneView::setOptions(const SceneOptions& o) {
 
 void Qt3DSceneView::setReferencePath(const std::vector<std::pair<double, double>>& path) {
     m_reference->clear();
-    const std::size_t stride = std::max<std::size_t>(1, path.size() / (kTrailPoints - 1));
+    const std::size_t stride = std::max<std::size_t>(1, path.size() / (kPathCapacity - 1));
     for (std::size_t i = 0; i < path.size(); i += stride)
         m_reference->append(QVector3D(static_cast<float>(path[i].first), static_cast<float>(path[i].second), 0.0015f));
     if (!path.empty())
         m_reference->append(QVector3D(static_cast<float>(path.back().first), static_cast<float>(path.back().second), 0.0015f));
     m_reference->flush();
+}
+
+void Qt3DSceneView::setLineScale(double scale) {
+    m_lineScale = scale;
+    layOutPaths();
+}
+
+std::size_t Qt3DSceneView::trailPoints() const { return m_trail->points(); }
+
+double Qt3DSceneView::pathWidth() const {
+    return kPathPixels * m_lineScale * m_camera->floorMetresPerPixelAtHome(m_window->height());
+}
+
+void Qt3DSceneView::layOutPaths() {
+    const auto width = static_cast<float>(pathWidth());
+    m_trail->setWidth(width);
+    m_reference->setWidth(width);
 }
 
 double Qt3DSceneView::cameraAzimuthDegrees() const { return m_camera->azimuthDegrees(); }

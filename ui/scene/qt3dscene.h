@@ -30,7 +30,7 @@ namespace gyro::ui {
 
 class Arrow;
 class CameraController;
-class Polyline;
+class FloorRibbon;
 
 class Qt3DSceneView final : public SceneView {
 public:
@@ -44,6 +44,16 @@ public:
     void captureFrame(std::function<void(const QImage&)> done) override;
     long framesDrawn() const override { return m_frames; }
     void setReferencePath(const std::vector<std::pair<double, double>>& path) override;
+    void setLineScale(double scale) override;
+    // m: the drawn paths' width on the floor (kPathPixels times the line scale at the contact
+    // in the view the window opens with).
+    double pathWidth() const;
+    // px: the paths' width across the line of sight at the contact, seen from the home view, at
+    // a line scale of 1 (the plots' curves are 1.2 to 2.5 px).
+    static constexpr double kPathPixels = 2.0;
+    // The points a path keeps at most: past it the older half of the trail goes.
+    static constexpr std::size_t kPathCapacity = 20000;
+    std::size_t trailPoints() const;
     void applyCameraPreset(CameraPreset preset) override;
     double cameraAzimuthDegrees() const override;
     Qt3DExtras::Qt3DWindow* window() const { return m_window; }
@@ -56,6 +66,7 @@ public:
 
 private:
     void buildScene(double radius);
+    void layOutPaths();  // the paths' width for the view's height and the line scale
 
     Qt3DExtras::Qt3DWindow* m_window = nullptr;
     QWidget* m_container = nullptr;
@@ -72,13 +83,14 @@ private:
     Qt3DRender::QParameter* m_shellColour = nullptr;
     bool m_shellShowsSlip = false;
     std::unique_ptr<Arrow> m_axisArrow, m_rateArrow, m_momentumArrow;
-    std::unique_ptr<Polyline> m_trail;
-    std::unique_ptr<Polyline> m_reference;  // a pinned run's path, grey
+    std::unique_ptr<FloorRibbon> m_trail;
+    std::unique_ptr<FloorRibbon> m_reference;  // a pinned run's path, violet
     std::unique_ptr<CameraController> m_camera;
     SceneOptions m_options;
     int m_generation = -1;
     double m_radius = 0;
     long m_frames = 0;
+    double m_lineScale = 1;
     bool m_captureBottomUp = false;  // the renderer reads its frames back bottom row first
 };
 

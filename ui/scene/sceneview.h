@@ -37,6 +37,9 @@ public:
     // deg: the camera's azimuth (CameraController::azimuthDegrees()); without a camera -90,
     // where the arrow keys' view is the world's axes (Up along +x).
     virtual double cameraAzimuthDegrees() const { return -90; }
+    // The width of the drawn paths (the contact's, a pinned run's) as the plots' pens are
+    // scaled: 1 in the normal window, more presenting and with Ctrl +.
+    virtual void setLineScale(double) {}
 };
 
 // Shown where no OpenGL context can be made (the offscreen platform): says so; never crashes.

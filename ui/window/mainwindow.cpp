@@ -153,6 +153,7 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
     for (QWidget* l : std::initializer_list<QWidget*>{m_statusTime, m_statusSpeed, m_statusContact, gyroStatus, m_statusDrift})
         statusBar()->addPermanentWidget(l);
     m_presentation = new Presentation(this, dock, m_plots, {statusBar(), m_sceneKey, m_timeline}, {m_statusNutation, m_statusDrift});
+    connect(m_presentation, &Presentation::lineScaleChanged, this, [this](double scale) { m_scene->setLineScale(scale); });
     buildMenus();
 
     qApp->installEventFilter(this);

@@ -314,6 +314,7 @@ void Presentation::apply() {
     fitPlotText();
     QTimer::singleShot(250, this, [this] { fitPlotText(); });  // once the layout has given the plots their widths
     if (!m_presenting) m_caption->hide();
+    emit lineScaleChanged(lineScale);
 }
 
 }  // namespace gyro::ui

@@ -56,6 +56,10 @@ public:
     static constexpr double kMinZoom = 0.5, kMaxZoom = 2.5;
     static constexpr int kPresentationTextAt1080 = 30;  // px: a line's ink, ascender to descender, about as high
 
+signals:
+    // The factor the plots' pens are scaled by now (1: the normal window), for the 3D view's paths.
+    void lineScaleChanged(double scale);
+
 private:
     void apply();  // fonts and pens of every plot and scaled widget, for the mode and zoom
     void remember();
