@@ -84,6 +84,7 @@ add_dependencies(test_replay gyrosphere)
 gyro_add_test(test_gui gyrosphere_ui)
 gyro_add_test(test_instruments gyrosphere_ui)
 gyro_add_test(test_plots gyrosphere_ui)
+gyro_add_test(test_statusline gyrosphere_ui)
 if(GYRO_TSAN)
   # Debian's Qt is not instrumented: its own locks are invisible to ThreadSanitizer, so accesses
   # made inside Qt's libraries are not judged; every access in gyrosphere's code still is.
@@ -218,7 +219,7 @@ endif()
 # (under a minute on 2 cores); `window` the tests under a virtual X display; `slow` the long ones.
 set(GYRO_FAST_TESTS fuzz_corpus test_kinematics test_parameters test_case1 test_contact test_pendulum test_steppers
     test_simulation test_properties test_ledger test_precession test_timeline test_control test_cli test_files
-    test_windowlibrary test_sweep test_gui test_instruments test_translation test_sessionformat test_locale
+    test_windowlibrary test_sweep test_gui test_statusline test_instruments test_translation test_sessionformat test_locale
     include_check include_check_refuses doc_links reference_docs model_contract_copy)
 set(GYRO_WINDOW_TESTS test_gui3d test_scenepaths translations window_small_screen window_small_screen_openbox_1024x700
     window_small_screen_openbox_1366x768 test_scrub test_video test_exports test_exports_opengl test_failures

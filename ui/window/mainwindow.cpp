@@ -373,6 +373,7 @@ void MainWindow::postEdit(const Parameters& p) {
 }
 
 void MainWindow::postEditWithoutUndo(const Parameters& p) {
+    clearRunNote();  // the change it spoke of is made
     if (holdEdit(p)) return;
     ++m_editsPosted;
     m_editBase = p;
@@ -381,6 +382,7 @@ void MainWindow::postEditWithoutUndo(const Parameters& p) {
 }
 
 void MainWindow::play() {
+    clearRunNote();  // the run moves on from where the note said
     m_timeline->goLive();  // from a scrubbed instant, Play goes on from the live end
     m_thread->post([w = worker()] { w->play(); });
 }
@@ -458,6 +460,7 @@ void MainWindow::frame() {
         if (s.origin != m_origin) m_undo->clear();  // a reset keeps the undo history; another run does not
         m_origin = s.origin;
         m_haveEditBase = false;
+        clearRunNote();  // a reset, another preset, set or session: a note of the run before
         m_banner->hide();
         m_integrator->showInUse(s.integrator);  // an opened session brings its own
         const Preset* preset = m_files->presetNamed(s.presetName);
@@ -502,6 +505,16 @@ void MainWindow::frame() {
     m_frameWork.push_back(work.nsecsElapsed() * 1e-6);
     if (m_frameWork.size() > 2000) m_frameWork.pop_front();
     emit frameShown(m_last);
+}
+
+void MainWindow::showRunNote(const QString& text) {
+    m_runNote = text;
+    statusBar()->showMessage(text, 10000);
+}
+
+void MainWindow::clearRunNote() {
+    if (!m_runNote.isEmpty() && statusBar()->currentMessage() == m_runNote) statusBar()->clearMessage();
+    m_runNote.clear();
 }
 
 void MainWindow::updateStatus(const Snapshot& s) {

@@ -154,6 +154,10 @@ private:
     QWidget* buildControls();
     void frame();
     void updateStatus(const Snapshot& s);
+    // A status message about the run as it is now ("Continued from t = ..."): it goes when the
+    // run moves on, is reset or replaced, or is edited (clearRunNote).
+    void showRunNote(const QString& text);
+    void clearRunNote();
     void showHelp();
     bool atRunEnd() const { return !m_last.running && !m_last.endNote.isEmpty(); }
     void showSceneKey();  // the key under the 3D view for what it shows now
@@ -229,6 +233,7 @@ private:
     bool m_drawEveryFrame = false;
     Presentation* m_presentation = nullptr;
     std::map<std::string, QAction*> m_actions;  // the table's actions by id
+    QString m_runNote;          // the status message showRunNote shows, while it shows
     bool m_fitPending = false;  // fitToScreen when first shown: a start without a remembered geometry
 };
 

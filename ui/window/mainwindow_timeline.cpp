@@ -70,10 +70,12 @@ void MainWindow::stepForward() {
 void MainWindow::togglePlayFromTimeline() {
     // Play from a scrubbed instant goes on from the live end.
     if (m_timeline->scrubbing() && !m_last.running) {
+        clearRunNote();
         m_timeline->goLive();
         m_thread->post([w = worker()] { w->play(); });
         return;
     }
+    if (!m_last.running) clearRunNote();  // Space plays: the run moves on from where the note said
     m_thread->post([w = worker()] { w->togglePlay(); });
 }
 
@@ -142,10 +144,9 @@ bool MainWindow::branchAt(double t, QString* error) {
     const int generation = m_generation;
     m_thread->post([w = worker(), generation, t = kept.t, x = kept.x] { w->branchAt(generation, t, x); });
     m_timeline->goLive();  // the live end is the branch now; a held edit or kick applies there
-    statusBar()->showMessage(tr("Continued from t = %1 s: the run after it stays as the pinned reference "
-                                "(pale curves, violet path); a change made now applies at t = %1 s")
-                                 .arg(QLocale().toString(kept.t, 'f', 2)),
-                             10000);
+    showRunNote(tr("Continued from t = %1 s: the run after it stays as the pinned reference "
+                   "(pale curves, violet path); a change made now applies at t = %1 s")
+                    .arg(QLocale().toString(kept.t, 'f', 2)));
     return true;
 }
 

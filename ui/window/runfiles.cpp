@@ -45,25 +45,29 @@ std::map<std::string_view, std::function<void()>> RunFiles::actions() {
     const QString png = tr("PNG pictures (*.png)"), notSaved = tr("The picture was not saved.");
     const auto exportRun = [this](bool whole) {
         askAndAct({true, whole ? tr("Export the whole run") : tr("Export the plotted window"), "gyrosphere-run.csv",
-                   tr("CSV tables (*.csv)"), tr("The data was not exported; it is still here, so try another folder.")},
+                   tr("CSV tables (*.csv)"), tr("The data was not exported; it is still here, so try another folder."),
+                   whole ? tr("The whole run exported: %1, with its session beside it, in %2")
+                         : tr("The plotted window exported: %1, with its session beside it, in %2")},
                   [=, this](const QString& path, QString* error) { return exportData(path, whole, error); });
     };
     return {
         {"open-session",
          [=, this] {
-             askAndAct({false, tr("Open a session"), "", sessions, tr("The session was not opened.")},
+             askAndAct({false, tr("Open a session"), "", sessions, tr("The session was not opened."), ""},
                        [this](const QString& path, QString* error) { return openSession(path, error); });
          }},
         {"save-session",
          [=, this] {
-             askAndAct({true, tr("Save the session"), "session.json", sessions, tr("The session was not saved.")},
+             askAndAct({true, tr("Save the session"), "session.json", sessions, tr("The session was not saved."),
+                        tr("Session saved: %1 in %2")},
                        [this](const QString& path, QString* error) { return saveSession(path, error); });
          }},
         {"export-whole-run", [=] { exportRun(true); }},
         {"export-plotted-window", [=] { exportRun(false); }},
         {"load-parameter-set",
          [=, this] {
-             askAndAct({false, tr("Load a parameter set"), "", sets, tr("The parameter set was not loaded.")},
+             askAndAct({false, tr("Load a parameter set"), "", sets, tr("The parameter set was not loaded."),
+                        tr("Parameter set loaded: %1 from %2")},
                        [this](const QString& path, QString* error) { return loadParameterSet(path, error); });
          }},
         {"save-parameter-set",
@@ -71,14 +75,15 @@ std::map<std::string_view, std::function<void()>> RunFiles::actions() {
              QDir().mkpath(userSetFolder());
              const QString dialogFolder = m_lastFolder;
              m_lastFolder = userSetFolder();  // saved there, a set appears in the Presets menu
-             const QString path = askAndAct(
-                 {true, tr("Save the parameter set"), "my-set.json", sets, tr("The parameter set was not saved.")},
-                 [this](const QString& path, QString* error) { return saveParameterSet(path, error); });
+             const QString path = askAndAct({true, tr("Save the parameter set"), "my-set.json", sets,
+                                             tr("The parameter set was not saved."), tr("Parameter set saved: %1 in %2")},
+                                            [this](const QString& path, QString* error) { return saveParameterSet(path, error); });
              if (path.isEmpty()) m_lastFolder = dialogFolder;
          }},
         {"save-window-picture",
          [=, this] {
-             askAndAct({true, tr("Save a picture of the window"), "gyrosphere.png", png, notSaved},
+             askAndAct({true, tr("Save a picture of the window"), "gyrosphere.png", png, notSaved,
+                        tr("Picture of the window saved: %1 in %2")},
                        [this](const QString& path, QString* error) {
                            WriteError written;
                            if (saveWindowPicture(path, &written)) return true;
@@ -88,13 +93,20 @@ std::map<std::string_view, std::function<void()>> RunFiles::actions() {
          }},
         {"save-3d-picture",
          [=, this] {
-             askAndAct({true, tr("Save a picture of the 3D view"), "gyrosphere-3d.png", png, notSaved},
+             const QString saved = tr("Picture of the 3D view saved: %1 in %2");
+             askAndAct({true, tr("Save a picture of the 3D view"), "gyrosphere-3d.png", png, notSaved, ""},
                        [=, this](const QString& path, QString* error) {
-                           if (!m_window->m_scene->rendersPixels())
-                               return writeFileAtomically(path, pngBytes(m_window->m_scene->widget()->grab().toImage()), error);
+                           if (!m_window->m_scene->rendersPixels()) {
+                               if (!writeFileAtomically(path, pngBytes(m_window->m_scene->widget()->grab().toImage()), error))
+                                   return false;
+                               confirm(saved, path);
+                               return true;
+                           }
+                           // The next frame the view renders, written when it comes.
                            m_window->m_scene->captureFrame([=, this](const QImage& image) {
                                QString failure;
-                               if (!writeFileAtomically(path, pngBytes(image), &failure)) fileError(notSaved, failure);
+                               if (writeFileAtomically(path, pngBytes(image), &failure)) confirm(saved, path);
+                               else fileError(notSaved, failure);
                            });
                            return true;
                        });
@@ -104,8 +116,10 @@ std::map<std::string_view, std::function<void()>> RunFiles::actions() {
 
 QString RunFiles::askAndAct(const FileAsk& ask, const std::function<bool(const QString&, QString*)>& act) {
     const QString path = askPath(ask.save, ask.title, ask.name, ask.filter);
+    if (path.isEmpty()) return path;
     QString error;
-    if (!path.isEmpty() && !act(path, &error)) fileError(ask.failure, error);
+    if (!act(path, &error)) fileError(ask.failure, error);
+    else if (!ask.done.isEmpty()) confirm(ask.done, path);
     return path;
 }
 
@@ -119,6 +133,11 @@ QString RunFiles::askPath(bool save, const QString& title, const QString& name, 
 
 void RunFiles::fileError(const QString& what, const QString& error) {
     QMessageBox::warning(m_window, tr("gyrosphere"), QString("%1\n\n%2").arg(what, error));
+}
+
+void RunFiles::confirm(const QString& what, const QString& path) {
+    const QFileInfo file(path);
+    m_window->statusBar()->showMessage(what.arg(file.fileName(), QDir::toNativeSeparators(file.absolutePath())), 10000);
 }
 
 Session RunFiles::shownSession() const {
@@ -274,8 +293,9 @@ void RunFiles::exportPlotFile(QCustomPlot* plot, PlotExportKind kind) {
     QString error;
     if (kind == PlotExportKind::Csv) {
         const QString path = askPath(true, tr("Export the plot's data as CSV"), name + ".csv", tr("CSV files (*.csv)"));
-        if (!path.isEmpty() && !writeFileAtomically(path, plotDataCsv(plot), &error))
-            fileError(tr("The plot's data was not exported."), error);
+        if (path.isEmpty()) return;
+        if (writeFileAtomically(path, plotDataCsv(plot), &error)) confirm(tr("The plot's data exported: %1 in %2"), path);
+        else fileError(tr("The plot's data was not exported."), error);
         return;
     }
     QSize size(std::max(400, plot->width()), std::max(300, plot->height()));
@@ -283,8 +303,9 @@ void RunFiles::exportPlotFile(QCustomPlot* plot, PlotExportKind kind) {
     const bool svg = kind == PlotExportKind::Svg;
     const QString path = askPath(true, svg ? tr("Save the plot as SVG") : tr("Save the plot as PNG"),
                                  name + (svg ? ".svg" : ".png"), svg ? tr("SVG pictures (*.svg)") : tr("PNG pictures (*.png)"));
-    if (!path.isEmpty() && !savePlot(plot, path, size.width(), size.height(), svg, &error))
-        fileError(tr("The plot was not saved."), error);
+    if (path.isEmpty()) return;
+    if (savePlot(plot, path, size.width(), size.height(), svg, &error)) confirm(tr("The plot saved: %1 in %2"), path);
+    else fileError(tr("The plot was not saved."), error);
 }
 
 const Preset* RunFiles::presetNamed(const std::string& name) const {

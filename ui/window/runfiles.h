@@ -1,7 +1,7 @@
 // The window's files: sessions, the run's data (CSV with a JSON sidecar), parameter sets (the
 // user's own are listed among the presets), pictures of the window and the 3D view, and a plot's
-// data or picture. Each menu action asks for a path, acts on it and, when that fails, says why;
-// the run in the window stays as it was.
+// data or picture. Each menu action asks for a path, acts on it and says in the status line which
+// file it wrote or read, or, when that fails, says why; the run in the window stays as it was.
 #pragma once
 
 #include "core/files/export.h"
@@ -49,10 +49,13 @@ public:
         bool save;
         QString title, name, filter;  // the dialog's title, the suggested file name, the file types
         QString failure;              // said above the reason when act fails
+        QString done;                 // said in the status line when act succeeds (see confirm); "": act says it
     };
-    // Asks for a path, acts on it, and shows why when act fails; the path ("" when none was chosen).
+    // Asks for a path, acts on it, and shows what it did or why it failed; the path ("" when none was chosen).
     QString askAndAct(const FileAsk& ask, const std::function<bool(const QString&, QString*)>& act);
     void fileError(const QString& what, const QString& error);
+    // In the status line: what, with %1 the file's name and %2 its folder ("Session saved: a.json in /tmp").
+    void confirm(const QString& what, const QString& path);
 
     // A shipped preset or one of the user's sets by name; nullptr when there is none.
     const Preset* presetNamed(const std::string& name) const;

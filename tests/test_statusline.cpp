@@ -1,0 +1,168 @@
+// What the window's status line says, offscreen: a note about the run as it was ("Continued
+// from t = ...", "end of Case 2 (10 s)") goes once it no longer holds; every file action names
+// the file it wrote or read.
+#include "ui/widgets/parameterpanel.h"
+#include "windowsupport.h"
+
+#include <qcustomplot.h>
+
+#include <QDialog>
+#include <QFileDialog>
+#include <QLabel>
+#include <QLineEdit>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace gyro;
+using namespace gyro::ui;
+
+namespace {
+
+ui::WindowOptions offscreen(const char* preset) {
+    ui::WindowOptions o = test::presetOptions(preset);
+    o.allow3D = false;
+    return o;
+}
+
+QLabel* statusLabel(MainWindow& w, const QString& startsWith) {
+    for (QLabel* l : w.statusBar()->findChildren<QLabel*>())
+        if (l->text().startsWith(startsWith)) return l;
+    return nullptr;
+}
+
+// Runs case2 to t and waits until the window shows it, paused.
+bool runTo(MainWindow& w, double t) {
+    w.setSpeedIndex(9);  // as fast as possible
+    w.simulation()->post([worker = w.worker(), t] { worker->runUntil(t); });
+    return QTest::qWaitFor([&] { return w.lastSnapshot().t >= t - 1e-9 && !w.lastSnapshot().running; }, 30000);
+}
+
+// Answers the next file dialog with path.
+void answerFileDialog(QObject* context, const QString& path, bool* answered) {
+    QTimer::singleShot(300, context, [path, answered] {
+        auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
+        if (!dialog) return;
+        dialog->selectFile(path);
+        if (auto* name = dialog->findChild<QLineEdit*>("fileNameEdit")) name->setText(path);
+        static_cast<QDialog*>(dialog)->accept();  // QFileDialog::accept itself is protected
+        *answered = true;
+    });
+}
+
+}  // namespace
+
+class TestStatusLine : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+    void branchNoteGoesWithTheRunItSpokeOf_data();
+    void branchNoteGoesWithTheRunItSpokeOf();
+    void endNoteGoesWithTheEnd_data();
+    void endNoteGoesWithTheEnd();
+    void everyFileActionNamesItsFile_data();
+    void everyFileActionNamesItsFile();
+};
+
+void TestStatusLine::branchNoteGoesWithTheRunItSpokeOf_data() {
+    QTest::addColumn<QString>("then");
+    QTest::newRow("Reset") << "reset";
+    QTest::newRow("another preset") << "preset";
+    QTest::newRow("an edit") << "edit";
+    QTest::newRow("Play") << "play";
+}
+
+void TestStatusLine::branchNoteGoesWithTheRunItSpokeOf() {
+    QFETCH(QString, then);
+    MainWindow w(offscreen("case2"));
+    w.show();
+    QVERIFY(runTo(w, 1.0));
+    QString error;
+    QVERIFY2(w.branchAt(0.5, &error), qPrintable(error));
+    QTRY_VERIFY(w.statusBar()->currentMessage().startsWith("Continued from t = 0.50 s"));
+    QTest::qWait(200);
+    if (then == "reset") w.action("reset")->trigger();
+    else if (then == "preset") w.selectPreset("case1");
+    else if (then == "play") w.play();
+    else {
+        Parameters p = w.parameterPanel()->shown();
+        p.mu = 0.5;
+        emit w.parameterPanel()->parametersEdited(p);
+    }
+    // The note would stay 10 s; it goes within a few frames.
+    QTRY_VERIFY_WITH_TIMEOUT(!w.statusBar()->currentMessage().startsWith("Continued from"), 2000);
+}
+
+void TestStatusLine::endNoteGoesWithTheEnd_data() {
+    QTest::addColumn<QString>("then");
+    QTest::newRow("Reset") << "reset";
+    QTest::newRow("another preset") << "preset";
+    QTest::newRow("a session opened") << "session";
+    QTest::newRow("Continue Past the End") << "continue";
+}
+
+void TestStatusLine::endNoteGoesWithTheEnd() {
+    QFETCH(QString, then);
+    QTemporaryDir dir;
+    MainWindow w(offscreen("case2"));
+    w.show();
+    w.simulation()->post([worker = w.worker()] { worker->setRunLength(0.4, "the short run"); });
+    w.setSpeedIndex(9);
+    w.play();
+    QTRY_VERIFY_WITH_TIMEOUT(!w.lastSnapshot().endNote.isEmpty(), 30000);
+    QTRY_VERIFY(statusLabel(w, "end of the short run (0.4 s)"));
+    QString error;
+    const QString session = dir.filePath("s.json");
+    if (then == "reset") w.action("reset")->trigger();
+    else if (then == "preset") w.selectPreset("case1");
+    else if (then == "continue") w.action("continue-past-end")->trigger();
+    else QVERIFY2(w.saveSession(session, &error) && w.openSession(session, &error), qPrintable(error));
+    QTRY_VERIFY_WITH_TIMEOUT(!statusLabel(w, "end of"), 2000);
+}
+
+void TestStatusLine::everyFileActionNamesItsFile_data() {
+    QTest::addColumn<QString>("action");
+    QTest::addColumn<QString>("file");
+    QTest::newRow("Save Session") << "save-session" << "my-session.json";
+    QTest::newRow("Open Session") << "open-session" << "opened.json";
+    QTest::newRow("Export whole run") << "export-whole-run" << "whole.csv";
+    QTest::newRow("Export plotted window") << "export-plotted-window" << "window.csv";
+    QTest::newRow("Save Parameter Set") << "save-parameter-set" << "set-saved.json";
+    QTest::newRow("Load Parameter Set") << "load-parameter-set" << "set-loaded.json";
+    QTest::newRow("Save Window Picture") << "save-window-picture" << "window.png";
+    QTest::newRow("Save 3D View Picture") << "save-3d-picture" << "view.png";
+    QTest::newRow("a plot's data") << "plot-csv" << "plot.csv";
+}
+
+void TestStatusLine::everyFileActionNamesItsFile() {
+    QFETCH(QString, action);
+    QFETCH(QString, file);
+    QTemporaryDir dir;
+    const QString path = dir.filePath(file);
+    MainWindow w(offscreen("case2"));
+    w.resize(1600, 980);
+    w.show();
+    QVERIFY(runTo(w, 0.3));
+    QString error;
+    const bool opens = action == "open-session" || action == "load-parameter-set";
+    if (action == "open-session") QVERIFY2(w.saveSession(path, &error), qPrintable(error));
+    if (action == "load-parameter-set") QVERIFY2(w.saveParameterSet(path, &error), qPrintable(error));
+    w.statusBar()->clearMessage();
+    bool answered = false;
+    answerFileDialog(this, path, &answered);
+    if (action == "plot-csv") emit w.plots()->exportRequested(w.plots()->plots()[0], PlotExportKind::Csv);
+    else w.action(action.toStdString())->trigger();
+    QVERIFY(answered);
+    QTRY_VERIFY2(QFile::exists(path), qPrintable(QDir(dir.path()).entryList(QDir::Files).join(", ") + " | " +
+                                                 w.statusBar()->currentMessage()));
+    if (!opens) QVERIFY(QFileInfo(path).size() > 0);
+    QTRY_VERIFY2(w.statusBar()->currentMessage().contains(file), qPrintable(w.statusBar()->currentMessage()));
+    QVERIFY2(w.statusBar()->currentMessage().contains(QDir::toNativeSeparators(dir.path())) || opens,
+             qPrintable(w.statusBar()->currentMessage()));
+    qInfo("%s", qPrintable(w.statusBar()->currentMessage()));
+}
+
+QTEST_MAIN(TestStatusLine)
+#include "test_statusline.moc"
