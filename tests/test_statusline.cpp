@@ -1,6 +1,8 @@
 // What the window's status line says, offscreen: a note about the run as it was ("Continued
 // from t = ...", "end of Case 2 (10 s)") goes once it no longer holds; every file action names
-// the file it wrote or read.
+// the file it wrote or read; the status line, the timeline's label and the time plots show one
+// time in every frame, at 8x too.
+#include "ui/timeline/timeline.h"
 #include "ui/widgets/parameterpanel.h"
 #include "windowsupport.h"
 
@@ -10,6 +12,7 @@
 #include <QFileDialog>
 #include <QLabel>
 #include <QLineEdit>
+#include <QRegularExpression>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTemporaryDir>
@@ -39,6 +42,12 @@ bool runTo(MainWindow& w, double t) {
     return QTest::qWaitFor([&] { return w.lastSnapshot().t >= t - 1e-9 && !w.lastSnapshot().running; }, 30000);
 }
 
+// The number after "t = " in a text, as written ("1.23"), or "" without one.
+QString timeIn(const QString& text) {
+    const QRegularExpressionMatch m = QRegularExpression("t = ([-0-9.,]+) s").match(text);
+    return m.hasMatch() ? m.captured(1) : QString();
+}
+
 // Answers the next file dialog with path.
 void answerFileDialog(QObject* context, const QString& path, bool* answered) {
     QTimer::singleShot(300, context, [path, answered] {
@@ -64,6 +73,7 @@ private slots:
     void endNoteGoesWithTheEnd();
     void everyFileActionNamesItsFile_data();
     void everyFileActionNamesItsFile();
+    void oneTimeInEveryFrameAt8x();
 };
 
 void TestStatusLine::branchNoteGoesWithTheRunItSpokeOf_data() {
@@ -162,6 +172,43 @@ void TestStatusLine::everyFileActionNamesItsFile() {
     QVERIFY2(w.statusBar()->currentMessage().contains(QDir::toNativeSeparators(dir.path())) || opens,
              qPrintable(w.statusBar()->currentMessage()));
     qInfo("%s", qPrintable(w.statusBar()->currentMessage()));
+}
+
+void TestStatusLine::oneTimeInEveryFrameAt8x() {
+    MainWindow w(offscreen("case2"));
+    w.resize(1600, 980);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    auto* timelineLabel = w.timeline()->findChild<QLabel*>("timeline-label");
+    QVERIFY(timelineLabel);
+    w.setSpeedIndex(7);  // 8x
+    w.play();
+    int frames = 0, apart = 0;
+    QString first;
+    const QLocale here;
+    connect(&w, &MainWindow::frameShown, this, [&] {
+        if (w.lastSnapshot().t < 0.5 || !w.lastSnapshot().running) return;  // the plots' first cycle drawn
+        QLabel* status = statusLabel(w, "t = ");
+        const QString inStatus = status ? timeIn(status->text()) : "none";
+        const QString inTimeline = timeIn(timelineLabel->text());
+        const QString inPlots = here.toString(w.plots()->shownUntil(), 'f', 2);
+        ++frames;
+        if (inStatus != inPlots || inTimeline != inPlots) {
+            ++apart;
+            if (first.isEmpty())
+                first = QString("status %1 s, timeline %2 s, plots %3 s (live %4 s)")
+                            .arg(inStatus, inTimeline, inPlots)
+                            .arg(w.lastSnapshot().t);
+        }
+        // Every time plot on the screen ends where the others do.
+        for (std::size_t k = 1; k < PlotPanel::timePlotSpecs().size(); ++k)
+            if (w.plots()->shownTimeRange(k) != w.plots()->shownTimeRange(0)) ++apart;
+    });
+    QTest::qWait(1100);  // about 9 s of the 10 s run
+    w.pause();
+    qInfo("%d frames at 8x (to t = %.2f s), %d of them showing more than one time", frames, w.lastSnapshot().t, apart);
+    QVERIFY(frames > 20);
+    QVERIFY2(apart == 0, qPrintable(first));
 }
 
 QTEST_MAIN(TestStatusLine)

@@ -396,6 +396,8 @@ double PlotPanel::measuredNutationPeriod(double window) const {
 void PlotPanel::dropAfter(double t) { m_history.dropAfter(t); }
 
 double PlotPanel::windowSeconds() const { return m_window->value(); }
+
+bool PlotPanel::frozen() const { return m_freeze->isChecked(); }
 void PlotPanel::setWindowSeconds(double s) { m_window->setValue(s); }
 
 void PlotPanel::clear() {

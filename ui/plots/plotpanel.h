@@ -79,6 +79,8 @@ public:
     void refresh(double now, int steps = 1000);
     // The end of the time range every time plot shows on the screen, s.
     double shownUntil() const { return m_shownUntil; }
+    // Freeze is on: the time plots hold still for the user to drag and zoom.
+    bool frozen() const;
     // The time range time plot k has on the screen: a plot held off the screen while its cycle
     // is drawn still shows the picture, and so the range, it had when it was last shown.
     std::pair<double, double> shownTimeRange(std::size_t k) const;  // s: lower, upper

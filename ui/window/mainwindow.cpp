@@ -496,15 +496,26 @@ void MainWindow::frame() {
         m_sceneGeneration = s.generation;
     }
     m_plots->refresh(plotsEnd(s.t), m_drawEveryFrame ? 1000 : 1);  // two plots a frame; every plot at 15 Hz, the time plots shown together
+    const double shownTime = frameTime(s);
+    m_timeline->showRange(shownTime);
     if (m_framesHandled % 2 == 1 || m_drawEveryFrame)  // the instruments at 30 Hz, over the window the time plots show
         m_instruments->refresh(m_exportRows, m_plots->shownUntil() - m_plots->windowSeconds(), m_plots->shownUntil());
     if (s.editsApplied >= m_editsPosted) m_parameters->showParameters(shownParameters(s));
-    updateStatus(s);
+    updateStatus(s, shownTime);
     m_last = std::move(s);
     ++m_framesHandled;
     m_frameWork.push_back(work.nsecsElapsed() * 1e-6);
     if (m_frameWork.size() > 2000) m_frameWork.pop_front();
     emit frameShown(m_last);
+}
+
+double MainWindow::frameTime(const Snapshot& s) const {
+    // The time plots are drawn over a few frames for the instant their cycle began and shown
+    // together: that instant is the frame's time, which the status line and the timeline's
+    // label say too (at 8x a cycle is half a simulated second). Frozen or scrubbed, the time
+    // plots show no live time: the live time itself.
+    if (m_plots->frozen() || m_timeline->shown() != nullptr || m_plots->historySize() == 0) return s.t;
+    return std::min(s.t, m_plots->shownUntil());
 }
 
 void MainWindow::showRunNote(const QString& text) {
@@ -517,7 +528,7 @@ void MainWindow::clearRunNote() {
     m_runNote.clear();
 }
 
-void MainWindow::updateStatus(const Snapshot& s) {
+void MainWindow::updateStatus(const Snapshot& s, double shownTime) {
     const bool atEnd = !s.running && !s.endNote.isEmpty();
     m_playButton->setText(s.running ? tr("Pause") : atEnd ? actionText(windowAction("continue-past-end")) : tr("Play"));
     m_playButton->setToolTip(buttonToolTip(windowAction(atEnd ? "continue-past-end" : "play-pause")));
@@ -535,7 +546,7 @@ void MainWindow::updateStatus(const Snapshot& s) {
     // showing the old controller does not flip the choice back (and drop the drive keys).
     if (s.editsApplied >= m_editsPosted && m_controller->currentIndex() != controllerIndex)
         m_controller->setCurrentIndex(controllerIndex);
-    m_statusTime->setText(tr("t = %1 s").arg(number(s.t, 'f', 2)));
+    m_statusTime->setText(tr("t = %1 s").arg(number(shownTime, 'f', 2)));
     QString target = tr("as fast as possible");
     for (const auto& choice : kSpeeds)
         if (choice.factor == s.targetSpeed && choice.factor > 0) target = choice.label;

@@ -153,7 +153,10 @@ private:
     void fitToScreen();  // the window with its frame onto the screen's available area
     QWidget* buildControls();
     void frame();
-    void updateStatus(const Snapshot& s);
+    // shownTime: the live time this frame shows, the same on the status line, the timeline's
+    // label and the time plots (frameTime).
+    void updateStatus(const Snapshot& s, double shownTime);
+    double frameTime(const Snapshot& s) const;
     // A status message about the run as it is now ("Continued from t = ..."): it goes when the
     // run moves on, is reset or replaced, or is edited (clearRunNote).
     void showRunNote(const QString& text);

@@ -183,7 +183,6 @@ void MainWindow::takeTimeline(const Snapshot& s) {
         m_plots->markers()->setEvents(gyro::runEvents(worker()->sessionRecord(), m_simulationEvents, s.t));
         if (m_eventList) m_eventList->setEvents(runEvents());
     }
-    m_timeline->showRange(s.t);
 }
 
 void MainWindow::showScrubbed() {
