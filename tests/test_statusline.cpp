@@ -4,6 +4,7 @@
 // time in every frame, at 8x too.
 #include "ui/timeline/timeline.h"
 #include "ui/widgets/parameterpanel.h"
+#include "ui/widgets/statusmessage.h"
 #include "windowsupport.h"
 
 #include <qcustomplot.h>
@@ -74,6 +75,8 @@ private slots:
     void everyFileActionNamesItsFile_data();
     void everyFileActionNamesItsFile();
     void oneTimeInEveryFrameAt8x();
+    void statusLineWholeAt1600x1000_data();
+    void statusLineWholeAt1600x1000();
 };
 
 void TestStatusLine::branchNoteGoesWithTheRunItSpokeOf_data() {
@@ -209,6 +212,57 @@ void TestStatusLine::oneTimeInEveryFrameAt8x() {
     qInfo("%d frames at 8x (to t = %.2f s), %d of them showing more than one time", frames, w.lastSnapshot().t, apart);
     QVERIFY(frames > 20);
     QVERIFY2(apart == 0, qPrintable(first));
+}
+
+void TestStatusLine::statusLineWholeAt1600x1000_data() {
+    QTest::addColumn<QString>("preset");
+    QTest::addColumn<bool>("messageWhole");
+    QTest::addColumn<bool>("atTheEnd");  // the speed's label says how to go on past the end
+    QTest::newRow("Case 2") << "case2" << true << false;
+    QTest::newRow("Case 2 at its end") << "case2" << false << true;
+    // Case 3's precession line (why the heavy-top estimate does not apply, two reasons) leaves
+    // the message 230 px: two lines of it, the rest in the tooltip.
+    QTest::newRow("Case 3 (the longest precession line)") << "case3" << false << false;
+}
+
+void TestStatusLine::statusLineWholeAt1600x1000() {
+    QFETCH(QString, preset);
+    QFETCH(bool, messageWhole);
+    QFETCH(bool, atTheEnd);
+    MainWindow w(offscreen(qPrintable(preset)));
+    w.resize(1600, 1000);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    if (atTheEnd) {
+        w.simulation()->post([worker = w.worker()] { worker->setRunLength(1.0, "Case 2: velocity feedback"); });
+        w.setSpeedIndex(9);
+        w.play();
+        QTRY_VERIFY_WITH_TIMEOUT(statusLabel(w, "end of"), 30000);
+    } else {
+        QVERIFY(runTo(w, 1.0));
+    }
+    w.pinReference();  // "Pinned: this run stays on the plots as pale curves and in the 3D view as a violet path"
+    const QString message = w.statusBar()->currentMessage();
+    QTest::qWait(200);
+    auto* drawing = w.statusBar()->findChild<StatusMessageDrawing*>();
+    QVERIFY(drawing);
+    // The message on the bar's two lines, whole where the labels leave it the room.
+    const QString lines = drawing->shownLines().join(" | ");
+    QVERIFY2(drawing->shownLines().size() == 2, qPrintable(lines));
+    if (messageWhole) QVERIFY2(drawing->shownLines().join(QLatin1Char(' ')) == message, qPrintable(lines));
+    QCOMPARE(w.statusBar()->toolTip(), message);
+    // Every label of the status line whole, and on the bar.
+    const int bar = w.statusBar()->width();
+    for (QLabel* label : w.statusBar()->findChildren<QLabel*>()) {
+        if (!label->isVisible()) continue;
+        const QRect at(label->mapTo(w.statusBar(), QPoint(0, 0)), label->size());
+        const QString text = label->text();
+        QVERIFY2(label->width() >= label->sizeHint().width() && at.right() < bar,
+                 qPrintable(QString("'%1' has %2 of its %3 px, from x = %4 in a bar %5 px wide")
+                                .arg(text).arg(label->width()).arg(label->sizeHint().width()).arg(at.x()).arg(bar)));
+    }
+    qInfo("%s: the message on %lld lines: %s", qPrintable(preset), static_cast<long long>(drawing->shownLines().size()),
+          qPrintable(drawing->shownLines().join(" | ")));
 }
 
 QTEST_MAIN(TestStatusLine)

@@ -6,6 +6,7 @@
 #include <QStatusBar>
 #include <QStyle>
 #include <QStyleOption>
+#include <QTextLayout>
 
 #include <algorithm>
 
@@ -41,12 +42,36 @@ int StatusMessageDrawing::messageRight() const {
     return right;
 }
 
-QString StatusMessageDrawing::shownText() const {
+QStringList StatusMessageDrawing::shownLines() const {
     const QString message = m_bar->currentMessage();
     if (message.isEmpty()) return {};
+    const QFontMetrics metrics(m_bar->font());
     const int room = std::max(0, messageRight() - kLeft);
-    return QFontMetrics(m_bar->font()).elidedText(message, Qt::ElideRight, room);
+    // As many lines as the bar's height holds (two beside the window's two-line read-out of
+    // the gyro), the words wrapped at the room's width; the last line cut with an ellipsis.
+    const int lines = std::max(1, m_bar->height() / metrics.lineSpacing());
+    QTextLayout layout(message, m_bar->font());
+    QTextOption option;
+    option.setWrapMode(QTextOption::WrapAtWordBoundaryOrAnywhere);
+    layout.setTextOption(option);
+    layout.beginLayout();
+    QStringList shown;
+    while (static_cast<int>(shown.size()) < lines - 1) {
+        QTextLine line = layout.createLine();
+        if (!line.isValid()) break;
+        line.setLineWidth(room);
+        shown << message.mid(line.textStart(), line.textLength()).trimmed();
+    }
+    layout.endLayout();
+    int start = 0;  // where the text of the lines so far ends
+    for (int i = 0; i < layout.lineCount() && i < static_cast<int>(shown.size()); ++i)
+        start = layout.lineAt(i).textStart() + layout.lineAt(i).textLength();
+    const QString rest = message.mid(start).trimmed();
+    if (!rest.isEmpty()) shown << metrics.elidedText(rest, Qt::ElideRight, room);
+    return shown;
 }
+
+QString StatusMessageDrawing::shownText() const { return shownLines().join(QLatin1Char('\n')); }
 
 bool StatusMessageDrawing::eventFilter(QObject* watched, QEvent* event) {
     if (watched != m_bar || event->type() != QEvent::Paint || m_bar->currentMessage().isEmpty()) return false;
@@ -65,8 +90,13 @@ bool StatusMessageDrawing::eventFilter(QObject* watched, QEvent* event) {
         m_bar->style()->drawPrimitive(QStyle::PE_FrameStatusBarItem, &frame, &painter, child);
     }
     painter.setPen(m_bar->palette().windowText().color());
-    const QRect room(kLeft, 0, std::max(0, messageRight() - kLeft), m_bar->height());
-    painter.drawText(room, Qt::AlignLeading | Qt::AlignVCenter | Qt::TextSingleLine, shownText());
+    const QStringList lines = shownLines();
+    const int spacing = QFontMetrics(m_bar->font()).lineSpacing();
+    const int top = (m_bar->height() - spacing * static_cast<int>(lines.size())) / 2;
+    for (int i = 0; i < static_cast<int>(lines.size()); ++i) {
+        const QRect room(kLeft, top + i * spacing, std::max(0, messageRight() - kLeft), spacing);
+        painter.drawText(room, Qt::AlignLeading | Qt::AlignVCenter | Qt::TextSingleLine, lines[i]);
+    }
     return true;
 }
 

@@ -143,14 +143,19 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
     m_statusDrift = new QLabel;
     m_instruments = new Instruments(this);
     connect(m_instruments, &Instruments::exportRequested, m_files, &RunFiles::exportPlotFile);
-    // Nutation and precession one above the other: side by side they would not fit 1024 px.
-    auto* gyroStatus = new QWidget;
-    auto* gyroLines = new QVBoxLayout(gyroStatus);
-    gyroLines->setContentsMargins(0, 0, 0, 0);
-    gyroLines->setSpacing(0);
-    gyroLines->addWidget(m_statusNutation);
-    gyroLines->addWidget(m_statusPrecession);
-    for (QWidget* l : std::initializer_list<QWidget*>{m_statusTime, m_statusSpeed, m_statusContact, gyroStatus, m_statusDrift})
+    // Two lines: nutation over precession (side by side they would not fit 1024 px), the contact
+    // over the change of H (beside them, Case 3's precession line would not fit 1600 px).
+    const auto twoLines = [](QWidget* upper, QWidget* lower) {
+        auto* both = new QWidget;
+        auto* lines = new QVBoxLayout(both);
+        lines->setContentsMargins(0, 0, 0, 0);
+        lines->setSpacing(0);
+        lines->addWidget(upper);
+        lines->addWidget(lower);
+        return both;
+    };
+    for (QWidget* l : std::initializer_list<QWidget*>{m_statusTime, m_statusSpeed, twoLines(m_statusContact, m_statusDrift),
+                                                      twoLines(m_statusNutation, m_statusPrecession)})
         statusBar()->addPermanentWidget(l);
     m_presentation = new Presentation(this, dock, m_plots, {statusBar(), m_sceneKey, m_timeline}, {m_statusNutation, m_statusDrift});
     connect(m_presentation, &Presentation::lineScaleChanged, this, [this](double scale) { m_scene->setLineScale(scale); });
