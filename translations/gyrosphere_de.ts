@@ -428,7 +428,7 @@
         <translation>Änderung von %1 Parametern</translation>
     </message>
     <message>
-        <location filename="../ui/scene/qt3dscene.cpp" line="+228"/>
+        <location filename="../ui/scene/qt3dscene.cpp" line="+263"/>
         <source>&lt;b&gt;No 3D view&lt;/b&gt;&lt;br&gt;&lt;br&gt;%1&lt;br&gt;&lt;br&gt;The simulation, the plots and every control work as usual.</source>
         <translation>&lt;b&gt;Keine 3D-Ansicht&lt;/b&gt;&lt;br&gt;&lt;br&gt;%1&lt;br&gt;&lt;br&gt;Die Simulation, die Diagramme und alle Bedienelemente arbeiten wie gewohnt.</translation>
     </message>
@@ -1320,18 +1320,18 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::MainWindow</name>
     <message>
-        <location filename="../ui/window/mainwindow.cpp" line="+65"/>
-        <location line="+463"/>
+        <location filename="../ui/window/mainwindow.cpp" line="+64"/>
+        <location line="+491"/>
         <source>as fast as possible</source>
         <translation>so schnell wie möglich</translation>
     </message>
     <message>
-        <location line="-455"/>
+        <location line="-483"/>
         <source>gyrosphere: a gyro-driven spherical robot</source>
         <translation>gyrosphere: ein kreiselgetriebener Kugelroboter</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+25"/>
         <source>The 3D view is switched off for this run.</source>
         <translation>Die 3D-Ansicht ist für diesen Lauf abgeschaltet.</translation>
     </message>
@@ -1341,7 +1341,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Bedienelemente</translation>
     </message>
     <message>
-        <location line="+122"/>
+        <location line="+128"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -1382,12 +1382,12 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
     </message>
     <message>
         <location line="+11"/>
-        <location line="+212"/>
+        <location line="+236"/>
         <source>Play</source>
         <translation>Abspielen</translation>
     </message>
     <message>
-        <location line="-211"/>
+        <location line="-235"/>
         <source>Step</source>
         <translation>Schritt</translation>
     </message>
@@ -1437,7 +1437,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Handsteuerung: Pfeiltasten oder W A S D halten, um die Kugel zu rollen (Soll-Drehrate der Schale %1 rad/s)</translation>
     </message>
     <message>
-        <location line="+60"/>
+        <location line="+62"/>
         <source>Parameter sets skipped: %1</source>
         <translation>Übersprungene Parametersätze: %1</translation>
     </message>
@@ -1447,7 +1447,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Ihre Parametersätze</translation>
     </message>
     <message>
-        <location line="+88"/>
+        <location line="+110"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
@@ -1502,7 +1502,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Änderung von H seit dem Start %1 (relativ)</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+30"/>
         <source>Pinned: this run stays on the plots as pale curves and in the 3D view as a violet path</source>
         <translation>Angeheftet: dieser Lauf bleibt in den Diagrammen als blasse Kurven und in der 3D-Ansicht als violette Bahn</translation>
     </message>
@@ -1512,7 +1512,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Noch nichts gespeichert, zu dem man zurückgehen könnte</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+34"/>
         <source>The change waits: it applies at t = %1 s with Continue from Here (Ctrl+B), or at the live end with Play</source>
         <translation>Die Änderung wartet: sie wirkt bei t = %1 s mit „Von hier aus fortsetzen“ (Strg+B) oder am laufenden Ende mit Abspielen</translation>
     </message>
@@ -1877,12 +1877,12 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
     </message>
     <message>
         <location line="+1"/>
-        <location line="+240"/>
+        <location line="+260"/>
         <source>PNG pictures (*.png)</source>
         <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
-        <location line="-240"/>
+        <location line="-260"/>
         <source>The picture was not saved.</source>
         <translation>Das Bild wurde nicht gespeichert.</translation>
     </message>
@@ -1907,6 +1907,16 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Die Daten wurden nicht exportiert; sie sind noch da, versuchen Sie also einen anderen Ordner.</translation>
     </message>
     <message>
+        <location line="+1"/>
+        <source>The whole run exported: %1, with its session beside it, in %2</source>
+        <translation>Der ganze Lauf exportiert: %1, mit seiner Sitzung daneben, in %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The plotted window exported: %1, with its session beside it, in %2</source>
+        <translation>Das gezeichnete Zeitfenster exportiert: %1, mit seiner Sitzung daneben, in %2</translation>
+    </message>
+    <message>
         <location line="+6"/>
         <source>Open a session</source>
         <translation>Eine Sitzung öffnen</translation>
@@ -1927,6 +1937,11 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Die Sitzung wurde nicht gespeichert.</translation>
     </message>
     <message>
+        <location line="+1"/>
+        <source>Session saved: %1 in %2</source>
+        <translation>Sitzung gespeichert: %1 in %2</translation>
+    </message>
+    <message>
         <location line="+7"/>
         <source>Load a parameter set</source>
         <translation>Einen Parametersatz laden</translation>
@@ -1937,14 +1952,24 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Der Parametersatz wurde nicht geladen.</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+1"/>
+        <source>Parameter set loaded: %1 from %2</source>
+        <translation>Parametersatz geladen: %1 aus %2</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>Save the parameter set</source>
         <translation>Den Parametersatz speichern</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>The parameter set was not saved.</source>
         <translation>Der Parametersatz wurde nicht gespeichert.</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Parameter set saved: %1 in %2</source>
+        <translation>Parametersatz gespeichert: %1 in %2</translation>
     </message>
     <message>
         <location line="+6"/>
@@ -1952,17 +1977,27 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Ein Bild des Fensters speichern</translation>
     </message>
     <message>
+        <location line="+1"/>
+        <source>Picture of the window saved: %1 in %2</source>
+        <translation>Bild des Fensters gespeichert: %1 in %2</translation>
+    </message>
+    <message>
         <location line="+10"/>
+        <source>Picture of the 3D view saved: %1 in %2</source>
+        <translation>Bild der 3D-Ansicht gespeichert: %1 in %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Save a picture of the 3D view</source>
         <translation>Ein Bild der 3D-Ansicht speichern</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+38"/>
         <source>gyrosphere</source>
         <translation>gyrosphere</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+28"/>
         <source>Opened %1: %2 changes, %3 s; press Play to run it</source>
         <translation>%1 geöffnet: %2 Änderungen, %3 s; Abspielen startet sie</translation>
     </message>
@@ -1994,6 +2029,11 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
     </message>
     <message>
         <location line="+2"/>
+        <source>The plot&apos;s data exported: %1 in %2</source>
+        <translation>Die Daten des Diagramms exportiert: %1 in %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>The plot&apos;s data was not exported.</source>
         <translation>Die Daten des Diagramms wurden nicht exportiert.</translation>
     </message>
@@ -2014,6 +2054,11 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
     </message>
     <message>
         <location line="+2"/>
+        <source>The plot saved: %1 in %2</source>
+        <translation>Das Diagramm gespeichert: %1 in %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>The plot was not saved.</source>
         <translation>Das Diagramm wurde nicht gespeichert.</translation>
     </message>
