@@ -143,16 +143,22 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
     m_statusDrift = new QLabel;
     m_instruments = new Instruments(this);
     connect(m_instruments, &Instruments::exportRequested, m_files, &RunFiles::exportPlotFile);
-    // Nutation and precession one above the other: side by side they would not fit 1024 px.
-    auto* gyroStatus = new QWidget;
-    auto* gyroLines = new QVBoxLayout(gyroStatus);
-    gyroLines->setContentsMargins(0, 0, 0, 0);
-    gyroLines->setSpacing(0);
-    gyroLines->addWidget(m_statusNutation);
-    gyroLines->addWidget(m_statusPrecession);
-    for (QWidget* l : std::initializer_list<QWidget*>{m_statusTime, m_statusSpeed, m_statusContact, gyroStatus, m_statusDrift})
+    // Two lines: nutation over precession (side by side they would not fit 1024 px), the contact
+    // over the change of H (beside them, Case 3's precession line would not fit 1600 px).
+    const auto twoLines = [](QWidget* upper, QWidget* lower) {
+        auto* both = new QWidget;
+        auto* lines = new QVBoxLayout(both);
+        lines->setContentsMargins(0, 0, 0, 0);
+        lines->setSpacing(0);
+        lines->addWidget(upper);
+        lines->addWidget(lower);
+        return both;
+    };
+    for (QWidget* l : std::initializer_list<QWidget*>{m_statusTime, m_statusSpeed, twoLines(m_statusContact, m_statusDrift),
+                                                      twoLines(m_statusNutation, m_statusPrecession)})
         statusBar()->addPermanentWidget(l);
     m_presentation = new Presentation(this, dock, m_plots, {statusBar(), m_sceneKey, m_timeline}, {m_statusNutation, m_statusDrift});
+    connect(m_presentation, &Presentation::lineScaleChanged, this, [this](double scale) { m_scene->setLineScale(scale); });
     buildMenus();
 
     qApp->installEventFilter(this);
@@ -372,6 +378,7 @@ void MainWindow::postEdit(const Parameters& p) {
 }
 
 void MainWindow::postEditWithoutUndo(const Parameters& p) {
+    clearRunNote();  // the change it spoke of is made
     if (holdEdit(p)) return;
     ++m_editsPosted;
     m_editBase = p;
@@ -380,6 +387,7 @@ void MainWindow::postEditWithoutUndo(const Parameters& p) {
 }
 
 void MainWindow::play() {
+    clearRunNote();  // the run moves on from where the note said
     m_timeline->goLive();  // from a scrubbed instant, Play goes on from the live end
     m_thread->post([w = worker()] { w->play(); });
 }
@@ -457,6 +465,7 @@ void MainWindow::frame() {
         if (s.origin != m_origin) m_undo->clear();  // a reset keeps the undo history; another run does not
         m_origin = s.origin;
         m_haveEditBase = false;
+        clearRunNote();  // a reset, another preset, set or session: a note of the run before
         m_banner->hide();
         m_integrator->showInUse(s.integrator);  // an opened session brings its own
         const Preset* preset = m_files->presetNamed(s.presetName);
@@ -492,10 +501,12 @@ void MainWindow::frame() {
         m_sceneGeneration = s.generation;
     }
     m_plots->refresh(plotsEnd(s.t), m_drawEveryFrame ? 1000 : 1);  // two plots a frame; every plot at 15 Hz, the time plots shown together
+    const double shownTime = frameTime(s);
+    m_timeline->showRange(shownTime);
     if (m_framesHandled % 2 == 1 || m_drawEveryFrame)  // the instruments at 30 Hz, over the window the time plots show
         m_instruments->refresh(m_exportRows, m_plots->shownUntil() - m_plots->windowSeconds(), m_plots->shownUntil());
     if (s.editsApplied >= m_editsPosted) m_parameters->showParameters(shownParameters(s));
-    updateStatus(s);
+    updateStatus(s, shownTime);
     m_last = std::move(s);
     ++m_framesHandled;
     m_frameWork.push_back(work.nsecsElapsed() * 1e-6);
@@ -503,7 +514,26 @@ void MainWindow::frame() {
     emit frameShown(m_last);
 }
 
-void MainWindow::updateStatus(const Snapshot& s) {
+double MainWindow::frameTime(const Snapshot& s) const {
+    // The time plots are drawn over a few frames for the instant their cycle began and shown
+    // together: that instant is the frame's time, which the status line and the timeline's
+    // label say too (at 8x a cycle is half a simulated second). Frozen or scrubbed, the time
+    // plots show no live time: the live time itself.
+    if (m_plots->frozen() || m_timeline->shown() != nullptr || m_plots->historySize() == 0) return s.t;
+    return std::min(s.t, m_plots->shownUntil());
+}
+
+void MainWindow::showRunNote(const QString& text) {
+    m_runNote = text;
+    statusBar()->showMessage(text, 10000);
+}
+
+void MainWindow::clearRunNote() {
+    if (!m_runNote.isEmpty() && statusBar()->currentMessage() == m_runNote) statusBar()->clearMessage();
+    m_runNote.clear();
+}
+
+void MainWindow::updateStatus(const Snapshot& s, double shownTime) {
     const bool atEnd = !s.running && !s.endNote.isEmpty();
     m_playButton->setText(s.running ? tr("Pause") : atEnd ? actionText(windowAction("continue-past-end")) : tr("Play"));
     m_playButton->setToolTip(buttonToolTip(windowAction(atEnd ? "continue-past-end" : "play-pause")));
@@ -521,7 +551,7 @@ void MainWindow::updateStatus(const Snapshot& s) {
     // showing the old controller does not flip the choice back (and drop the drive keys).
     if (s.editsApplied >= m_editsPosted && m_controller->currentIndex() != controllerIndex)
         m_controller->setCurrentIndex(controllerIndex);
-    m_statusTime->setText(tr("t = %1 s").arg(number(s.t, 'f', 2)));
+    m_statusTime->setText(tr("t = %1 s").arg(number(shownTime, 'f', 2)));
     QString target = tr("as fast as possible");
     for (const auto& choice : kSpeeds)
         if (choice.factor == s.targetSpeed && choice.factor > 0) target = choice.label;

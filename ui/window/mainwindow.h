@@ -153,7 +153,14 @@ private:
     void fitToScreen();  // the window with its frame onto the screen's available area
     QWidget* buildControls();
     void frame();
-    void updateStatus(const Snapshot& s);
+    // shownTime: the live time this frame shows, the same on the status line, the timeline's
+    // label and the time plots (frameTime).
+    void updateStatus(const Snapshot& s, double shownTime);
+    double frameTime(const Snapshot& s) const;
+    // A status message about the run as it is now ("Continued from t = ..."): it goes when the
+    // run moves on, is reset or replaced, or is edited (clearRunNote).
+    void showRunNote(const QString& text);
+    void clearRunNote();
     void showHelp();
     bool atRunEnd() const { return !m_last.running && !m_last.endNote.isEmpty(); }
     void showSceneKey();  // the key under the 3D view for what it shows now
@@ -229,6 +236,7 @@ private:
     bool m_drawEveryFrame = false;
     Presentation* m_presentation = nullptr;
     std::map<std::string, QAction*> m_actions;  // the table's actions by id
+    QString m_runNote;          // the status message showRunNote shows, while it shows
     bool m_fitPending = false;  // fitToScreen when first shown: a start without a remembered geometry
 };
 
