@@ -489,12 +489,12 @@
 <context>
     <name>gyro::ui</name>
     <message>
-        <location filename="../ui/plots/sweepfigures.cpp" line="+114"/>
+        <location filename="../ui/plots/sweepfigures.cpp" line="+76"/>
         <source> against </source>
         <translation> gegen </translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+19"/>
         <source> over </source>
         <translation> über </translation>
     </message>

@@ -8,7 +8,7 @@ target_link_libraries(gyrosphere_ui_qt INTERFACE gyrosphere_files Qt6::Widgets Q
 # gyro_add_ui_part(NAME SOURCES... USES PARTS...): the folder's object library gyrosphere_ui_NAME,
 # built with what the window needs and the headers of the parts it uses.
 function(gyro_add_ui_part name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "USES")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "USES;PRECOMPILE")
   add_library(gyrosphere_ui_${name} OBJECT ${arg_UNPARSED_ARGUMENTS})
   set_target_properties(gyrosphere_ui_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)  # in the window's library
   target_link_libraries(gyrosphere_ui_${name} PUBLIC gyrosphere_ui_qt)
@@ -16,6 +16,10 @@ function(gyro_add_ui_part name)
     target_link_libraries(gyrosphere_ui_${name} PUBLIC gyrosphere_ui_${part})
   endforeach()
   gyro_expose_headers(gyrosphere_ui_${name})
+  # QCustomPlot's one header is 7,000 lines over most of Qt Widgets: parsed once a part.
+  if(arg_PRECOMPILE)
+    target_precompile_headers(gyrosphere_ui_${name} PRIVATE ${arg_PRECOMPILE})
+  endif()
 endfunction()
 
 set(GYRO_UI_PARTS simulation widgets scene timeline plots recording window)
