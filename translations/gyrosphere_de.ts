@@ -1320,13 +1320,13 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::MainWindow</name>
     <message>
-        <location filename="../ui/window/mainwindow.cpp" line="+64"/>
-        <location line="+491"/>
+        <location filename="../ui/window/mainwindow.cpp" line="+65"/>
+        <location line="+460"/>
         <source>as fast as possible</source>
         <translation>so schnell wie möglich</translation>
     </message>
     <message>
-        <location line="-483"/>
+        <location line="-452"/>
         <source>gyrosphere: a gyro-driven spherical robot</source>
         <translation>gyrosphere: ein kreiselgetriebener Kugelroboter</translation>
     </message>
@@ -1341,7 +1341,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Bedienelemente</translation>
     </message>
     <message>
-        <location line="+128"/>
+        <location line="+108"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -1382,12 +1382,12 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
     </message>
     <message>
         <location line="+11"/>
-        <location line="+236"/>
+        <location line="+226"/>
         <source>Play</source>
         <translation>Abspielen</translation>
     </message>
     <message>
-        <location line="-235"/>
+        <location line="-225"/>
         <source>Step</source>
         <translation>Schritt</translation>
     </message>
@@ -1447,7 +1447,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Ihre Parametersätze</translation>
     </message>
     <message>
-        <location line="+110"/>
+        <location line="+100"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
@@ -1457,12 +1457,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Angehalten: %1. Die bisherigen Daten bleiben erhalten; Zurücksetzen beginnt von vorn.</translation>
     </message>
     <message>
-        <location line="+11"/>
-        <source>t = %1 s</source>
-        <translation>t = %1 s</translation>
-    </message>
-    <message>
-        <location line="+4"/>
+        <location line="+14"/>
         <source>speed %1 (actual %2x)</source>
         <translation>Tempo %1 (tatsächlich %2x)</translation>
     </message>
@@ -1477,37 +1472,12 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>%1: %2 geht weiter</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>%1, normal force %2 N</source>
-        <translation>%1, Normalkraft %2 N</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>&lt;b style=&apos;color:#c00&apos;&gt;SLIP&lt;/b&gt;</source>
-        <translation>&lt;b style=&apos;color:#c00&apos;&gt;GLEITEN&lt;/b&gt;</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>stick</source>
-        <translation>Haften</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>nutation period: theory %1 s, measured %2</source>
-        <translation>Nutationsperiode: Theorie %1 s, gemessen %2</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>H change since start %1 (relative)</source>
-        <translation>Änderung von H seit dem Start %1 (relativ)</translation>
-    </message>
-    <message>
-        <location line="+30"/>
+        <location line="+33"/>
         <source>Pinned: this run stays on the plots as pale curves and in the 3D view as a violet path</source>
         <translation>Angeheftet: dieser Lauf bleibt in den Diagrammen als blasse Kurven und in der 3D-Ansicht als violette Bahn</translation>
     </message>
     <message>
-        <location filename="../ui/window/mainwindow_timeline.cpp" line="+55"/>
+        <location filename="../ui/window/mainwindow_timeline.cpp" line="+56"/>
         <source>Nothing kept yet to go back to</source>
         <translation>Noch nichts gespeichert, zu dem man zurückgehen könnte</translation>
     </message>
@@ -2117,6 +2087,39 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <location line="+164"/>
         <source>end of %1 (%2 s)</source>
         <translation>Ende von %1 (%2 s)</translation>
+    </message>
+</context>
+<context>
+    <name>gyro::ui::StatusLine</name>
+    <message>
+        <location filename="../ui/window/statusline.cpp" line="+43"/>
+        <source>t = %1 s</source>
+        <translation>t = %1 s</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1, normal force %2 N</source>
+        <translation>%1, Normalkraft %2 N</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&lt;b style=&apos;color:#c00&apos;&gt;SLIP&lt;/b&gt;</source>
+        <translation>&lt;b style=&apos;color:#c00&apos;&gt;GLEITEN&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>stick</source>
+        <translation>Haften</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>nutation period: theory %1 s, measured %2</source>
+        <translation>Nutationsperiode: Theorie %1 s, gemessen %2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>H change since start %1 (relative)</source>
+        <translation>Änderung von H seit dem Start %1 (relativ)</translation>
     </message>
 </context>
 <context>

@@ -8,6 +8,7 @@
 #include "presentation.h"
 #include "recordingcontrol.h"
 #include "runfiles.h"
+#include "statusline.h"
 #include "ui/plots/instruments.h"
 #include "ui/recording/recorddialog.h"
 #include "ui/timeline/eventlist.h"
@@ -134,30 +135,10 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
     dock->setWidget(scroll);
     addDockWidget(Qt::LeftDockWidgetArea, dock);
 
-    m_statusTime = new QLabel;
-    m_statusSpeed = new QLabel;
-    m_statusContact = new QLabel;
-    m_statusNutation = new QLabel;
-    m_statusPrecession = new QLabel;
-    m_statusPrecession->setObjectName("statusPrecession");
-    m_statusDrift = new QLabel;
     m_instruments = new Instruments(this);
     connect(m_instruments, &Instruments::exportRequested, m_files, &RunFiles::exportPlotFile);
-    // Two lines: nutation over precession (side by side they would not fit 1024 px), the contact
-    // over the change of H (beside them, Case 3's precession line would not fit 1600 px).
-    const auto twoLines = [](QWidget* upper, QWidget* lower) {
-        auto* both = new QWidget;
-        auto* lines = new QVBoxLayout(both);
-        lines->setContentsMargins(0, 0, 0, 0);
-        lines->setSpacing(0);
-        lines->addWidget(upper);
-        lines->addWidget(lower);
-        return both;
-    };
-    for (QWidget* l : std::initializer_list<QWidget*>{m_statusTime, m_statusSpeed, twoLines(m_statusContact, m_statusDrift),
-                                                      twoLines(m_statusNutation, m_statusPrecession)})
-        statusBar()->addPermanentWidget(l);
-    m_presentation = new Presentation(this, dock, m_plots, {statusBar(), m_sceneKey, m_timeline}, {m_statusNutation, m_statusDrift});
+    m_status = new StatusLine(statusBar());
+    m_presentation = new Presentation(this, dock, m_plots, {statusBar(), m_sceneKey, m_timeline}, m_status->detailLines());
     connect(m_presentation, &Presentation::lineScaleChanged, this, [this](double scale) { m_scene->setLineScale(scale); });
     buildMenus();
 
@@ -378,7 +359,7 @@ void MainWindow::postEdit(const Parameters& p) {
 }
 
 void MainWindow::postEditWithoutUndo(const Parameters& p) {
-    clearRunNote();  // the change it spoke of is made
+    m_status->clearRunNote();  // the change it spoke of is made
     if (holdEdit(p)) return;
     ++m_editsPosted;
     m_editBase = p;
@@ -387,7 +368,7 @@ void MainWindow::postEditWithoutUndo(const Parameters& p) {
 }
 
 void MainWindow::play() {
-    clearRunNote();  // the run moves on from where the note said
+    m_status->clearRunNote();  // the run moves on from where the note said
     m_timeline->goLive();  // from a scrubbed instant, Play goes on from the live end
     m_thread->post([w = worker()] { w->play(); });
 }
@@ -465,7 +446,7 @@ void MainWindow::frame() {
         if (s.origin != m_origin) m_undo->clear();  // a reset keeps the undo history; another run does not
         m_origin = s.origin;
         m_haveEditBase = false;
-        clearRunNote();  // a reset, another preset, set or session: a note of the run before
+        m_status->clearRunNote();  // a reset, another preset, set or session: a note of the run before
         m_banner->hide();
         m_integrator->showInUse(s.integrator);  // an opened session brings its own
         const Preset* preset = m_files->presetNamed(s.presetName);
@@ -523,16 +504,6 @@ double MainWindow::frameTime(const Snapshot& s) const {
     return std::min(s.t, m_plots->shownUntil());
 }
 
-void MainWindow::showRunNote(const QString& text) {
-    m_runNote = text;
-    statusBar()->showMessage(text, 10000);
-}
-
-void MainWindow::clearRunNote() {
-    if (!m_runNote.isEmpty() && statusBar()->currentMessage() == m_runNote) statusBar()->clearMessage();
-    m_runNote.clear();
-}
-
 void MainWindow::updateStatus(const Snapshot& s, double shownTime) {
     const bool atEnd = !s.running && !s.endNote.isEmpty();
     m_playButton->setText(s.running ? tr("Pause") : atEnd ? actionText(windowAction("continue-past-end")) : tr("Play"));
@@ -551,25 +522,15 @@ void MainWindow::updateStatus(const Snapshot& s, double shownTime) {
     // showing the old controller does not flip the choice back (and drop the drive keys).
     if (s.editsApplied >= m_editsPosted && m_controller->currentIndex() != controllerIndex)
         m_controller->setCurrentIndex(controllerIndex);
-    m_statusTime->setText(tr("t = %1 s").arg(number(shownTime, 'f', 2)));
     QString target = tr("as fast as possible");
     for (const auto& choice : kSpeeds)
         if (choice.factor == s.targetSpeed && choice.factor > 0) target = choice.label;
-    m_statusSpeed->setText(s.running            ? tr("speed %1 (actual %2x)").arg(target, number(s.actualSpeed, 'g', 2))
-                           : s.endNote.isEmpty() ? tr("paused (speed %1)").arg(target)
-                                                 : tr("%1: %2 goes on").arg(s.endNote, buttonToolTip(windowAction("continue-past-end"))));
-    const Sample& shown = m_timeline->shown() ? *m_timeline->shown() : s.sample;
-    m_statusContact->setText(tr("%1, normal force %2 N")
-                                 .arg(shown.slipping ? tr("<b style='color:#c00'>SLIP</b>") : tr("stick"))
-                                 .arg(number(shown.contact.normalForce, 'f', 2)));
-    const double theory = nutationPeriodEstimate(s.parameters);
-    const double measured = m_plots->measuredNutationPeriod(3.0);
-    m_statusNutation->setText(tr("nutation period: theory %1 s, measured %2")
-                                  .arg(std::isfinite(theory) ? number(theory, 'f', 4) : QString("-"),
-                                       std::isfinite(measured) ? number(measured, 'f', 4) + " s" : QString("-")));
+    const QString speed = s.running            ? tr("speed %1 (actual %2x)").arg(target, number(s.actualSpeed, 'g', 2))
+                          : s.endNote.isEmpty() ? tr("paused (speed %1)").arg(target)
+                                                : tr("%1: %2 goes on").arg(s.endNote, buttonToolTip(windowAction("continue-past-end")));
     const double from = m_plots->shownUntil() - m_plots->windowSeconds();
-    m_statusPrecession->setText(m_instruments->precessionText(from, s.parameters));
-    m_statusDrift->setText(tr("H change since start %1 (relative)").arg(number(s.hDriftRelative, 'e', 1)));
+    m_status->show(s, shownTime, speed, m_timeline->shown() ? *m_timeline->shown() : s.sample, m_plots->measuredNutationPeriod(3.0),
+                   m_instruments->precessionText(from, s.parameters));
     m_integrator->showRates(s.stepsPerSecond, s.evaluationsPerSecond);
 }
 

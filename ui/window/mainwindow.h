@@ -37,6 +37,8 @@ class QVBoxLayout;
 
 namespace gyro::ui {
 
+class StatusLine;
+
 class Instruments;
 class IntegratorPanel;
 class ManualDrive;
@@ -157,10 +159,6 @@ private:
     // label and the time plots (frameTime).
     void updateStatus(const Snapshot& s, double shownTime);
     double frameTime(const Snapshot& s) const;
-    // A status message about the run as it is now ("Continued from t = ..."): it goes when the
-    // run moves on, is reset or replaced, or is edited (clearRunNote).
-    void showRunNote(const QString& text);
-    void clearRunNote();
     void showHelp();
     bool atRunEnd() const { return !m_last.running && !m_last.endNote.isEmpty(); }
     void showSceneKey();  // the key under the 3D view for what it shows now
@@ -206,12 +204,7 @@ private:
     QPushButton* m_playButton = nullptr;
     QPushButton* m_kickButton = nullptr;
     QLabel* m_banner = nullptr;
-    QLabel* m_statusTime = nullptr;
-    QLabel* m_statusSpeed = nullptr;
-    QLabel* m_statusContact = nullptr;
-    QLabel* m_statusNutation = nullptr;
-    QLabel* m_statusPrecession = nullptr;
-    QLabel* m_statusDrift = nullptr;
+    StatusLine* m_status = nullptr;
     IntegratorPanel* m_integrator = nullptr;
     QUndoStack* m_undo = nullptr;
     Parameters m_editBase;        // the set the next edit starts from (for undo)
@@ -236,7 +229,6 @@ private:
     bool m_drawEveryFrame = false;
     Presentation* m_presentation = nullptr;
     std::map<std::string, QAction*> m_actions;  // the table's actions by id
-    QString m_runNote;          // the status message showRunNote shows, while it shows
     bool m_fitPending = false;  // fitToScreen when first shown: a start without a remembered geometry
 };
 

@@ -3,6 +3,7 @@
 // run's events on the plots and in View > Events. The window's other parts are in mainwindow.cpp.
 #include "mainwindow.h"
 
+#include "statusline.h"
 #include "ui/widgets/elidedlabel.h"
 #include "ui/timeline/eventlist.h"
 #include "ui/timeline/eventmarkers.h"
@@ -70,12 +71,12 @@ void MainWindow::stepForward() {
 void MainWindow::togglePlayFromTimeline() {
     // Play from a scrubbed instant goes on from the live end.
     if (m_timeline->scrubbing() && !m_last.running) {
-        clearRunNote();
+        m_status->clearRunNote();
         m_timeline->goLive();
         m_thread->post([w = worker()] { w->play(); });
         return;
     }
-    if (!m_last.running) clearRunNote();  // Space plays: the run moves on from where the note said
+    if (!m_last.running) m_status->clearRunNote();  // Space plays: the run moves on from where the note said
     m_thread->post([w = worker()] { w->togglePlay(); });
 }
 
@@ -144,7 +145,7 @@ bool MainWindow::branchAt(double t, QString* error) {
     const int generation = m_generation;
     m_thread->post([w = worker(), generation, t = kept.t, x = kept.x] { w->branchAt(generation, t, x); });
     m_timeline->goLive();  // the live end is the branch now; a held edit or kick applies there
-    showRunNote(tr("Continued from t = %1 s: the run after it stays as the pinned reference "
+    m_status->showRunNote(tr("Continued from t = %1 s: the run after it stays as the pinned reference "
                    "(pale curves, violet path); a change made now applies at t = %1 s")
                     .arg(QLocale().toString(kept.t, 'f', 2)));
     return true;
@@ -191,8 +192,7 @@ void MainWindow::showScrubbed() {
     m_statusCursor->setVisible(shown != nullptr);
     // The read-out of the shown sample has its time, normal force and contact: the live end's
     // are hidden meanwhile (the timeline's label keeps the live end's time).
-    m_statusTime->setVisible(shown == nullptr);
-    m_statusContact->setVisible(shown == nullptr);
+    m_status->showLive(shown == nullptr);
     if (!shown) {
         releaseHeld();
         return;
