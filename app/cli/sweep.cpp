@@ -262,6 +262,8 @@ void runWorkers(std::size_t workers, RunLocks& locks, const std::function<void()
 
 //---- the plan's runs ----
 
+bool sweepInterrupted() { return g_interrupted != 0; }
+
 int runPlan(const SweepPlan& plan, const SweepOptions& options, std::ostream& out, std::ostream& err) {
     namespace fs = std::filesystem;
     const auto& runs = plan.runs;

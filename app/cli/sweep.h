@@ -28,6 +28,8 @@ struct SweepOptions {
 
 // Runs the plan's runs (or a slice of them) into options.outDir; see docs/user/sweeps.md.
 int runPlan(const SweepPlan& plan, const SweepOptions& options, std::ostream& out, std::ostream& err);
+// Whether the last runPlan was stopped by SIGINT or SIGTERM (it kept its finished runs).
+bool sweepInterrupted();
 
 // The sweep figures of sweep.csv's text (see ui/plots/sweepfigures.h); every failure named.
 std::vector<WriteError> drawSweepFigures(const std::string& table, const SweepPlan& plan, const std::string& dir);
