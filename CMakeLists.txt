@@ -61,6 +61,7 @@ find_package(QCustomPlotQt6 REQUIRED)
 #                                      (app/cli/windowlibrary.h), loaded with dlopen for a window,
 #                                      --screenshot or --figures
 #   app            gyrosphere          the program
+#   python         gyrosphere_python   the Python module gyrosphere (pybind11) over core/files and app/cli
 # core and files are shared libraries so that the program and the window use one copy of them
 # (one parameter table, one list of temporary files to remove on a signal).
 
@@ -82,14 +83,19 @@ file(GLOB GYRO_PRESET_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/resources/pres
 add_subdirectory(core)
 add_subdirectory(ui)
 add_subdirectory(app)
+# The tests (tests/, and the Python module's in python/tests): `ctest -L fast` for the quick ones
+# (see tests/CMakeLists.txt).
+option(BUILD_TESTING "Build the tests" ON)
+if(BUILD_TESTING)
+  enable_testing()
+endif()
+# The Python module gyrosphere (python/): built when pybind11 and NumPy are found.
+add_subdirectory(python)
 
 # cmake --install, the desktop entry, AppStream metadata, icons, the man page and the Debian package.
 include(cmake/install.cmake)
 
-# The tests (tests/): `ctest -L fast` for the quick ones (see tests/CMakeLists.txt).
-option(BUILD_TESTING "Build the tests" ON)
 if(BUILD_TESTING)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 add_subdirectory(bench)

@@ -16,7 +16,7 @@ import re
 import sys
 import tempfile
 
-SOURCE_FOLDERS = ("core", "app", "ui", "tests", "bench", "resources")
+SOURCE_FOLDERS = ("core", "app", "ui", "python", "tests", "bench", "resources")
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"]+)"', re.M)
 ROW = re.compile(r"^\|\s*`([a-z/]+)`\s*\|(.*)\|\s*$")
 

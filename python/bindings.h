@@ -1,0 +1,81 @@
+// The Python module gyrosphere: a thin binding over the C++ API the command line uses (the
+// parameter and run-settings tables, the simulation, sessions, sweeps). No physics here: each
+// function converts Python values to the program's own types and back.
+#pragma once
+
+#include "core/files/export.h"
+#include "core/files/presets.h"
+#include "core/physics/parameters.h"
+#include "core/physics/session.h"
+
+#include <pybind11/pybind11.h>
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gyro::python {
+
+namespace py = pybind11;
+
+// A parameter set as Python sees it: the set and the preset it came from.
+struct ParameterSet {
+    Parameters values = Parameters::defaults();
+    std::string presetName = "case2";
+};
+
+// The samples of one run (or of one part of it), column by column in the order of the CSV's
+// table (core/files/export.h): the NumPy arrays a Result gives view these buffers.
+struct Record {
+    std::array<std::vector<double>, kCsvColumns> columns;
+    std::string summaryJson;  // the headless --summary document of the run up to this record's end
+    void add(const Sample& s);
+    std::size_t size() const { return columns[0].size(); }
+};
+
+// A Python error raised inside a run (a controller's exception, Ctrl+C): thrown through the
+// simulation, which is not an std::exception so that nothing on the way takes it for a failure
+// of the integrator; the binding raises the Python error it stands for.
+struct PythonRaised {};
+
+// Called for each sample of a run that goes without the GIL: every few samples, takes the GIL
+// and looks for a pending Python signal (Ctrl+C); one that raised is kept in `raised` and
+// PythonRaised thrown.
+void checkSignals(std::size_t& samples, std::optional<py::error_already_set>& raised);
+
+// Python values of a row and back: a number, a tuple of three, a switch, a controller's name.
+py::object parameterValue(const Parameters& p, const ParamSpec& spec);
+// The text setParameter reads for a Python value (numbers in the shortest text that reads back).
+std::string parameterText(const py::handle& value);
+// The row named, or KeyError with the command line's message and its suggestion.
+const ParamSpec& rowNamed(const std::string& name);
+
+// The preset named, or KeyError naming the allowed ones.
+const Preset& presetNamed(const std::string& name);
+
+// The settings of a run, each checked by the run-settings table (ValueError with its message).
+SimulationSettings runSettings(const std::string& stepper, double rtol, double atol, double dt, double sampleDt);
+
+// One dict per row of a table: fill(row, dict) sets its entries.
+template <class Rows, class Fill>
+py::list dictsOf(const Rows& rows, Fill fill) {
+    py::list out;
+    for (const auto& row : rows) {
+        py::dict d;
+        fill(row, d);
+        out.append(d);
+    }
+    return out;
+}
+
+py::object wrapRecord(Record record);  // a Result owning the record
+py::object jsonToPython(const std::string& json);
+
+void bindParameters(py::module_& m);
+void bindResult(py::module_& m);
+void bindSimulation(py::module_& m);
+void bindSessions(py::module_& m);
+void bindSweeps(py::module_& m);
+
+}  // namespace gyro::python

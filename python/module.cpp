@@ -1,0 +1,56 @@
+// The module gyrosphere: its manual page (help(gyrosphere)) and the program's errors as Python's.
+#include "bindings.h"
+
+#include "core/files/fileio.h"
+
+namespace gyro::python {
+
+void checkSignals(std::size_t& samples, std::optional<py::error_already_set>& raised) {
+    constexpr std::size_t kSamplesPerCheck = 64;
+    if (++samples % kSamplesPerCheck != 0) return;
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) {
+        raised.emplace();
+        throw PythonRaised{};
+    }
+}
+
+}  // namespace gyro::python
+
+PYBIND11_MODULE(gyrosphere, m) {
+    namespace py = pybind11;
+    using namespace gyro::python;
+    m.doc() = R"(gyrosphere: the simulator of a spherical robot driven by a gyro inside its shell, from Python.
+
+The same program as the command line `gyrosphere --headless`, bound thinly: its parameter
+table, presets, simulation, sessions and sweeps; no physics lives in the binding.
+
+    import gyrosphere
+    p = gyrosphere.preset("case2")          # a Parameters, dict-like: p["mu"], p["R2"]
+    p["mu"] = 0.3                           # checked by the parameter table (ValueError)
+    sim = gyrosphere.Simulation(p, rtol=1e-10)
+    res = sim.run(2.0)                      # a Result: res["t"], res["x"], ... NumPy arrays
+    res.summary["status"]                   # the headless --summary document, as a dict
+    s = sim.session(); s.save("run.json")   # gyrosphere --headless --session run.json replays it
+    gyrosphere.replay(gyrosphere.load_session("run.json"))
+    gyrosphere.sweep({"K1": [0.5, 1, 2]}, preset="case2", duration=2, out_dir="sweep")
+
+Units are SI; frames are those of docs/MODEL.md (the parameter table says each row's). A
+refused value raises ValueError with the command line's message, an unknown name KeyError with
+the likely one. docs/user/python.md is the manual.)";
+    m.attr("__version__") = GYROSPHERE_VERSION;
+    py::register_exception_translator([](std::exception_ptr p) {
+        try {
+            if (p) std::rethrow_exception(p);
+        } catch (const gyro::InputError& e) {
+            PyErr_SetString(PyExc_ValueError, e.what());
+        } catch (const gyro::IoError& e) {
+            PyErr_SetString(PyExc_OSError, e.what());
+        }
+    });
+    bindParameters(m);
+    bindResult(m);
+    bindSimulation(m);
+    bindSessions(m);
+    bindSweeps(m);
+}

@@ -1,0 +1,45 @@
+"""Sweeps: the program's own runner from Python, its folder the command line's."""
+import os
+
+import numpy as np
+import pytest
+
+import gyrosphere
+from conftest import run_program
+
+WALL = "wall_time_s"
+
+
+def test_a_sweep_is_the_command_lines(program, tmp_path):
+    own = str(tmp_path / "module")
+    table = gyrosphere.sweep({"K1": [0.5, 1, 2]}, preset="case2", duration=1, jobs=2, out_dir=own)
+    cli = str(tmp_path / "cli")
+    code, err = run_program(program, "--preset", "case2", "--duration", "1", "--sweep", "K1=0.5,1,2", "--jobs", "2",
+                            "--out-dir", cli)
+    assert code == 0, err
+    columns = table["columns"]
+    assert list(columns["run"]) == ["run-001", "run-002", "run-003"]
+    assert np.array_equal(columns["K1"], [0.5, 1, 2]) and columns["K1"].dtype == np.float64
+    assert list(columns["status"]) == ["finished"] * 3
+    theirs = gyrosphere.read_sweep(cli)["columns"]
+    assert set(theirs) == set(columns)
+    for name in columns:
+        if name != WALL:
+            assert np.array_equal(columns[name], theirs[name], equal_nan=True) if columns[name].dtype == np.float64 \
+                else list(columns[name]) == list(theirs[name]), name
+    for run in table["runs"]:
+        assert open(run["csv"], "rb").read() == open(os.path.join(cli, run["run"] + ".csv"), "rb").read()
+        assert os.path.isfile(run["session"])
+    # A run's session replays its CSV.
+    first = table["runs"][0]
+    replayed = gyrosphere.replay(gyrosphere.load_session(first["session"]))
+    assert replayed["t"][-1] == 1.0 and replayed.summary["parameters"]["K1"] == "0.5"
+
+
+def test_an_unphysical_combination_is_refused_before_any_run(tmp_path):
+    out = tmp_path / "refused"
+    with pytest.raises(ValueError, match="mu_k"):
+        gyrosphere.sweep({"mu": [0.5, 0.1]}, preset="case2", duration=0.1, out_dir=str(out))
+    assert not out.exists() or not any(out.iterdir())
+    with pytest.raises(ValueError, match="out_dir"):
+        gyrosphere.sweep({"K1": [1]}, preset="case2", duration=0.1)
