@@ -77,24 +77,50 @@ void bindSweeps(py::module_& m) {
     const SimulationSettings defaults;
     m.def(
         "sweep",
-        [](const py::dict& axes, const std::string& preset, const std::optional<ParameterSet>& parameters,
-           std::optional<double> duration, int jobs, const std::string& outDir, bool resume, const std::string& stepper,
-           double rtol, double atol, double dt, double sampleDt) {
+        [](const std::optional<py::dict>& axes, const std::optional<py::dict>& samples, long runs, std::uint64_t seed,
+           const std::string& preset, const std::optional<ParameterSet>& parameters, std::optional<double> duration, int jobs,
+           const std::string& outDir, bool resume, const std::string& stepper, double rtol, double atol, double dt,
+           double sampleDt) {
             if (outDir.empty()) throw py::value_error("out_dir: the sweep's folder must be given");
+            if (axes.has_value() == samples.has_value())
+                throw py::value_error("give the axes of a grid or the samples of a seeded random plan, one of them");
             // A set of the user's own keeps its preset's name, which need not be a preset's.
             const Preset* named = parameters ? findPreset(parameters->presetName) : &presetNamed(preset);
+            const std::string presetName = parameters ? parameters->presetName : preset;
             const Parameters base = parameters ? parameters->values : presetParameters(*named);
             const double runDuration = duration ? *duration : (named ? named->duration : 10.0);
-            std::vector<app::SweepAxis> list;
-            for (const auto& [name, values] : axes) {
-                app::SweepAxis axis{name.cast<std::string>(), {}};
-                for (const py::handle v : values) axis.values.push_back(v.cast<double>());
-                list.push_back(std::move(axis));
-            }
             const SimulationSettings settings = runSettings(stepper, rtol, atol, dt, sampleDt);
             validate(settings, runDuration);
-            const app::SweepPlan plan =
-                app::gridPlan(parameters ? parameters->presetName : preset, base, settings, runDuration, std::move(list));
+            app::SweepPlan plan;
+            if (axes) {
+                std::vector<app::SweepAxis> list;
+                for (const auto& [name, values] : *axes) {
+                    app::SweepAxis axis{name.cast<std::string>(), {}};
+                    for (const py::handle v : values) axis.values.push_back(v.cast<double>());
+                    list.push_back(std::move(axis));
+                }
+                plan = app::gridPlan(presetName, base, settings, runDuration, std::move(list));
+            } else {
+                if (runs < 1 || runs > app::kMaxSweepRuns)
+                    throw py::value_error("runs = " + std::to_string(runs) + " is not allowed: a whole number of runs from 1 to "
+                                          "the most a sweep may have, " + std::to_string(app::kMaxSweepRuns));
+                // Each sample as --sample's text: "mu=0.3:0.8", "R2=sphere:0:0.007".
+                std::vector<app::SampleSpec> specs;
+                for (const auto& [name, spec] : *samples) {
+                    std::string text = name.cast<std::string>() + "=";
+                    if (py::isinstance<py::str>(spec)) {
+                        text += spec.cast<std::string>();
+                    } else {
+                        bool first = true;
+                        for (const py::handle part : spec) {
+                            text += (first ? "" : ":") + parameterText(part);
+                            first = false;
+                        }
+                    }
+                    specs.push_back(app::parseSample(text));
+                }
+                plan = app::samplePlan(presetName, base, settings, runDuration, std::move(specs), static_cast<std::size_t>(runs), seed);
+            }
             app::SweepOptions options;
             options.outDir = outDir;
             options.jobs = jobs;
@@ -113,24 +139,31 @@ void bindSweeps(py::module_& m) {
             if (code == app::kExitIoFailure) throw IoError(err.str());
             return readSweep(outDir);
         },
-        py::arg("axes"), py::kw_only(), py::arg("preset") = "case2", py::arg("parameters") = py::none(),
+        py::arg("axes") = py::none(), py::kw_only(), py::arg("samples") = py::none(), py::arg("runs") = 0,
+        py::arg("seed") = 1,
+        py::arg("preset") = "case2", py::arg("parameters") = py::none(),
         py::arg("duration") = py::none(), py::arg("jobs") = 0, py::arg("out_dir") = "", py::arg("resume") = false,
         py::arg("stepper") = stepperName(defaults.integrator.stepper), py::arg("rtol") = defaults.integrator.rtol,
         py::arg("atol") = defaults.integrator.atol, py::arg("dt") = defaults.integrator.dt,
         py::arg("sample_dt") = defaults.sampleInterval,
-        R"(Runs every combination of the axes' values, as `gyrosphere --headless --sweep` does and with its
-own runner: `jobs` runs at a time in threads (0: one per core), the GIL released meanwhile.
+        R"(Runs a sweep as `gyrosphere --headless --sweep` (or --sample) does, with the program's own runner:
+`jobs` runs at a time in threads (0: one per core), the GIL released meanwhile.
 
     gyrosphere.sweep({"K1": [0.5, 1, 2], "mu": [0.2, 0.8]}, preset="case2", duration=2, jobs=2,
                      out_dir="k1-mu")
+    gyrosphere.sweep(samples={"mu": (0.3, 0.8), "R2": ("sphere", 0, 0.007)}, runs=50, seed=7,
+                     preset="case3", duration=20, out_dir="offsets")
 
-axes maps a row's name to its values (the first axis varies slowest); the base set is the
-preset's, or `parameters` (a Parameters); duration defaults to the preset's. Every combination
-is checked before any run (ValueError naming the first refused). out_dir gets, for each run,
-run-NNN.csv and run-NNN.session.json, then sweep.csv and plan.json (docs/user/sweeps.md);
-resume=True keeps the finished runs of an interrupted sweep. Returns read_sweep(out_dir). A run
-that stops early (a lift-off) is a row with its status; Ctrl+C keeps the finished runs and
-raises KeyboardInterrupt.)");
+axes maps a row's name to its values, every combination a run (the first axis varies slowest);
+or samples maps a row's name to what a seeded random plan draws for each of `runs` runs, as
+--sample reads it: (FROM, TO) uniform, ("sphere", FROM, TO) a vector of random direction in
+space with a length uniform in [FROM, TO], ("circle", FROM, TO) in the floor's plane (or the
+text "sphere:0:0.007"); the same seed gives the same runs on every machine. The base set is the
+preset's, or `parameters` (a Parameters); duration defaults to the preset's. Every run is checked
+before any starts (ValueError naming the first refused). out_dir gets, for each run, run-NNN.csv
+and run-NNN.session.json, then sweep.csv and plan.json (docs/user/sweeps.md); resume=True keeps
+the finished runs of an interrupted sweep. Returns read_sweep(out_dir). A run that stops early (a
+lift-off) is a row with its status; Ctrl+C keeps the finished runs and raises KeyboardInterrupt.)");
     m.def("read_sweep", &readSweep, py::arg("dir"),
           R"(Reads a sweep's folder: a dict with "columns" (sweep.csv's columns by name: numbers as NumPy
 float arrays, an empty cell NaN; texts such as run and status as arrays of str), "runs" (for each
