@@ -58,6 +58,11 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # dpkg-shlibdeps reads the program and every library, the window's too; gyrosphere's own
 # libraries, which no other package provides, are found where they were built.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS ${CMAKE_LIBRARY_OUTPUT_DIRECTORY})
+# The Python module (python/) is built for one Python version and needs NumPy; the program does
+# not, so they are suggested, not required.
+if(TARGET gyrosphere_python)
+  set(CPACK_DEBIAN_PACKAGE_SUGGESTS "python3 (>= ${PYTHON_VERSION_MAJOR}.${PYTHON_VERSION_MINOR}), python3 (<< ${PYTHON_VERSION_MAJOR}.${PYTHON_NEXT_MINOR}), python3-numpy, python3-pandas")
+endif()
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_MAINTAINER "The gyrosphere developers <gyrosphere@gyrosphere.org>")
 set(CPACK_DEBIAN_PACKAGE_HOMEPAGE ${GYRO_PROJECT_URL})

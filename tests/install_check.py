@@ -2,11 +2,13 @@
 """Installs gyrosphere into a scratch prefix and checks it like a distribution would: the files
 in their places, desktop-file-validate and appstreamcli on them, the man page against --help,
 an installed run that finds its presets and loads no window library, the window's library found
-in lib/gyrosphere by --figures; then the Debian package: built by cpack, unpacked with
-dpkg -x, its dependencies computed from the binary, and a run from the unpacked tree.
+in lib/gyrosphere by --figures, the Python module importable from the installed tree; then the
+Debian package: built by cpack, unpacked with dpkg -x, its dependencies computed from the binary,
+and a run from the unpacked tree.
 
 usage: install_check.py BUILD-DIR
 """
+import glob
 import os
 import re
 import shutil
@@ -17,6 +19,7 @@ import tempfile
 
 APP_ID = "org.gyrosphere.gyrosphere"
 failures = []
+BUILD = ""
 
 
 def expect(ok, text):
@@ -76,6 +79,8 @@ def check_tree(root, label):
         missing = [l.strip() for l in out.stdout.splitlines() if "not found" in l]
         expect(out.returncode == 0 and not missing, f"{label}: every library of {os.path.relpath(binary, root)} is found {missing}")
 
+    check_python_module(root, label)
+
     with tempfile.TemporaryDirectory() as work:
         env = dict(os.environ, LD_DEBUG="libs")
         out = run([exe, "--headless", "--preset", "case1", "--duration", "1", "--csv", os.path.join(work, "c.csv")], cwd=work, env=env)
@@ -101,8 +106,38 @@ def check_tree(root, label):
         os.remove(os.path.join(share, "gyrosphere", "presets", "lab.json"))
 
 
+def check_python_module(root, label):
+    """The Python module in the interpreter's package folder (Debian's dist-packages), importable from there and running on the
+    installed libraries (when the build made it: pybind11 and NumPy found)."""
+    built = glob.glob(os.path.join(BUILD, "python", "gyrosphere.cpython-*.so"))
+    if not built:
+        print(f"skip {label}: the build made no Python module")
+        return
+    cache = open(os.path.join(BUILD, "CMakeCache.txt"), encoding="utf-8").read()
+    python = re.search(r"^GYRO_PYTHON:FILEPATH=(.*)$", cache, re.M).group(1)
+    where = re.search(r"^GYRO_INSTALL_PYTHONDIR:STRING=(.*)$", cache, re.M).group(1)
+    folder = os.path.join(root, where)
+    installed = glob.glob(os.path.join(folder, "gyrosphere.cpython-*.so"))
+    expect([os.path.basename(f) for f in installed] == [os.path.basename(built[0])],
+           f"{label}: {where}/{os.path.basename(built[0])} installed ({installed})")
+    if not installed:
+        return
+    script = ("import gyrosphere, os; r = gyrosphere.Simulation(gyrosphere.preset('case1')).run(0.5); "
+              "print(len(r), r.status, os.path.realpath(gyrosphere.__file__))")
+    env = dict(os.environ, PYTHONPATH=folder, LD_DEBUG="libs")
+    out = run([python, "-c", script], env=env, cwd=root)
+    loaded = [os.path.realpath(l) for l in re.findall(r"calling init: (\S+)", out.stderr) if "libgyrosphere" in l]
+    private = os.path.realpath(os.path.join(root, "lib", "gyrosphere"))
+    expect(out.returncode == 0 and out.stdout.split()[:2] == ["51", "finished"]
+           and out.stdout.split()[2].startswith(os.path.realpath(folder)),
+           f"{label}: the installed Python module imports and runs ({out.stdout.strip()} {out.stderr.strip()[-300:] if out.returncode else ''})")
+    expect(loaded and all(l.startswith(private) for l in loaded),
+           f"{label}: the Python module loads the installed lib/gyrosphere libraries {loaded}")
+
+
 def main():
-    build = os.path.abspath(sys.argv[1])
+    global BUILD
+    build = BUILD = os.path.abspath(sys.argv[1])
     with tempfile.TemporaryDirectory() as scratch:
         prefix = os.path.join(scratch, "prefix")
         out = run(["cmake", "--install", build, "--prefix", prefix])
@@ -119,6 +154,10 @@ def main():
             depends = run(["dpkg-deb", "-f", deb, "Depends"]).stdout.strip()
             expect("libqt6widgets6" in depends and "libqt63dcore6" in depends and "libqcustomplot" in depends,
                    f"the package's dependencies come from the binary: {depends}")
+            if glob.glob(os.path.join(build, "python", "gyrosphere.cpython-*.so")):
+                suggests = run(["dpkg-deb", "-f", deb, "Suggests"]).stdout.strip()
+                expect("python3-numpy" in suggests and "python3 (>= 3." in suggests,
+                       f"the package suggests what its Python module needs: {suggests}")
             root = os.path.join(scratch, "root")
             out = run(["dpkg", "-x", deb, root])
             expect(out.returncode == 0, "dpkg -x unpacks the package")
