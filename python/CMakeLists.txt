@@ -3,6 +3,13 @@
 # the interpreter's package folder (Debian: lib/python3/dist-packages). Built when pybind11 and an
 # interpreter with NumPy and its headers are found; configuring says so when they are not.
 
+# A sanitizer's runtime must be loaded first, which an interpreter that imports the module does
+# not do: the sanitizer builds leave the module out.
+if(GYRO_ASAN OR GYRO_TSAN OR GYRO_FUZZ)
+  message(STATUS "Python module gyrosphere not built in a sanitizer build")
+  return()
+endif()
+
 # The interpreter the module is for: the first python3 on PATH that imports NumPy and has its
 # headers (on Debian the system's, whose dist-packages the package installs into), or GYRO_PYTHON.
 function(gyro_python_usable result candidate)
