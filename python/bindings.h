@@ -11,6 +11,7 @@
 #include <pybind11/pybind11.h>
 
 #include <array>
+#include <chrono>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,10 +40,18 @@ struct Record {
 // of the integrator; the binding raises the Python error it stands for.
 struct PythonRaised {};
 
-// Called for each sample of a run that goes without the GIL: every few samples, takes the GIL
-// and looks for a pending Python signal (Ctrl+C); one that raised is kept in `raised` and
-// PythonRaised thrown.
-void checkSignals(std::size_t& samples, std::optional<py::error_already_set>& raised);
+// Looks for a pending Python signal (Ctrl+C) while a run goes without the GIL: called for each
+// sample, it takes the GIL once every 50 ms of wall time; a signal handler that raised leaves its
+// error in `raised` and PythonRaised is thrown.
+class SignalWatch {
+public:
+    explicit SignalWatch(std::optional<py::error_already_set>& raised) : m_raised(raised) {}
+    void operator()();
+
+private:
+    std::optional<py::error_already_set>& m_raised;
+    std::chrono::steady_clock::time_point m_next = std::chrono::steady_clock::now();
+};
 
 // Python values of a row and back: a number, a tuple of three, a switch, a controller's name.
 py::object parameterValue(const Parameters& p, const ParamSpec& spec);

@@ -5,12 +5,13 @@
 
 namespace gyro::python {
 
-void checkSignals(std::size_t& samples, std::optional<py::error_already_set>& raised) {
-    constexpr std::size_t kSamplesPerCheck = 64;
-    if (++samples % kSamplesPerCheck != 0) return;
+void SignalWatch::operator()() {
+    const auto now = std::chrono::steady_clock::now();
+    if (now < m_next) return;
+    m_next = now + std::chrono::milliseconds(50);
     py::gil_scoped_acquire gil;
     if (PyErr_CheckSignals() != 0) {
-        raised.emplace();
+        m_raised.emplace();
         throw PythonRaised{};
     }
 }

@@ -69,14 +69,14 @@ sessions) hold exactly this; replay(session) reproduces the run to the bit.)")
               std::unique_ptr<Simulation> sim;
               const auto start = std::chrono::steady_clock::now();
               std::optional<py::error_already_set> interrupted;
-              std::size_t count = 0;
+              SignalWatch watch(interrupted);
               app::RunMeter meter(session.start);
               try {
                   py::gil_scoped_release released;
                   sim = replaySession(session, [&](const Sample& s) {
                       record.add(s);
                       meter.add(s);
-                      checkSignals(count, interrupted);
+                      watch();
                   });
               } catch (const PythonRaised&) {
                   throw std::move(*interrupted);

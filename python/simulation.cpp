@@ -164,11 +164,11 @@ private:
     // Runs work with the GIL released; a Python error raised on the way (the controller's, or
     // Ctrl+C seen between samples) ends the run and is raised here.
     void run(const std::function<void(const Simulation::SampleSink&)>& work, Record& record) {
-        std::size_t count = 0;
+        SignalWatch watch(m_pending);
         const Simulation::SampleSink sink = [&](const Sample& s) {
             record.add(s);
             m_meter->add(s);
-            checkSignals(count, m_pending);
+            watch();
         };
         callPython([&] {
             py::gil_scoped_release released;
