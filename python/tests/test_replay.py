@@ -80,6 +80,19 @@ def test_the_summary_is_the_command_lines(program, tmp_path):
     assert own == cli
 
 
+@pytest.mark.parametrize("preset,stepper,duration", [
+    ("case1", "dopri5", 2.37), ("case3", "rkck54", 3.0), ("case2", "rk4", 1.5), ("case2", "bulirsch_stoer", 1.2),
+    ("case1", "rkf78", 2.0),
+])
+def test_a_run_is_the_command_lines_to_the_byte(program, tmp_path, preset, stepper, duration):
+    cli_csv = str(tmp_path / "cli.csv")
+    code, err = run_program(program, "--preset", preset, "--stepper", stepper, "--duration", str(duration), "--csv", cli_csv)
+    assert code == 0, err
+    own_csv = str(tmp_path / "module.csv")
+    gyrosphere.Simulation(gyrosphere.preset(preset), stepper=stepper).run(duration).to_csv(own_csv)
+    assert open(own_csv, "rb").read() == open(cli_csv, "rb").read()
+
+
 def test_a_bad_session_file_is_refused_naming_the_place(tmp_path):
     path = tmp_path / "bad.json"
     path.write_text('{"format": "gyrosphere-session", "version": 1}')
