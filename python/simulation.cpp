@@ -114,6 +114,7 @@ public:
     }
 
     void setController(const py::object& fn, double rate) {
+        usable();
         if (fn.is_none()) {
             m_controller = py::none();
             callPython([&] { m_sim->useController({}); });
@@ -130,7 +131,6 @@ public:
         m_run.timeline.clear();
         m_run.duration = 0;
         m_meter.emplace(m_run.start);
-        m_broken.clear();
     }
 
     Session session() const {
@@ -159,6 +159,9 @@ public:
 private:
     void usable() const {
         if (!m_broken.empty()) throw std::runtime_error(m_broken);
+        if (m_busy)
+            throw std::runtime_error("the Simulation is running (called from another thread, or from its own controller), "
+                                     "so it cannot be changed or asked now");
     }
 
     // Runs work with the GIL released; a Python error raised on the way (the controller's, or
@@ -176,7 +179,14 @@ private:
         });
     }
 
+    // Runs work, which may call Python (the controller), and raises a Python error it ran into.
     void callPython(const std::function<void()>& work) {
+        usable();
+        m_busy = true;
+        struct Done {
+            bool& busy;
+            ~Done() { busy = false; }
+        } done{m_busy};
         try {
             work();
         } catch (const PythonRaised&) {
@@ -201,6 +211,7 @@ private:
     py::object m_controller = py::none();
     std::optional<py::error_already_set> m_pending;
     std::string m_broken;                // why the run cannot go on; "" while it can
+    bool m_busy = false;                 // a call runs it (the GIL may be released meanwhile)
 };
 
 Vec3 PythonController::sample(const control::Observation& o) {

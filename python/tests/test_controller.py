@@ -95,6 +95,18 @@ def test_an_exception_in_the_controller_stops_the_run_with_its_traceback():
         sim.session()
 
 
+def test_a_controller_cannot_call_its_own_simulation():
+    sim = gyrosphere.Simulation(CASE2)
+
+    def meddling(t, obs):
+        if t > 0.1:
+            sim.set("K1", 3.0)
+        return (0.0, 0.0, 0.0)
+    sim.set_controller(meddling, rate=100)
+    with pytest.raises(RuntimeError, match="the Simulation is running"):
+        sim.run(0.5)
+
+
 def test_a_controller_returning_no_torque_is_a_type_error():
     sim = gyrosphere.Simulation(CASE2)
     with pytest.raises(TypeError, match="three motor torques"):
