@@ -84,7 +84,8 @@ public:
         m_run.duration = t;
         // Every end of a part of the run is a step boundary; the session's replay lands there too
         // (a change with no assignment), so that it takes the very same steps.
-        if (m_run.timeline.empty() || m_run.timeline.back().t != t) m_run.timeline.push_back(SessionChange{t, ChangeKind::Parameters, {}, {}});
+        if (m_run.timeline.empty() || m_run.timeline.back().t != t)
+            m_run.timeline.push_back(SessionChange{t, ChangeKind::Parameters, {}, {}});
         record.summaryJson = summary(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
         return wrapRecord(std::move(record));
     }
@@ -126,7 +127,8 @@ public:
             const double period = 1.0 / rate;
             callPython([&] { m_sim->useController([this, period] { return std::make_unique<PythonController>(*this, period); }); });
         }
-        // The run starts again from t = 0 under the new law.
+        // The run starts again from t = 0 under the new law, with the set in force now.
+        m_run.start = m_sim->parameters();
         m_time = 0;
         m_run.timeline.clear();
         m_run.duration = 0;

@@ -95,6 +95,21 @@ def test_an_exception_in_the_controller_stops_the_run_with_its_traceback():
         sim.session()
 
 
+def test_giving_the_motor_back_starts_the_run_again_with_the_set_in_force():
+    sim = gyrosphere.Simulation(CASE2)
+    sim.run(0.3)
+    sim.set("K1", 2.0)
+    sim.set_controller(controller2(CASE2), rate=500)
+    sim.run(0.2)
+    sim.set_controller(None)
+    assert sim.time == 0
+    res = sim.run(0.5)
+    session = sim.session()
+    assert session.parameters["K1"] == 2.0
+    replayed = gyrosphere.replay(session)
+    assert all(np.array_equal(replayed[c], res[c]) for c in res.columns)
+
+
 def test_a_controller_cannot_call_its_own_simulation():
     sim = gyrosphere.Simulation(CASE2)
 
