@@ -133,8 +133,8 @@ void TestControl::impulseSwitchesAreBoundaries() {
 
 void TestControl::controllersAreOneList() {
     const auto list = control::controllers();
-    QCOMPARE(list.size(), std::size_t(3));
-    const char* names[] = {"none", "impulse", "feedback"};
+    QCOMPARE(list.size(), std::size_t(4));
+    const char* names[] = {"none", "impulse", "feedback", "goal"};
     Parameters p = Parameters::defaults();
     for (std::size_t i = 0; i < list.size(); ++i) {
         QCOMPARE(QString(list[i].name), QString(names[i]));
@@ -146,11 +146,11 @@ void TestControl::controllersAreOneList() {
         QVERIFY(list[i].make(control::ControllerSettings{}) != nullptr);
     }
     try {
-        setParameter(p, "controller", "goal");
+        setParameter(p, "controller", "pid");
         QFAIL("a controller that is not in the list was taken");
     } catch (const InputError& e) {
         QCOMPARE(QString(e.what()),
-                 QString("parameter controller: 'goal' is not a controller (allowed: none, impulse or feedback (or 0, 1, 2))"));
+                 QString("parameter controller: 'pid' is not a controller (allowed: none, impulse, feedback or goal (or 0, 1, 2, 3))"));
     }
 }
 

@@ -1,6 +1,7 @@
 #include "controllers.h"
 
 #include "feedback.h"
+#include "goal.h"
 #include "impulse.h"
 #include "none.h"
 
@@ -18,6 +19,7 @@ const ControllerInfo kControllers[] = {
     {.name = "impulse", .label = GYRO_TRANSLATE_NOOP("Controllers", "impulse (controller 1)"), .make = makeImpulseController},
     {.name = "feedback", .label = GYRO_TRANSLATE_NOOP("Controllers", "velocity feedback (controller 2)"),
      .make = makeFeedbackController},
+    {.name = "goal", .label = GYRO_TRANSLATE_NOOP("Controllers", "goal seeking and path following"), .make = makeGoalController},
 };
 
 }  // namespace

@@ -94,6 +94,12 @@ std::unique_ptr<control::Controller> makeController(const Parameters& p) {
     s.K2 = p.K2;
     s.desiredShellRate = p.w_d;
     s.setPointStep = p.t_d;
+    control::GoalSettings& goal = s.goal;
+    goal.shellRadius = p.r;
+    goal.robot.J2 = p.J2;
+    goal.robot.J3 = p.J3;
+    goal.robot.mu_i = p.friction_internal ? p.mu_i : 0.0;
+    goal.robot.g = p.g;
     return control::controllers()[static_cast<std::size_t>(p.controller)].make(s);
 }
 
