@@ -49,7 +49,7 @@ def check_tree(root, label):
         png = os.path.join(share, "icons", "hicolor", f"{size}x{size}", "apps", APP_ID + ".png")
         expect(os.path.isfile(png) and png_size(png) == (size, size), f"{label}: {size}x{size} PNG icon of {size} px")
     presets = sorted(os.listdir(os.path.join(share, "gyrosphere", "presets")))
-    expect(presets == ["case1.json", "case2.json", "case3.json", "free.json"], f"{label}: presets installed as data ({presets})")
+    expect(presets == ["case1.json", "case2.json", "case3-goal.json", "case3.json", "free.json"], f"{label}: presets installed as data ({presets})")
 
     out = run(["desktop-file-validate", desktop])
     expect(out.returncode == 0 and not (out.stdout + out.stderr).strip(),

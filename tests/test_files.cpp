@@ -128,7 +128,7 @@ void TestFiles::parameterSetRoundTrip() {
 void TestFiles::presetsShipAsFiles() {
     QStringList names;
     for (const auto& p : presets()) names << QString::fromStdString(p.name);
-    QCOMPARE(names, QStringList({"case1", "case2", "case3", "free"}));
+    QCOMPARE(names, QStringList({"case1", "case2", "case3-goal", "case3", "free"}));  // by file name
     const Parameters c3 = presetParameters(*findPreset("case3"));
     QCOMPARE(c3.R2, Vec3(0.004, -0.006, -0.007));
     QCOMPARE(c3.R3, Vec3(0, 0, 0.01));
@@ -137,7 +137,7 @@ void TestFiles::presetsShipAsFiles() {
     QVERIFY(c1.controller == ControllerKind::Impulse && !c1.friction_rolling && !c1.friction_spin && !c1.friction_internal);
     // Every shipped file reads on its own, as a user's file would.
     const QDir dir(":/presets");
-    QCOMPARE(dir.entryList({"*.json"}).size(), 4);
+    QCOMPARE(dir.entryList({"*.json"}).size(), 5);
     for (const QString& f : dir.entryList({"*.json"})) parameterSetFromJson(readFile(dir.filePath(f)));
 }
 
@@ -173,7 +173,8 @@ void TestFiles::malformedSessionIsRefused_data() {
     QTest::newRow("a list, not an object") << QByteArray("[1, 2]") << "one JSON object";
     QTest::newRow("another format") << with([](QJsonObject& o) { o["format"] = "gyrosphere-parameter-set"; })
                                     << "format: 'gyrosphere-parameter-set' is not a gyrosphere session";
-    QTest::newRow("newer version") << with([](QJsonObject& o) { o["version"] = 2; }) << "version: format version 2 is newer";
+    QTest::newRow("newer version") << with([](QJsonObject& o) { o["version"] = kSessionFormatVersion + 1; })
+                                   << QString("version: format version %1 is newer").arg(kSessionFormatVersion + 1);
     QTest::newRow("version not whole") << with([](QJsonObject& o) { o["version"] = 1.5; }) << "version: 1.5 is not a format version";
     QTest::newRow("no version") << with([](QJsonObject& o) { o.remove("version"); }) << "version: missing";
     QTest::newRow("no parameters") << with([](QJsonObject& o) { o.remove("parameters"); }) << "parameters: missing";

@@ -2,6 +2,7 @@
 // running simulation, the transport does what it says, presets reset, plots fill, closing
 // while running stops the simulation thread cleanly; undo and redo, plot pictures, exports
 // (refused, and beyond what memory keeps), parameter sets and the remembered settings.
+#include "core/control/controllers.h"
 #include "core/physics/runsettings.h"
 #include "core/physics/session.h"
 #include "core/files/sessionfile.h"
@@ -46,8 +47,9 @@ WindowOptions options(const char* preset) { return test::presetOptions(preset); 
 bool chooseManualDrive(MainWindow& w) {
     if (!QTest::qWaitForWindowActive(&w)) return false;
     auto* controller = w.findChild<QComboBox*>("controller");
-    controller->setCurrentIndex(3);
-    emit controller->activated(3);
+    const int manualDrive = static_cast<int>(control::controllers().size());  // after the controllers
+    controller->setCurrentIndex(manualDrive);
+    emit controller->activated(manualDrive);
     QElapsedTimer clock;
     clock.start();
     while (w.worker()->currentParameters().t_d != 1e6 && clock.elapsed() < 5000) QTest::qWait(5);

@@ -15,6 +15,7 @@
 // (each failure prints its episode in this form; GYRO_MONKEY_EXPORT_RUNNING=1 or 0 exports it while
 // running or paused, else every other episode exports while running). GYRO_MONKEY_SECONDS=1800
 // is the benchmark run (bench_monkey).
+#include "core/control/controllers.h"
 #include "core/files/sessionfile.h"
 #include "ui/window/mainwindow.h"
 #include "ui/widgets/parameterpanel.h"
@@ -375,7 +376,11 @@ Action TestMonkey::randomAction() {
         x.ms = uniform(150, 1500);
         break;
     case Act::Kick: case Act::Play: case Act::Reset: x.a = uniform(0, 1); break;
-    case Act::Controller: x.a = uniform(0, 3) == 0 ? uniform(0, 2) : 3; break;  // manual drive most often
+    case Act::Controller: {  // manual drive, after the controllers, most often
+        const int manualDrive = static_cast<int>(control::controllers().size());
+        x.a = uniform(0, 3) == 0 ? uniform(0, manualDrive - 1) : manualDrive;
+        break;
+    }
     case Act::Preset: x.a = uniform(0, 3); break;
     case Act::Speed: x.a = uniform(0, 3) == 0 ? uniform(0, 3) : uniform(4, 9); break;  // slow motion now and then
     case Act::Slider: x.a = uniform(0, sliders - 1), x.b = uniform(0, 1000); break;

@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <random>
+#include <sstream>
 
 using namespace gyro;
 
@@ -49,6 +50,7 @@ std::string randomValue(Random& rnd, const ParamSpec& spec, double t0) {
             return formatNumber(rnd.uniform(-span, span)) + "," + formatNumber(rnd.uniform(-span, span)) + "," +
                    formatNumber(rnd.uniform(-span, span));
         }
+        if (name == "goal") return one() + "," + one() + ",0";  // a point on the floor
         return one() + "," + one() + "," + one();
     case ParamKind::Diagonal: {
         // A body of revolution or close to one: the triangle inequalities then hold.
@@ -57,7 +59,15 @@ std::string randomValue(Random& rnd, const ParamSpec& spec, double t0) {
                formatNumber(base * rnd.uniform(0.8, 1.6));
     }
     case ParamKind::Switch: return rnd.chance(0.7) ? "on" : "off";
-    case ParamKind::Choice: return controllerName(static_cast<ControllerKind>(rnd.below(3)));
+    case ParamKind::Choice:
+        if (name == "path") return control::pathKindNames()[static_cast<std::size_t>(rnd.below(4))];
+        return controllerName(static_cast<ControllerKind>(rnd.below(3)));  // the paper's controllers
+    case ParamKind::List: {
+        std::ostringstream points;
+        points << one() << ',' << one();
+        for (int i = rnd.below(4); i > 0; --i) points << ';' << one() << ',' << one();
+        return points.str();
+    }
     }
     return {};
 }

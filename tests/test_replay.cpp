@@ -1,6 +1,7 @@
 // A run made in the window (offscreen), driven through a scripted session of every kind of
 // change, saved and exported, then replayed by the headless runner: the two trajectories must
 // agree to 1e-9 in every column. Also: an opened session replays its changes in the window.
+#include "core/control/controllers.h"
 #include "core/files/export.h"
 #include "core/files/sessionfile.h"
 #include "ui/window/mainwindow.h"
@@ -58,8 +59,9 @@ void TestReplay::windowRunReplaysHeadlessExactly() {
     emit controller->activated(2);  // velocity feedback
     QTRY_VERIFY(w.worker()->currentParameters().controller == ControllerKind::Feedback);
     QVERIFY(waitForTime(w, 1.8));
-    controller->setCurrentIndex(3);
-    emit controller->activated(3);  // manual drive
+    const int manualDrive = static_cast<int>(control::controllers().size());  // after the controllers
+    controller->setCurrentIndex(manualDrive);
+    emit controller->activated(manualDrive);
     QTRY_COMPARE(w.worker()->currentParameters().t_d, 1e6);
     QTest::qWait(100);
     QCOMPARE(controller->currentIndex(), 3);  // frames of the old state do not flip it back
@@ -250,8 +252,9 @@ void TestReplay::exportEqualsReplay() {
     auto* controller = w.findChild<QComboBox*>("controller");
     if (kind == "manual-drive") {
         QVERIFY(QTest::qWaitForWindowActive(&w));
-        controller->setCurrentIndex(3);
-        emit controller->activated(3);
+        const int manualDrive = static_cast<int>(control::controllers().size());
+        controller->setCurrentIndex(manualDrive);
+        emit controller->activated(manualDrive);
         QTRY_COMPARE(w.worker()->currentParameters().t_d, 1e6);
     }
     w.play();

@@ -37,7 +37,7 @@
 <context>
     <name>Controllers</name>
     <message>
-        <location filename="../core/control/controllers.cpp" line="+17"/>
+        <location filename="../core/control/controllers.cpp" line="+18"/>
         <source>none</source>
         <translation>keiner</translation>
     </message>
@@ -50,6 +50,11 @@
         <location line="+1"/>
         <source>velocity feedback (controller 2)</source>
         <translation>Geschwindigkeitsregelung (Regler 2)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>goal seeking and path following</source>
+        <translation>Zielanfahrt und Bahnfolge</translation>
     </message>
 </context>
 <context>
@@ -146,12 +151,22 @@
         <translation>Motorregler</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
+        <source>motor controller, by its name in the list of controllers (allowed lists them)</source>
+        <translation>Motorregler, mit seinem Namen in der Liste der Regler (zulässig nennt sie)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>velocity-error gain</source>
         <translation>Verstärkung des Geschwindigkeitsfehlers</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
+        <source>controller 2&apos;s and the goal controller&apos;s gain on the shell&apos;s angular velocity error; gains act on a time scale of about 0.02/K s, and near 1000 that is too fast for the steppers (the run stops with that reason)</source>
+        <translation>Verstärkung von Regler 2 und vom Zielregler auf den Fehler der Winkelgeschwindigkeit der Schale; Verstärkungen wirken auf einer Zeitskala von etwa 0,02/K s, und nahe 1000 ist das zu schnell für die Integratoren (der Lauf endet mit diesem Grund)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>nutation damping gain</source>
         <translation>Verstärkung der Nutationsdämpfung</translation>
     </message>
@@ -214,7 +229,127 @@
         <translation>innere Reibung im Antrieb</translation>
     </message>
     <message>
-        <location line="-150"/>
+        <location line="+1"/>
+        <source>goal point, floor frame</source>
+        <translation>Zielpunkt, Bodensystem</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the goal controller&apos;s goal, inertial a^(0), a point on the floor (z must be 0); the centre of the circle and the crossing of the figure eight</source>
+        <translation>das Ziel des Zielreglers, inertial a^(0), ein Punkt auf dem Boden (z muss 0 sein); der Mittelpunkt des Kreises und der Kreuzungspunkt der Acht</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>path to follow</source>
+        <translation>zu folgende Bahn</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>what the goal controller&apos;s reference does: point holds the goal; waypoints runs along the waypoints in order and stops at the last; circle goes round the goal at path_radius from its point south of it, anticlockwise; figure8 loops anticlockwise round goal + (0, path_radius), then clockwise round goal - (0, path_radius), from the goal along +x; each at path_speed from the controller&apos;s start</source>
+        <translation>was die Führungsgröße des Zielreglers tut: point hält das Ziel; waypoints läuft die Wegpunkte der Reihe nach ab und hält am letzten; circle umrundet das Ziel im Abstand path_radius von seinem Punkt südlich davon, gegen den Uhrzeigersinn; figure8 umläuft goal + (0, path_radius) gegen den Uhrzeigersinn, dann goal - (0, path_radius) im Uhrzeigersinn, vom Ziel aus entlang +x; jede mit path_speed ab dem Start des Reglers</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>waypoints, floor frame</source>
+        <translation>Wegpunkte, Bodensystem</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the corners of the path of path = waypoints, inertial a^(0), in order: the reference starts at the first and stops at the last</source>
+        <translation>die Ecken der Bahn bei path = waypoints, inertial a^(0), der Reihe nach: die Führungsgröße beginnt am ersten und hält am letzten</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>speed along the path</source>
+        <translation>Geschwindigkeit entlang der Bahn</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the speed of the goal controller&apos;s reference along its path; at most 0.12 m/s, so that the wanted speed&apos;s limit of 0.15 m/s leaves the position loop room to correct</source>
+        <translation>die Geschwindigkeit der Führungsgröße des Zielreglers entlang ihrer Bahn; höchstens 0,12 m/s, damit die Grenze der Sollgeschwindigkeit von 0,15 m/s dem Lageregelkreis Raum zum Korrigieren lässt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>radius of the circle or of each loop of the figure eight</source>
+        <translation>Radius des Kreises oder jeder Schleife der Acht</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the radius of path = circle, and of each of the two loops of path = figure8</source>
+        <translation>der Radius bei path = circle und jeder der beiden Schleifen bei path = figure8</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>goal position gain</source>
+        <translation>Verstärkung des Lagefehlers</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the goal controller&apos;s wanted speed per metre of position error</source>
+        <translation>die Sollgeschwindigkeit des Zielreglers je Meter Lagefehler</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>goal integral gain</source>
+        <translation>Verstärkung des Lagefehlerintegrals</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the goal controller&apos;s wanted speed per metre second of the position error&apos;s integral, which runs within 0.1 m of the reference and turns with its heading</source>
+        <translation>die Sollgeschwindigkeit des Zielreglers je Metersekunde des Integrals des Lagefehlers, das innerhalb von 0,1 m um die Führungsgröße läuft und sich mit ihrer Richtung dreht</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>precession damping gain</source>
+        <translation>Verstärkung der Präzessionsdämpfung</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the goal controller&apos;s damping of the gyro case&apos;s rate about the vertical (the precession); held over goal_dt, it diverges when goal_dt is too long (see goal_dt)</source>
+        <translation>die Dämpfung der Drehrate des Kreiselgehäuses um die Senkrechte (der Präzession) durch den Zielregler; über goal_dt gehalten, divergiert sie, wenn goal_dt zu lang ist (siehe goal_dt)</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>the goal controller&apos;s sample period: its torque is held in between. Held, its fastest mode, of about (goal_Kz + goal_Kc + 2 K1) / (J2x + J3x) 1/s, diverges beyond 2/goal_dt, which is refused (3 ms at the default gains; Case 3&apos;s robot lifts off at 3.4 ms)</source>
+        <translation>die Abtastperiode des Zielreglers: sein Drehmoment wird dazwischen gehalten. Gehalten divergiert seine schnellste Eigenform, von etwa (goal_Kz + goal_Kc + 2 K1) / (J2x + J3x) 1/s, jenseits von 2/goal_dt, was abgelehnt wird (3 ms bei den voreingestellten Verstärkungen; der Roboter von Fall 3 hebt bei 3,4 ms ab)</translation>
+    </message>
+    <message>
+        <location line="-9"/>
+        <source>goal nutation damping gain</source>
+        <translation>Verstärkung der Nutationsdämpfung des Zielreglers</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the goal controller&apos;s damping of the gyro case&apos;s rate across its spin axis (the nutation)</source>
+        <translation>die Dämpfung der Drehrate des Kreiselgehäuses quer zu seiner Drehachse (der Nutation) durch den Zielregler</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>goal controller&apos;s sample period</source>
+        <translation>Abtastperiode des Zielreglers</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>give the goal controller the true offsets</source>
+        <translation>dem Zielregler die wahren Versätze geben</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>for comparison: the goal controller is told the true m2 R2 + m3 R3 and cancels its gravity torque on the gyro case (off: it knows no offset and estimates it)</source>
+        <translation>zum Vergleich: der Zielregler erfährt das wahre m2 R2 + m3 R3 und hebt dessen Schweremoment auf das Kreiselgehäuse auf (aus: er kennt keinen Versatz und schätzt ihn)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>motor torque limit, per case-frame component</source>
+        <translation>Grenze des Motordrehmoments, je Komponente im Gehäusesystem</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>each case-frame component of every controller&apos;s motor torque tau2 (the impulse&apos;s too) is clipped to [-tau_max, tau_max]; 1e6, the largest, means no limit</source>
+        <translation>jede Komponente des Motordrehmoments tau2 jedes Reglers (auch des Impulses) im Gehäusesystem wird auf [-tau_max, tau_max] begrenzt; 1e6, der größte Wert, bedeutet keine Grenze</translation>
+    </message>
+    <message>
+        <location line="-221"/>
         <source>mass of the outer shell</source>
         <translation>Masse der äußeren Schale</translation>
     </message>
@@ -294,17 +429,7 @@
         <translation>Regularisierung der Rollreibung in Ruhe: |r0_dot| wird als sqrt(|r0_dot|^2 + v_eps^2) genommen. Nahe der Ruhe dämpft das Gesetz auf einer Zeitskala von etwa 0,017 v_eps/mu_r s; unter etwa 1e-6 s (v_eps unter etwa 6e-5 mu_r pro s, also 6e-5 m/s bei mu_r = 1) können explizite Integratoren ihm nicht folgen, und der Lauf endet als zu steif</translation>
     </message>
     <message>
-        <location line="+5"/>
-        <source>motor controller: none, impulse (controller 1) or feedback (controller 2)</source>
-        <translation>Motorregler: keiner, Impuls (Regler 1) oder Rückführung (Regler 2)</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>controller 2 gain on the shell&apos;s angular velocity error; gains act on a time scale of about 0.02/K s, and near 1000 that is too fast for the steppers (the run stops with that reason)</source>
-        <translation>Verstärkung von Regler 2 auf den Fehler der Winkelgeschwindigkeit der Schale; die Verstärkungen wirken auf einer Zeitskala von etwa 0,02/K s, und nahe 1000 ist das zu schnell für die Integratoren (der Lauf endet mit diesem Grund)</translation>
-    </message>
-    <message>
-        <location line="+5"/>
+        <location line="+15"/>
         <source>controller 2 gain damping the nutation of the inner subsystem</source>
         <translation>Verstärkung von Regler 2, die die Nutation des inneren Teilsystems dämpft</translation>
     </message>
@@ -390,6 +515,16 @@
         <location line="+1"/>
         <source>Velocity feedback with no set-point: steer the sphere yourself and watch the gyro axis tilt and nutate as the drive borrows its angular momentum.</source>
         <translation>Geschwindigkeitsregelung ohne Sollwert: Steuern Sie die Kugel selbst und sehen Sie, wie die Kreiselachse kippt und nutiert, während der Antrieb ihren Drehimpuls borgt.</translation>
+    </message>
+    <message>
+        <location filename="../core/files/presets.cpp" line="+19"/>
+        <source>Case 3&apos;s robot sent to a goal</source>
+        <translation>Der Roboter von Fall 3 fährt ein Ziel an</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The goal controller drives Case 3&apos;s robot to (1, 0.5) m and holds it there. Gravity on the offset mass centres still tilts the gyro, but the controller damps its precession, so the tilt grows to the hanging 1.13 rad, where the mass centre is straight below the centre, and stops there; the robot is within 5 mm of the goal by 30 s and stays, at under 1 mm/s.</source>
+        <translation>Der Zielregler fährt den Roboter von Fall 3 nach (1, 0,5) m und hält ihn dort. Die Schwerkraft an den versetzten Massenmittelpunkten neigt den Kreisel weiterhin, aber der Regler dämpft seine Präzession, sodass die Neigung bis zu den hängenden 1,13 rad wächst, bei denen der Massenmittelpunkt genau unter dem Mittelpunkt liegt, und dort stehen bleibt; der Roboter ist nach 30 s weniger als 5 mm vom Ziel entfernt und bleibt dort, mit unter 1 mm/s.</translation>
     </message>
 </context>
 <context>

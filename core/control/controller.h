@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 
 namespace gyro::control {
 
@@ -58,6 +59,9 @@ public:
     // Sampled: at a sample instant, the torque to hold until the next; it may update the
     // controller's own state. By default the continuous law at that instant.
     virtual Vec3 sample(const Observation& o) { return torque(o); }
+    // kg m, case frame a^(2): the controller's estimate of the inner subsystem's offset mass
+    // moment m2 R2 + m3 R3, for those that make one (the goal controller); none by default.
+    virtual std::optional<Vec3> offsetMomentEstimate() const { return std::nullopt; }
 };
 
 // Each component of a case-frame torque within [-limit, limit] (N m); an infinite limit returns

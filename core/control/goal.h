@@ -42,6 +42,7 @@ public:
     // kg m, case frame a^(2): the estimate of the inner subsystem's offset mass moment
     // c23^(2) = m2 R2 + m3 R3 (offsetestimate.h), from the samples so far.
     Vec3 offsetEstimate() const { return m_estimator.offsetMoment(); }
+    std::optional<Vec3> offsetMomentEstimate() const override { return offsetEstimate(); }
     // The reference at the last sample (m, m/s, inertial).
     const Reference& reference() const { return m_reference; }
 

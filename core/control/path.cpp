@@ -32,6 +32,11 @@ Reference alongPolyline(const std::vector<Vec3>& corners, double d, double speed
 
 }  // namespace
 
+std::span<const char* const> pathKindNames() {
+    static const char* const names[] = {"point", "waypoints", "circle", "figure8"};
+    return names;
+}
+
 Reference referenceAt(const PathSettings& path, double s) {
     const Vec3 goal = flat(path.goal);
     const double d = path.speed * std::max(0.0, s);  // m travelled

@@ -14,11 +14,14 @@
 
 #include "controller.h"
 
+#include <span>
 #include <vector>
 
 namespace gyro::control {
 
 enum class PathKind { Point = 0, Waypoints = 1, Circle = 2, Figure8 = 3 };
+// The kinds' names in files and on the command line, in the order of PathKind.
+std::span<const char* const> pathKindNames();
 
 struct PathSettings {
     PathKind kind = PathKind::Point;

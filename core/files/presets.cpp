@@ -2,6 +2,7 @@
 
 #include "sessionfile.h"
 
+#include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
 
@@ -11,6 +12,13 @@
 namespace gyro {
 
 namespace {
+
+// The texts of the presets shipped after ui/widgets/translation.cpp's list of them (kPresetTexts),
+// for lupdate; the window translates every preset's title and what to look for (context "Presets").
+[[maybe_unused]] const char* const kLaterPresetTexts[] = {
+    QT_TRANSLATE_NOOP("Presets", "Case 3's robot sent to a goal"),
+    QT_TRANSLATE_NOOP("Presets", "The goal controller drives Case 3's robot to (1, 0.5) m and holds it there. Gravity on the offset mass centres still tilts the gyro, but the controller damps its precession, so the tilt grows to the hanging 1.13 rad, where the mass centre is straight below the centre, and stops there; the robot is within 5 mm of the goal by 30 s and stays, at under 1 mm/s."),
+};
 
 // Reads every parameter-set file of a folder; a file with a preset's name replaces it, others
 // are added. A bad file is reported and passed over: it never takes the program down.

@@ -26,13 +26,27 @@ constexpr char kParameterSetFormat[] = "gyrosphere-parameter-set";
 // Session format versions (docs/dev/session-format.md): a session of an older version opens and
 // replays as it did. A parameter added to the table after version 1 gets a row here, with the
 // version that added it and the value that reproduces what runs did before it existed; a session
-// of an older version that lacks it takes that value. (None yet: version 1 is the current.)
+// of an older version that lacks it takes that value. Version 2 added the goal controller's rows
+// and the torque limit; no run before it used them, and tau_max = 1e6 is no limit.
 struct AddedParameter {
     int version;         // the first format version whose sessions give it
     const char* name;    // as in the parameter table
     const char* before;  // the value that reproduces the older versions' runs
 };
-constexpr std::array<AddedParameter, 0> kAddedParameters{};
+constexpr AddedParameter kAddedParameters[] = {
+    {.version = 2, .name = "goal", .before = "0,0,0"},
+    {.version = 2, .name = "path", .before = "point"},
+    {.version = 2, .name = "waypoints", .before = "0.5,0;0.5,0.5;0,0.5;0,0"},
+    {.version = 2, .name = "path_speed", .before = "0.1"},
+    {.version = 2, .name = "path_radius", .before = "0.5"},
+    {.version = 2, .name = "goal_kp", .before = "0.5"},
+    {.version = 2, .name = "goal_ki", .before = "0.1"},
+    {.version = 2, .name = "goal_Kz", .before = "10"},
+    {.version = 2, .name = "goal_Kc", .before = "1"},
+    {.version = 2, .name = "goal_dt", .before = "0.002"},
+    {.version = 2, .name = "offset_feedforward", .before = "off"},
+    {.version = 2, .name = "tau_max", .before = "1e6"},
+};
 
 // The value an older session that lacks the parameter takes, or null where it must give it.
 const char* valueBeforeAdded(const std::string& name, int version) {
@@ -213,7 +227,7 @@ QJsonValue valueJson(const Parameters& p, const ParamSpec& spec) {
             } else if constexpr (std::is_same_v<Field, bool>) {
                 return v;
             } else {
-                return QString(controllerName(v));
+                return QString::fromStdString(formatParameter(p, spec));  // a choice's name, a list's "x,y;x,y"
             }
         },
         spec.field);
@@ -245,6 +259,9 @@ std::string valueText(const ParamSpec& spec, const QJsonValue& v, const std::str
         return v.toBool() ? "on" : "off";
     case ParamKind::Choice:
         if (!v.isString()) expected("a string");
+        return str(v.toString());
+    case ParamKind::List:
+        if (!v.isString()) expected("a string of points \"x,y;x,y\"");
         return str(v.toString());
     }
     return {};

@@ -14,7 +14,7 @@
 
 namespace gyro {
 
-constexpr int kSessionFormatVersion = 1;
+constexpr int kSessionFormatVersion = 2;
 constexpr int kParameterSetFormatVersion = 1;
 
 QByteArray sessionToJson(const Session& session, const std::string& programVersion);

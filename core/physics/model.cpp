@@ -100,6 +100,19 @@ std::unique_ptr<control::Controller> makeController(const Parameters& p) {
     goal.robot.J3 = p.J3;
     goal.robot.mu_i = p.friction_internal ? p.mu_i : 0.0;
     goal.robot.g = p.g;
+    goal.path.kind = p.path;
+    goal.path.goal = p.goal;
+    goal.path.waypoints = p.waypoints.points;
+    goal.path.speed = p.path_speed;
+    goal.path.radius = p.path_radius;
+    goal.gains.K1 = p.K1;
+    goal.gains.kp = p.goal_kp;
+    goal.gains.ki = p.goal_ki;
+    goal.gains.Kz = p.goal_Kz;
+    goal.gains.Kc = p.goal_Kc;
+    goal.samplePeriod = p.goal_dt;
+    goal.torqueLimit = torqueLimit(p);
+    if (p.offset_feedforward) goal.knownOffset = innerOffsetMoment(p);
     return control::controllers()[static_cast<std::size_t>(p.controller)].make(s);
 }
 
@@ -348,6 +361,8 @@ Diagnostics diagnose(const State& x, const Parameters& p) {
                       p.m3 * f.rho3.cross(f.w2.cross(f.rho3));
     return d;
 }
+
+Vec3 innerOffsetMoment(const Parameters& p) { return p.m2 * p.R2 + p.m3 * p.R3; }
 
 double nutationPeriodEstimate(const Parameters& p) {
     return nutationPeriodExact(p, p.J3.z() * std::abs(p.theta_dot0));

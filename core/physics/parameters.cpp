@@ -114,13 +114,13 @@ const std::vector<ParamSpec> kTable = {
     {.name = "controller", .words = GYRO_TRANSLATE_NOOP("Parameters", "motor controller"), .notation = "",
      .symbol = "", .unit = "", .kind = ParamKind::Choice, .defaultValue = "feedback",
      .min = 0, .max = static_cast<double>(control::controllers().size() - 1), .minExclusive = false, .applies = Applies::Live, .field = &P::controller,
-     .group = "controller", .sliderMin = 0, .sliderMax = 2,
-     .description = GYRO_TRANSLATE_NOOP("Parameters", "motor controller: none, impulse (controller 1) or feedback (controller 2)")},
+     .group = "controller", .sliderMin = 0, .sliderMax = static_cast<double>(control::controllers().size() - 1),
+     .description = GYRO_TRANSLATE_NOOP("Parameters", "motor controller, by its name in the list of controllers (allowed lists them)")},
     {.name = "K1", .words = GYRO_TRANSLATE_NOOP("Parameters", "velocity-error gain"), .notation = "K<sub>1</sub>",
      .symbol = "K1", .unit = "N m s/rad", .kind = ParamKind::Scalar, .defaultValue = "1.0",
      .min = 0, .max = 1000, .minExclusive = false, .applies = Applies::Live, .field = &P::K1,
      .group = "controller", .sliderMin = 0, .sliderMax = 5,
-     .description = GYRO_TRANSLATE_NOOP("Parameters", "controller 2 gain on the shell's angular velocity error; gains act on a time scale of about 0.02/K s, and " "near 1000 that is too fast for the steppers (the run stops with that reason)")},
+     .description = GYRO_TRANSLATE_NOOP("Parameters", "controller 2's and the goal controller's gain on the shell's angular velocity error; gains act on a time scale of about 0.02/K s, and " "near 1000 that is too fast for the steppers (the run stops with that reason)")},
     {.name = "K2", .words = GYRO_TRANSLATE_NOOP("Parameters", "nutation damping gain"), .notation = "K<sub>2</sub>",
      .symbol = "K2", .unit = "N m s/rad", .kind = ParamKind::Scalar, .defaultValue = "1.0",
      .min = 0, .max = 1000, .minExclusive = false, .applies = Applies::Live, .field = &P::K2,
@@ -181,6 +181,78 @@ const std::vector<ParamSpec> kTable = {
      .min = 0, .max = 1, .minExclusive = false, .applies = Applies::Live, .field = &P::friction_internal,
      .group = "friction", .sliderMin = 0, .sliderMax = 1,
      .description = GYRO_TRANSLATE_NOOP("Parameters", "internal friction in the drive")},
+    {.name = "goal", .words = GYRO_TRANSLATE_NOOP("Parameters", "goal point, floor frame"), .notation = "p<sup>*</sup>",
+     .symbol = "p*", .unit = "m", .kind = ParamKind::Vector, .defaultValue = "0,0,0",
+     .min = -1000, .max = 1000, .minExclusive = false, .applies = Applies::Live, .field = &P::goal,
+     .group = "controller", .sliderMin = -2, .sliderMax = 2,
+     .description = GYRO_TRANSLATE_NOOP("Parameters", "the goal controller's goal, inertial a^(0), a point on the floor (z must be 0); the centre of "
+     "the circle and the crossing of the figure eight")},
+    {.name = "path", .words = GYRO_TRANSLATE_NOOP("Parameters", "path to follow"), .notation = "",
+     .symbol = "", .unit = "", .kind = ParamKind::Choice, .defaultValue = "point",
+     .min = 0, .max = 3, .minExclusive = false, .applies = Applies::Live, .field = &P::path,
+     .group = "controller", .sliderMin = 0, .sliderMax = 3,
+     .description = GYRO_TRANSLATE_NOOP("Parameters", "what the goal controller's reference does: point holds the goal; waypoints runs along the "
+     "waypoints in order and stops at the last; circle goes round the goal at path_radius from its point south of it, "
+     "anticlockwise; figure8 loops anticlockwise round goal + (0, path_radius), then clockwise round goal - (0, "
+     "path_radius), from the goal along +x; each at path_speed from the controller's start")},
+    {.name = "waypoints", .words = GYRO_TRANSLATE_NOOP("Parameters", "waypoints, floor frame"), .notation = "",
+     .symbol = "", .unit = "m", .kind = ParamKind::List, .defaultValue = "0.5,0;0.5,0.5;0,0.5;0,0",
+     .min = -1000, .max = 1000, .minExclusive = false, .applies = Applies::Live, .field = &P::waypoints,
+     .group = "path", .sliderMin = -2, .sliderMax = 2,
+     .description = GYRO_TRANSLATE_NOOP("Parameters", "the corners of the path of path = waypoints, inertial a^(0), in order: the reference starts at "
+     "the first and stops at the last")},
+    {.name = "path_speed", .words = GYRO_TRANSLATE_NOOP("Parameters", "speed along the path"), .notation = "v<sub>ref</sub>",
+     .symbol = "v_ref", .unit = "m/s", .kind = ParamKind::Scalar, .defaultValue = "0.1",
+     .min = 0, .max = 0.12, .minExclusive = false, .applies = Applies::Live, .field = &P::path_speed,
+     .group = "controller", .sliderMin = 0, .sliderMax = 0.12,
+     .description = GYRO_TRANSLATE_NOOP("Parameters", "the speed of the goal controller's reference along its path; at most 0.12 m/s, so that the "
+     "wanted speed's limit of 0.15 m/s leaves the position loop room to correct")},
+    {.name = "path_radius", .words = GYRO_TRANSLATE_NOOP("Parameters", "radius of the circle or of each loop of the figure eight"), .notation = "R<sub>path</sub>",
+     .symbol = "R_path", .unit = "m", .kind = ParamKind::Scalar, .defaultValue = "0.5",
+     .min = 0, .max = 100, .minExclusive = true, .applies = Applies::Live, .field = &P::path_radius,
+     .group = "controller", .sliderMin = 0.05, .sliderMax = 2,
+     .description = GYRO_TRANSLATE_NOOP("Parameters", "the radius of path = circle, and of each of the two loops of path = figure8")},
+    {.name = "goal_kp", .words = GYRO_TRANSLATE_NOOP("Parameters", "goal position gain"), .notation = "k<sub>p</sub>",
+     .symbol = "kp", .unit = "1/s", .kind = ParamKind::Scalar, .defaultValue = "0.5",
+     .min = 0, .max = 100, .minExclusive = false, .applies = Applies::Live, .field = &P::goal_kp,
+     .group = "controller", .sliderMin = 0, .sliderMax = 2,
+     .description = GYRO_TRANSLATE_NOOP("Parameters", "the goal controller's wanted speed per metre of position error")},
+    {.name = "goal_ki", .words = GYRO_TRANSLATE_NOOP("Parameters", "goal integral gain"), .notation = "k<sub>i</sub>",
+     .symbol = "ki", .unit = "1/s^2", .kind = ParamKind::Scalar, .defaultValue = "0.1",
+     .min = 0, .max = 100, .minExclusive = false, .applies = Applies::Live, .field = &P::goal_ki,
+     .group = "controller", .sliderMin = 0, .sliderMax = 0.5,
+     .description = GYRO_TRANSLATE_NOOP("Parameters", "the goal controller's wanted speed per metre second of the position error's integral, which runs "
+     "within 0.1 m of the reference and turns with its heading")},
+    {.name = "goal_Kz", .words = GYRO_TRANSLATE_NOOP("Parameters", "precession damping gain"), .notation = "K<sub>z</sub>",
+     .symbol = "Kz", .unit = "N m s/rad", .kind = ParamKind::Scalar, .defaultValue = "10",
+     .min = 0, .max = 1000, .minExclusive = false, .applies = Applies::Live, .field = &P::goal_Kz,
+     .group = "controller", .sliderMin = 0, .sliderMax = 20,
+     .description = GYRO_TRANSLATE_NOOP("Parameters", "the goal controller's damping of the gyro case's rate about the vertical (the precession); held "
+     "over goal_dt, it diverges when goal_dt is too long (see goal_dt)")},
+    {.name = "goal_Kc", .words = GYRO_TRANSLATE_NOOP("Parameters", "goal nutation damping gain"), .notation = "K<sub>c</sub>",
+     .symbol = "Kc", .unit = "N m s/rad", .kind = ParamKind::Scalar, .defaultValue = "1",
+     .min = 0, .max = 1000, .minExclusive = false, .applies = Applies::Live, .field = &P::goal_Kc,
+     .group = "controller", .sliderMin = 0, .sliderMax = 5,
+     .description = GYRO_TRANSLATE_NOOP("Parameters", "the goal controller's damping of the gyro case's rate across its spin axis (the nutation)")},
+    {.name = "goal_dt", .words = GYRO_TRANSLATE_NOOP("Parameters", "goal controller's sample period"), .notation = "T<sub>s</sub>",
+     .symbol = "T_s", .unit = "s", .kind = ParamKind::Scalar, .defaultValue = "0.002",
+     .min = 0.0001, .max = 1, .minExclusive = false, .applies = Applies::Live, .field = &P::goal_dt,
+     .group = "controller", .sliderMin = 0.0005, .sliderMax = 0.003,
+     .description = GYRO_TRANSLATE_NOOP("Parameters", "the goal controller's sample period: its torque is held in between. Held, its fastest mode, of "
+     "about (goal_Kz + goal_Kc + 2 K1) / (J2x + J3x) 1/s, diverges beyond 2/goal_dt, which is refused (3 ms at the "
+     "default gains; Case 3's robot lifts off at 3.4 ms)")},
+    {.name = "offset_feedforward", .words = GYRO_TRANSLATE_NOOP("Parameters", "give the goal controller the true offsets"), .notation = "",
+     .symbol = "", .unit = "", .kind = ParamKind::Switch, .defaultValue = "off",
+     .min = 0, .max = 1, .minExclusive = false, .applies = Applies::Live, .field = &P::offset_feedforward,
+     .group = "controller", .sliderMin = 0, .sliderMax = 1,
+     .description = GYRO_TRANSLATE_NOOP("Parameters", "for comparison: the goal controller is told the true m2 R2 + m3 R3 and cancels its gravity torque "
+     "on the gyro case (off: it knows no offset and estimates it)")},
+    {.name = "tau_max", .words = GYRO_TRANSLATE_NOOP("Parameters", "motor torque limit, per case-frame component"), .notation = "&tau;<sub>max</sub>",
+     .symbol = "tau_max", .unit = "N m", .kind = ParamKind::Scalar, .defaultValue = "1e6",
+     .min = 0, .max = kNoTorqueLimit, .minExclusive = true, .applies = Applies::Live, .field = &P::tau_max,
+     .group = "controller", .sliderMin = 0.01, .sliderMax = 2,
+     .description = GYRO_TRANSLATE_NOOP("Parameters", "each case-frame component of every controller's motor torque tau2 (the impulse's too) is clipped "
+     "to [-tau_max, tau_max]; 1e6, the largest, means no limit")},
 };
 
 
@@ -326,16 +398,58 @@ std::optional<std::string> suggestParameter(const std::string& name) {
 
 namespace {
 
-// The controllers' names, then their numbers: "none, impulse or feedback (or 0, 1, 2)".
-std::string choicesText() {
-    const auto list = control::controllers();
+// The names a Choice row takes, in the order of its enum.
+std::vector<std::string> choiceNames(const ParamSpec& spec) {
+    std::vector<std::string> names;
+    if (std::holds_alternative<PathKind Parameters::*>(spec.field)) {
+        for (const char* name : control::pathKindNames()) names.emplace_back(name);
+    } else {
+        for (const auto& row : control::controllers()) names.emplace_back(row.name);
+    }
+    return names;
+}
+
+// The choices' names, then their numbers: "none, impulse or feedback (or 0, 1, 2)".
+std::string choicesText(const ParamSpec& spec) {
+    const auto list = choiceNames(spec);
     std::string names, numbers;
     for (std::size_t i = 0; i < list.size(); ++i) {
         const char* joint = i == 0 ? "" : (i + 1 == list.size() ? " or " : ", ");
-        names += joint + std::string(list[i].name);
+        names += joint + list[i];
         numbers += (i == 0 ? "" : ", ") + std::to_string(i);
     }
     return names + " (or " + numbers + ")";
+}
+
+// A list of x,y points separated by ';'.
+PointList parsePoints(const ParamSpec& spec, const std::string& value) {
+    PointList list;
+    std::vector<std::string> points{""};
+    for (char c : value) {
+        if (c == ';') points.emplace_back();
+        else points.back() += c;
+    }
+    if (points.size() > kMaxListPoints)
+        throw InputError("parameter " + std::string(spec.name) + ": " + quoted(value) + " has " +
+                         std::to_string(points.size()) + " points (allowed: " + allowedText(spec) + ")");
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const auto parts = splitList(points[i]);
+        if (parts.size() != 2)
+            throw InputError("parameter " + std::string(spec.name) + ": point " + std::to_string(i + 1) + " " +
+                             quoted(trim(points[i])) + " has " + std::to_string(parts.size()) +
+                             " component(s) (allowed: " + allowedText(spec) + ")");
+        list.points.emplace_back(parseComponent(spec, parts[0], value), parseComponent(spec, parts[1], value), 0);
+    }
+    return list;
+}
+
+template <class Kind>
+Kind parseChoice(const ParamSpec& spec, const std::string& value, const char* what) {
+    const auto names = choiceNames(spec);
+    for (std::size_t i = 0; i < names.size(); ++i)
+        if (value == names[i] || value == std::to_string(i)) return static_cast<Kind>(i);
+    throw InputError("parameter " + std::string(spec.name) + ": " + quoted(value) + " is not " + what + " (allowed: " +
+                     allowedText(spec) + ")");
 }
 
 }  // namespace
@@ -346,7 +460,9 @@ std::string allowedText(const ParamSpec& spec) {
     case ParamKind::Vector: return "three numbers x,y,z, each in " + rangeText(spec);
     case ParamKind::Diagonal: return "three principal values x,y,z, each in " + rangeText(spec);
     case ParamKind::Switch: return "on or off";
-    case ParamKind::Choice: return choicesText();
+    case ParamKind::Choice: return choicesText(spec);
+    case ParamKind::List:
+        return "1 to " + std::to_string(kMaxListPoints) + " points x,y separated by ';', each number in " + rangeText(spec);
     }
     return "";
 }
@@ -384,15 +500,12 @@ void setParameter(Parameters& p, const std::string& name, const std::string& raw
                 else
                     throw InputError("parameter " + std::string(spec->name) + ": " + quoted(value) +
                                      " is not a switch value (allowed: " + allowedText(*spec) + ")");
+            } else if constexpr (std::is_same_v<Field, ControllerKind>) {
+                p.*member = parseChoice<ControllerKind>(*spec, value, "a controller");
+            } else if constexpr (std::is_same_v<Field, PathKind>) {
+                p.*member = parseChoice<PathKind>(*spec, value, "a path");
             } else {
-                for (int i = 0; i < static_cast<int>(control::controllers().size()); ++i) {
-                    if (value == control::controllers()[i].name || value == std::to_string(i)) {
-                        p.*member = static_cast<ControllerKind>(i);
-                        return;
-                    }
-                }
-                throw InputError("parameter " + std::string(spec->name) + ": " + quoted(value) +
-                                 " is not a controller (allowed: " + allowedText(*spec) + ")");
+                p.*member = parsePoints(*spec, value);
             }
         },
         spec->field);
@@ -416,8 +529,13 @@ std::string formatParameter(const Parameters& p, const ParamSpec& spec) {
                 return formatNumber(v[0]) + "," + formatNumber(v[1]) + "," + formatNumber(v[2]);
             } else if constexpr (std::is_same_v<Field, bool>) {
                 return v ? "on" : "off";
+            } else if constexpr (std::is_same_v<Field, PointList>) {
+                std::ostringstream text;
+                for (std::size_t i = 0; i < v.points.size(); ++i)
+                    text << (i == 0 ? "" : ";") << formatNumber(v.points[i].x()) << ',' << formatNumber(v.points[i].y());
+                return text.str();
             } else {
-                return controllerName(v);
+                return choiceNames(spec)[static_cast<std::size_t>(v)];
             }
         },
         spec.field);
@@ -432,6 +550,8 @@ bool sameParameter(const Parameters& a, const Parameters& b, const ParamSpec& sp
 }
 
 const char* controllerName(ControllerKind c) { return control::controllers()[static_cast<std::size_t>(c)].name; }
+
+double torqueLimit(const Parameters& p) { return p.tau_max >= kNoTorqueLimit ? INFINITY : p.tau_max; }
 
 Parameters Parameters::defaults() {
     Parameters p;
@@ -481,6 +601,21 @@ void validate(const Parameters& p) {
     inside("R1", p.R1);
     inside("R2", p.R2);
     inside("R3", p.R3);
+    if (p.goal.z() != 0) fail(p, "goal", "the goal is a point on the floor: its z must be 0 (give x,y,0)");
+    if (p.controller == ControllerKind::Goal) {
+        // The goal controller's fastest mode is its damping on the gyro case's small inertia
+        // about the vertical: -614 1/s for Case 3's robot at the default gains (docs/control.md
+        // sections 6 and 8), estimated from above, within 16 % over Kz 5-20, K1 and Kc 1-5, by
+        // (Kz + Kc + 2 K1) / (J2x + J3x). Held over a sample period T_s, a mode of rate lambda
+        // diverges once lambda T_s > 2 (Case 3: 3.3 ms runs, 3.4 ms lifts off).
+        const double inertia = std::min(p.J2.x() + p.J3.x(), p.J2.y() + p.J3.y());
+        const double fastest = (p.goal_Kz + p.goal_Kc + 2 * p.K1) / inertia;  // 1/s
+        if (fastest * p.goal_dt > 2)
+            fail(p, "goal_dt",
+                 "the goal controller's held torque would diverge: its fastest mode, about (goal_Kz + goal_Kc + 2 K1) / "
+                 "(J2x + J3x) = " + formatNumber(std::round(fastest)) + " 1/s, times goal_dt must stay below 2; at "
+                 "these gains goal_dt may be at most " + formatNumber(std::floor(2e5 / fastest) / 1e5) + " s");
+    }
     if (p.mu_k > p.mu)
         fail(p, "mu_k", "the kinetic coefficient may not exceed the static one (mu = " + formatNumber(p.mu) +
                             "): lower mu_k to at most mu, or raise mu to at least " + formatNumber(p.mu_k));

@@ -5,6 +5,8 @@
 // parameters.cpp plus its field here.
 #pragma once
 
+#include "core/control/path.h"
+
 #include <Eigen/Core>
 
 #include <optional>
@@ -18,7 +20,25 @@ namespace gyro {
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 
-enum class ControllerKind { None = 0, Impulse = 1, Feedback = 2 };
+enum class ControllerKind { None = 0, Impulse = 1, Feedback = 2, Goal = 3 };
+using control::PathKind;
+
+// Points on the floor, m, inertial (x, y; z = 0): a row of the List kind, written "x,y;x,y;...",
+// at most kMaxListPoints of them. The window's editors read every row as one number a component;
+// a list reads there as its number of points (the panel builds no editor for a list: its group,
+// "path", is not one the panel shows).
+struct PointList {
+    std::vector<Vec3> points;
+    PointList() = default;
+    explicit PointList(int) {}
+    explicit operator double() const { return static_cast<double>(points.size()); }
+    bool operator==(const PointList& other) const { return points == other.points; }
+};
+constexpr std::size_t kMaxListPoints = 64;
+
+// tau_max at this value (its largest) means no limit: the model gets an infinite one, which
+// leaves every torque unchanged to the bit.
+constexpr double kNoTorqueLimit = 1e6;  // N m
 
 // The full parameter set. Units and frames are those of the table rows in parameters.cpp.
 struct Parameters {
@@ -50,16 +70,29 @@ struct Parameters {
     bool friction_rolling = false;
     bool friction_spin = false;
     bool friction_internal = false;
+    // The goal controller (docs/control.md); K1 is controller 2's.
+    Vec3 goal = Vec3::Zero();       // m, inertial, z = 0: the goal, the circle's centre, the figure eight's crossing
+    PathKind path = PathKind::Point;
+    PointList waypoints;            // m, inertial, z = 0
+    double path_speed = 0;          // m/s, the reference's speed along the path
+    double path_radius = 0;         // m, the circle's radius, each loop of the figure eight
+    double goal_kp = 0;             // 1/s, position error to wanted speed
+    double goal_ki = 0;             // 1/s^2, integral of the position error to wanted speed
+    double goal_Kz = 0;             // N m s/rad, damping of the case's rate about the vertical
+    double goal_Kc = 0;             // N m s/rad, damping of the case's rate across its spin axis
+    double goal_dt = 0;             // s, the goal controller's sample period
+    bool offset_feedforward = false;  // the true offsets given to the goal controller (a comparison)
+    double tau_max = 0;             // N m, limit of each case-frame motor torque component (kNoTorqueLimit: none)
 
     // The table's defaults: MODEL.md's values with parameter set 1 and controller 2.
     static Parameters defaults();
 };
 
-enum class ParamKind { Scalar, Vector, Diagonal, Switch, Choice };
+enum class ParamKind { Scalar, Vector, Diagonal, Switch, Choice, List };
 enum class Applies { Live, AtReset };
 
 using ParamField = std::variant<double Parameters::*, Vec3 Parameters::*, bool Parameters::*,
-                                ControllerKind Parameters::*>;
+                                ControllerKind Parameters::*, PathKind Parameters::*, PointList Parameters::*>;
 
 struct ParamSpec {
     const char* name;         // as on the command line and in files
@@ -124,5 +157,9 @@ std::string allowedText(const ParamSpec& spec);
 void validate(const Parameters& p);
 
 const char* controllerName(ControllerKind c);
+
+// N m per case-frame component, what the model clips every controller's torque to: tau_max, or
+// infinite at kNoTorqueLimit.
+double torqueLimit(const Parameters& p);
 
 }  // namespace gyro

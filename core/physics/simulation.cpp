@@ -143,6 +143,7 @@ void Simulation::updateControllerContext(const State& x, double t) {
     // The controller's inputs are constant over a segment; t is the segment's start. A sampled
     // controller samples at its sample instants, each a segment boundary (nextBoundary).
     m_context.segmentStart = t;
+    m_context.torqueLimit = torqueLimit(m_params);
     m_controller->startSegment(t);
     if (!m_context.sampled) return;
     const double period = m_controller->samplePeriod();
@@ -646,7 +647,11 @@ bool Simulation::setParameters(const Parameters& p, std::string* error) {
         changes += std::string(changes.empty() ? "" : "; ") + spec.name + ": " + formatParameter(m_params, spec) +
                    " -> " + formatParameter(p, spec);
         copyParameter(next, p, spec);
-        controllerChanged = controllerChanged || std::string_view(spec.group) == "controller";
+        // The goal controller's path rows are the controller's too (its waypoints are in a group of
+        // their own), and so are the offsets when it is told them.
+        const std::string_view group = spec.group;
+        controllerChanged = controllerChanged || group == "controller" || group == "path" ||
+                            (group == "mass centres" && p.offset_feedforward);
     }
     if (changes.empty()) return true;
     const double t = time();

@@ -113,6 +113,8 @@ public:
     // Where the run ended: the event time of a stop, else the current time.
     double endTime() const { return m_status == RunStatus::Running ? time() : m_stopTime; }
     const std::vector<Event>& events() const { return m_events; }
+    // The controller running now (its own state: the goal controller's integral, its offset estimate).
+    const control::Controller& controller() const { return *m_controller; }
     long steps() const { return m_stepper->steps(); }
     long evaluations() const { return m_evaluations; }
 
