@@ -45,6 +45,7 @@ gyro_add_test(test_ledger gyrosphere_files)
 gyro_add_test(test_precession gyrosphere_files)
 gyro_add_test(test_timeline gyrosphere_files)
 gyro_add_test(test_control gyrosphere_files)
+gyro_add_test(test_goal gyrosphere_app)
 gyro_add_test(test_cli gyrosphere_app)
 target_compile_definitions(test_cli PRIVATE GYROSPHERE_EXE="$<TARGET_FILE:gyrosphere>")
 add_dependencies(test_cli gyrosphere)
@@ -221,7 +222,7 @@ endif()
 # Labels: `ctest -L fast -j2` runs every test that needs no display, root, ffmpeg or install
 # (under a minute on 2 cores); `window` the tests under a virtual X display; `slow` the long ones.
 set(GYRO_FAST_TESTS fuzz_corpus test_kinematics test_parameters test_case1 test_contact test_pendulum test_steppers
-    test_simulation test_properties test_ledger test_precession test_timeline test_control test_cli test_files test_sampleplan
+    test_simulation test_properties test_ledger test_precession test_timeline test_control test_goal test_cli test_files test_sampleplan
     test_windowlibrary test_sweep test_gui test_statusline test_instruments test_translation test_sessionformat test_locale
     include_check include_check_refuses doc_links reference_docs model_contract_copy)
 set(GYRO_WINDOW_TESTS test_gui3d test_scenepaths translations window_small_screen window_small_screen_openbox_1024x700

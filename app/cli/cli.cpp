@@ -44,6 +44,8 @@ SweepAxis parseSweep(const std::string& text) {
     if (eq == std::string::npos || name.empty())
         throw InputError(where + ": expected NAME=FROM:TO:COUNT or NAME=V1,V2,...");
     const ParamSpec* spec = &parameterNamed(where, name);
+    if (spec->kind == ParamKind::List)
+        throw InputError(where + ": " + name + " is a list of points, not a number; a sweep varies one scalar parameter");
     if (spec->kind != ParamKind::Scalar)
         throw InputError(where + ": " + name + " is not a single number; a sweep varies one scalar parameter");
     const std::string rest = text.substr(eq + 1);

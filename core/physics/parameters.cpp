@@ -424,6 +424,8 @@ std::string choicesText(const ParamSpec& spec) {
 // A list of x,y points separated by ';'.
 PointList parsePoints(const ParamSpec& spec, const std::string& value) {
     PointList list;
+    if (value.empty())
+        throw InputError("parameter " + std::string(spec.name) + ": '' has no point (allowed: " + allowedText(spec) + ")");
     std::vector<std::string> points{""};
     for (char c : value) {
         if (c == ';') points.emplace_back();
