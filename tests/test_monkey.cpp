@@ -401,7 +401,7 @@ void TestMonkey::perform(const Action& x) {
     QWindow* window = w.windowHandle();
     switch (x.kind) {
     case Act::Hold: {
-        const bool driving = w.findChild<QComboBox*>("controller")->currentIndex() == 3;
+        const bool driving = w.findChild<QComboBox*>("controller")->currentIndex() == static_cast<int>(control::controllers().size());
         QWidget* focus = QApplication::focusWidget();
         const bool typing = focus && (focus->inherits("QAbstractSpinBox") || focus->inherits("QLineEdit"));
         const int generation = w.lastSnapshot().generation;

@@ -64,7 +64,7 @@ void TestReplay::windowRunReplaysHeadlessExactly() {
     emit controller->activated(manualDrive);
     QTRY_COMPARE(w.worker()->currentParameters().t_d, 1e6);
     QTest::qWait(100);
-    QCOMPARE(controller->currentIndex(), 3);  // frames of the old state do not flip it back
+    QCOMPARE(controller->currentIndex(), manualDrive);  // frames of the old state do not flip it back
     w.activateWindow();
     QVERIFY(QTest::qWaitForWindowActive(&w));  // the drive keys go to the active window only
     QTest::keyPress(w.plots(), Qt::Key_Up);
