@@ -74,7 +74,7 @@ py::object parameterValue(const Parameters& p, const ParamSpec& spec) {
             if constexpr (std::is_same_v<Field, double>) return py::float_(v);
             else if constexpr (std::is_same_v<Field, Vec3>) return py::make_tuple(v.x(), v.y(), v.z());
             else if constexpr (std::is_same_v<Field, bool>) return py::bool_(v);
-            else return py::str(controllerName(v));
+            else return py::str(formatParameter(p, spec));  // a choice by its name, a list as its text
         },
         spec.field);
 }
