@@ -3,6 +3,7 @@
 #include <QtTest>
 
 #include <QJsonArray>
+#include <cmath>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QElapsedTimer>
@@ -26,6 +27,7 @@ class TestCli : public QObject {
 private slots:
     void initTestCase();
     void cleanupTestCase();
+    void goalSummary();
     void refusesBadFiles_data();
     void refusesBadFiles();
     void fullDiskFailsWithExit4_data();
@@ -78,6 +80,31 @@ private:
                 p.readAllStandardError()};
     }
 };
+
+void TestCli::goalSummary() {
+    // Case 3's robot sent to (1, 0.5) m: the summary says when it arrived to stay within 5 mm,
+    // how fast it moved from then on, and the offset mass moment the controller estimated
+    // beside the true one m2 R2 + m3 R3 = 2.8 [0.004, -0.006, -0.007] + 1 [0, 0, 0.01] kg m.
+    const Result r = run({"--headless", "--preset", "case3-goal", "--summary", "-"});
+    QCOMPARE(r.code, 0);
+    const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    QCOMPARE(o["goal_tolerance"].toDouble(), 0.005);
+    QVERIFY(o["goal_error_final"].toDouble() < 0.005);
+    const double arrived = o["time_to_goal"].toDouble(-1);
+    QVERIFY2(arrived > 2.1 && arrived <= 30, qPrintable(QString::number(arrived)));  // no sooner than the tilt allows (docs/control.md section 7)
+    QVERIFY(o["hold_speed_max"].toDouble() < 2e-3);
+    QVERIFY(o["tau_peak"].toDouble() > 0 && o["tau_peak"].toDouble() < 1.0);
+    const QJsonArray estimate = o["offset_moment_estimate"].toArray(), truth = o["offset_moment_true"].toArray();
+    const double expected[3] = {2.8 * 0.004, 2.8 * -0.006, 2.8 * -0.007 + 0.01};
+    for (int k = 0; k < 3; ++k) {
+        QVERIFY(std::abs(truth[k].toDouble() - expected[k]) < 1e-12);
+        // Within 1 %: the estimate's momentum balance leaves out the offsets' own inertia (test_goal).
+        QVERIFY2(std::abs(estimate[k].toDouble() - expected[k]) < 0.01 * 0.0224, qPrintable(QString::number(estimate[k].toDouble())));
+    }
+    // A run of another controller has no goal figures and no estimate.
+    const QJsonObject other = QJsonDocument::fromJson(run({"--headless", "--preset", "case2", "--duration", "1", "--summary", "-"}).out.toUtf8()).object();
+    QVERIFY(!other.contains("time_to_goal") && !other.contains("offset_moment_estimate"));
+}
 
 void TestCli::initTestCase() {
     QVERIFY(m_dir.isValid());

@@ -3,6 +3,7 @@
 #include "atomicfile.h"
 
 #include "runstats.h"
+#include "core/physics/model.h"
 #include "runsummary.h"
 #include "sweep.h"
 #include "windowlibrary.h"
@@ -85,6 +86,25 @@ void writeHumanSummary(std::ostream& out, const RunDescription& d, const Simulat
     else
         std::snprintf(line, sizeof line, "precession of the gyro axis: none measured (the axis stayed vertical)\n");
     out << line;
+    if (st.goal.applies) {
+        if (std::isfinite(st.goal.timeToGoal))
+            std::snprintf(line, sizeof line,
+                          "goal (%.6g, %.6g) m: final error %.3f mm; within %.0f mm for good from t = %.3f s, largest speed "
+                          "since %.3f mm/s\n",
+                          p.goal.x(), p.goal.y(), st.goal.errorFinal * 1e3, st.goal.tolerance * 1e3, st.goal.timeToGoal,
+                          st.goal.holdSpeedMax * 1e3);
+        else
+            std::snprintf(line, sizeof line, "goal (%.6g, %.6g) m: final error %.3f mm, not within %.0f mm at the end\n",
+                          p.goal.x(), p.goal.y(), st.goal.errorFinal * 1e3, st.goal.tolerance * 1e3);
+        out << line;
+    }
+    if (const auto estimate = sim.controller().offsetMomentEstimate()) {
+        const Vec3 truth = innerOffsetMoment(sim.parameters());
+        std::snprintf(line, sizeof line,
+                      "offset mass moment m2 R2 + m3 R3 (case frame): estimate (%.5f, %.5f, %.5f) kg m, true (%.5f, %.5f, %.5f) kg m\n",
+                      estimate->x(), estimate->y(), estimate->z(), truth.x(), truth.y(), truth.z());
+        out << line;
+    }
     int contactEvents = 0;
     for (const auto& e : sim.events()) {
         if (contactEvents++ < 20) {

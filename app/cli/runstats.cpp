@@ -24,6 +24,18 @@ void RunMeter::add(const Sample& s) {
     m_s.ledgerResidualMax = std::max(m_s.ledgerResidualMax, std::abs(s.ledger.residual));
     m_s.ledgerLargestEntry = std::max(m_s.ledgerLargestEntry, s.ledger.largestEntry());
     m_precession.add(s.t, d.spinAxis, precessionRateEstimate(m_params, d));
+    m_s.torquePeak = std::max(m_s.torquePeak, s.contact.motorTorque.cwiseAbs().maxCoeff());
+    if (m_params.controller == ControllerKind::Goal && m_params.path == PathKind::Point) {
+        const double error = std::hypot(s.x[idx::r0] - m_params.goal.x(), s.x[idx::r0 + 1] - m_params.goal.y());
+        m_s.goal.errorFinal = error;
+        const double speed = vec3At(s.x, idx::v).norm();
+        if (error >= m_s.goal.tolerance) {
+            m_lastAway = s.t;
+            m_holdSpeedMax = 0;
+        } else {
+            m_holdSpeedMax = std::max(m_holdSpeedMax, speed);
+        }
+    }
     if (vec3At(s.x, idx::v).norm() >= kRestSpeed) {
         m_lastMoving = s.t;
         m_everMoving = true;
@@ -56,6 +68,14 @@ RunStatistics RunMeter::finish(const Simulation& sim) const {
         }
     }
     if (std::isfinite(slipStart)) h.slipTime += h.endTime - slipStart;
+    if (m_params.controller == ControllerKind::Goal && m_params.path == PathKind::Point) {
+        s.goal.applies = true;
+        // Within the tolerance from the sample after the last one outside it, if it is inside at the end.
+        if (s.goal.errorFinal < s.goal.tolerance) {
+            s.goal.timeToGoal = m_lastAway < 0 ? s.first.t : m_lastAway;
+            s.goal.holdSpeedMax = m_holdSpeedMax;
+        }
+    }
     h.precessionRate = m_precession.measuredRate();
     h.precessionRateEstimate = m_precession.estimatedRate();
     return s;

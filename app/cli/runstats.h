@@ -8,6 +8,16 @@
 
 namespace gyro::app {
 
+// A goal run (the goal controller holding a point): how it got there and held. Measured against
+// the goal it starts with.
+struct GoalStatistics {
+    bool applies = false;         // the goal controller with a point goal
+    double tolerance = 0.005;     // m: "at the goal"
+    double errorFinal = NAN;      // m, |p - goal| at the last sample
+    double timeToGoal = NAN;      // s: from here on within the tolerance; NaN if it never stays
+    double holdSpeedMax = NAN;    // m/s, the largest speed from timeToGoal on
+};
+
 struct RunStatistics {
     RunHeadline headline;              // sweep.csv's columns (wall time left to the caller)
     Sample first, last;                // the first and last samples given
@@ -17,6 +27,8 @@ struct RunStatistics {
     double ledgerResidualMax = 0;      // J: the energy ledger's largest residual
     double ledgerLargestEntry = 0;     // J: its largest entry
     double ledgerResidualRelative = 0; // ledgerResidualMax / ledgerLargestEntry
+    double torquePeak = 0;             // N m, the largest case-frame motor torque component
+    GoalStatistics goal;
 };
 
 class RunMeter {
@@ -34,6 +46,8 @@ private:
     bool m_everMoving = false;
     Parameters m_params;
     PrecessionFit m_precession;
+    double m_lastAway = -1;       // s: the last sample outside the goal's tolerance
+    double m_holdSpeedMax = 0;    // m/s since then
 };
 
 }  // namespace gyro::app
