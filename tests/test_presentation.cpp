@@ -228,9 +228,24 @@ void TestPresentation::everythingTheHallSeesIsScaledTogether() {
     QTRY_VERIFY(caption->isVisible());
     QVERIFY2(QRegularExpression("^mu = 0\\.50* \\(was 0\\.80*\\)$").match(caption->text()).hasMatch(), qPrintable(caption->text()));
     QVERIFY(px(caption->font()) >= text);
-    const QRect shown(caption->mapTo(&w, QPoint(0, 0)), caption->size());
-    const QRect view(w.scene()->widget()->mapTo(&w, QPoint(0, 0)), w.scene()->widget()->size());
+    const QRect shown(caption->mapToGlobal(QPoint(0, 0)), caption->size());
+    const QRect view(w.scene()->widget()->mapToGlobal(QPoint(0, 0)), w.scene()->widget()->size());
     QVERIFY2(view.contains(shown), "over the 3D view");
+    // On the screen itself (the X server's pixels, not a picture the window composes): the
+    // caption's dark background (20, 20, 30) over most of its area. A widget child of the window
+    // is covered there by the 3D view's GL window.
+    QTRY_VERIFY_WITH_TIMEOUT(
+        [&] {
+            const QImage screen = w.screen()->grabWindow(0, shown.x(), shown.y(), shown.width(), shown.height()).toImage();
+            int dark = 0;
+            for (int y = 0; y < screen.height(); ++y)
+                for (int x = 0; x < screen.width(); ++x) {
+                    const QColor c = screen.pixelColor(x, y);
+                    dark += c.red() < 60 && c.green() < 60 && c.blue() < 70;
+                }
+            return dark > screen.width() * screen.height() / 3;
+        }(),
+        3000);
     const QImage picture = FrameGrabber::compose(&w, VideoView::Window, test::captureFrame(w.scene()));
     picture.save(qEnvironmentVariable("GYRO_TEST_PICTURES", QDir::tempPath()) + "/presentation-caption.png");
     QTRY_VERIFY_WITH_TIMEOUT(!caption->isVisible(), Presentation::kCaptionMs + 3000);

@@ -1,5 +1,7 @@
 #include "framegrabber.h"
 
+#include "presentation.h"
+
 #include "mainwindow.h"
 #include "ui/plots/plotpanel.h"
 
@@ -9,6 +11,7 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QLocale>
+#include <QLabel>
 #include <QPainter>
 #include <QScrollArea>
 #include <QSplitter>
@@ -147,6 +150,12 @@ QImage FrameGrabber::compose(MainWindow* window, VideoView view, const QImage& s
     if (!scene.isNull() && sceneWidget->isVisible()) {
         QPainter painter(&picture);
         painter.drawImage(QRect(sceneWidget->mapTo(area, QPoint(0, 0)), sceneWidget->size()), scene);
+    }
+    // Presentation's caption floats over the 3D view in a window of its own.
+    if (const QLabel* caption = window->presentation()->caption(); caption->isVisible()) {
+        QPainter painter(&picture);
+        painter.drawImage(caption->mapToGlobal(QPoint(0, 0)) - area->mapToGlobal(QPoint(0, 0)),
+                          const_cast<QLabel*>(caption)->grab().toImage());
     }
     return picture;
 }

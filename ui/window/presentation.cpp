@@ -66,7 +66,10 @@ Presentation::Presentation(QMainWindow* window, QDockWidget* controls, PlotPanel
     m_scaled.push_back(m_controls);
     // The status line's messages end before its labels (at 30 px they ran into them).
     StatusMessageDrawing::install(m_window->statusBar());
-    m_caption = new QLabel(m_window);
+    // A window of its own over the main window: the 3D view is a native GL window, which covers
+    // any child widget drawn over it on the screen.
+    m_caption = new QLabel(m_window, Qt::ToolTip | Qt::FramelessWindowHint | Qt::WindowDoesNotAcceptFocus);
+    m_caption->setAttribute(Qt::WA_ShowWithoutActivating);
     m_caption->setObjectName("presentation-caption");
     m_caption->setStyleSheet("QLabel { background: rgba(20, 20, 30, 215); color: white; padding: 6px 14px; border-radius: 6px; }");
     m_caption->setAttribute(Qt::WA_TransparentForMouseEvents);
@@ -97,10 +100,9 @@ void Presentation::placeCaption() {
     QWidget* view = m_window->centralWidget();
     if (auto* split = qobject_cast<QSplitter*>(view); split && split->count() > 0) view = split->widget(0);
     if (!view) return;
-    const QPoint topLeft = view->mapTo(m_window, QPoint(0, 0));
     const int width = std::min(m_caption->width(), view->width() - 16);
     m_caption->resize(width, m_caption->height());
-    m_caption->move(topLeft.x() + (view->width() - width) / 2, topLeft.y() + 12);
+    m_caption->move(view->mapToGlobal(QPoint((view->width() - width) / 2, 12)));
 }
 
 void Presentation::addActions(QMenu* view) {
