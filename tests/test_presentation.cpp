@@ -12,12 +12,15 @@
 
 #include <qcustomplot.h>
 
+#include <QAbstractButton>
 #include <QAbstractSlider>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QMenuBar>
 #include <QLabel>
 #include <QScreen>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QStatusBar>
 #include <QtTest>
 
@@ -68,6 +71,7 @@ private slots:
     void presentationIsReadableFromTheBack();
     void ctrlPlusAndMinusScaleTheNormalWindow();
     void everythingTheHallSeesIsScaledTogether();
+    void controlsFitTheirPresentationText();
 };
 
 void TestPresentation::presentationIsReadableFromTheBack() {
@@ -273,6 +277,68 @@ void TestPresentation::everythingTheHallSeesIsScaledTogether() {
     QTest::keyClick(&w, Qt::Key_Escape);
     QTRY_VERIFY(!w.presentation()->presenting());
     QVERIFY(px(w.menuBar()->font()) < 24);
+}
+
+void TestPresentation::controlsFitTheirPresentationText() {
+    // F9's panel over the presentation is as wide as its 30 px rows need: no horizontal scroll
+    // bar, every value box and button whole; a refused value's message is as large as the rest.
+    // Leaving presentation gives the panel back its desktop width.
+    MainWindow w(test::presetOptions("case2"));
+    w.resize(1600, 980);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    auto* controls = w.findChild<QDockWidget*>("controls");
+    auto* scroll = controls->findChild<QScrollArea*>();
+    QVERIFY(scroll && controls->isVisible());
+    QTest::qWait(300);
+    const int normalWidth = controls->width();
+    QTest::keyClick(&w, Qt::Key_F11);
+    QTRY_COMPARE(w.geometry().size(), QSize(1920, 1080));
+    QTest::keyClick(&w, Qt::Key_F9);
+    QTRY_VERIFY(controls->isVisible());
+    QTest::qWait(500);
+    const int text = w.presentation()->textPixels();
+    const auto fits = [&] {
+        QStringList cut;
+        if (scroll->horizontalScrollBar()->isVisible()) cut << "a horizontal scroll bar";
+        const int needed = scroll->widget()->minimumSizeHint().width();
+        if (needed > scroll->viewport()->width()) cut << QString("rows need %1 px, %2 shown").arg(needed).arg(scroll->viewport()->width());
+        const QRect inside = scroll->viewport()->rect();
+        for (QWidget* field : scroll->widget()->findChildren<QWidget*>()) {
+            if (!field->isVisible() || !(qobject_cast<QAbstractSpinBox*>(field) || qobject_cast<QAbstractButton*>(field))) continue;
+            const QRect at(field->mapTo(scroll->viewport(), QPoint(0, 0)), field->size());
+            if (at.left() < inside.left() || at.right() > inside.right() || field->width() < field->minimumSizeHint().width())
+                cut << QString("%1 at %2..%3 (needs %4 px) in %5 px").arg(field->objectName()).arg(at.left()).arg(at.right())
+                           .arg(field->minimumSizeHint().width()).arg(inside.width());
+        }
+        return cut;
+    };
+    QStringList cut = fits();
+    QVERIFY2(cut.isEmpty(), qPrintable(QString("panel %1 px wide: ").arg(controls->width()) + cut.join("; ")));
+    // mu below mu_k (0.3) is refused, with a message at the presentation's size.
+    auto* muBox = controls->findChild<QDoubleSpinBox*>("param-mu");
+    QVERIFY(muBox);
+    muBox->setValue(0.1);
+    QLabel* refusal = nullptr;
+    for (QLabel* l : scroll->widget()->findChildren<QLabel*>())
+        if (l->isVisible() && l->text().contains("was not applied")) refusal = l;
+    QVERIFY2(refusal, "a refusal shown");
+    QVERIFY2(px(refusal->font()) == text, qPrintable(QString("the refusal in %1 px, the rest in %2 px").arg(px(refusal->font())).arg(text)));
+    QVERIFY(QFontMetrics(refusal->font()).height() >= text);
+    // Ctrl +: the panel grows with its text.
+    QTest::keyClick(&w, Qt::Key_Plus, Qt::ControlModifier);
+    QTest::qWait(500);
+    cut = fits();
+    QVERIFY2(cut.isEmpty(), qPrintable(QString("one step larger, panel %1 px wide: ").arg(controls->width()) + cut.join("; ")));
+    QTest::keyClick(&w, Qt::Key_0, Qt::ControlModifier);
+    QTest::keyClick(&w, Qt::Key_Escape);
+    QTRY_VERIFY(!w.presentation()->presenting());
+    QVERIFY(controls->isVisible());
+    QTRY_VERIFY2(std::abs(controls->width() - normalWidth) <= 2,
+                 qPrintable(QString("the panel %1 px wide after presentation, %2 px before").arg(controls->width()).arg(normalWidth)));
+    QVERIFY(px(refusal->font()) < 24);
 }
 
 QTEST_MAIN(TestPresentation)

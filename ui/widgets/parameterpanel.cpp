@@ -100,7 +100,11 @@ void ParameterPanel::buildGroup(const char* group, const QString& title, QWidget
     form->setRowWrapPolicy(QFormLayout::WrapLongRows);
     auto* error = new QLabel(box);
     error->setWordWrap(true);
-    error->setStyleSheet("QLabel { color: #b00020; }");
+    // Its colour by palette: a style sheet would fix the label's font at the one it was polished
+    // with, and presentation's larger text would pass it by.
+    QPalette red = error->palette();
+    red.setColor(QPalette::WindowText, QColor(0xb0, 0x00, 0x20));
+    error->setPalette(red);
     error->hide();
     m_groupErrors[group] = error;
     for (const auto& spec : parameterTable()) {

@@ -12,10 +12,13 @@
 #include <QFontMetrics>
 #include <QKeySequence>
 #include <QLabel>
+#include <QLayout>
 #include <QMainWindow>
 #include <QMenu>
 #include <QMenuBar>
 #include <QScreen>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTimer>
@@ -105,6 +108,37 @@ void Presentation::placeCaption() {
     m_caption->move(view->mapToGlobal(QPoint((view->width() - width) / 2, 12)));
 }
 
+// Presenting, the controls panel is as wide as its rows need at the projector's text (the
+// desktop's width cut its boxes and buttons and showed a horizontal scroll bar), at most half
+// the window. Measured once the layouts have taken the new fonts (a hidden panel's have not).
+void Presentation::fitControls() {
+    auto* scroll = qobject_cast<QScrollArea*>(m_controls->widget());
+    if (!scroll || !scroll->widget()) return;
+    QTimer::singleShot(0, this, [this, scroll] {
+        if (!m_presenting || !m_controls->isVisible()) return;
+        QWidget* rows = scroll->widget();
+        for (QLayout* layout : rows->findChildren<QLayout*>()) layout->invalidate();
+        rows->layout()->activate();
+        const int inside = rows->minimumSizeHint().width() + scroll->verticalScrollBar()->sizeHint().width() + 2 * scroll->frameWidth();
+        const int width = std::min(inside, m_window->width() / 2);
+        scroll->setMinimumWidth(width);
+        m_window->resizeDocks({m_controls}, {width + m_controls->width() - scroll->width()}, Qt::Horizontal);
+    });
+}
+
+// Back to the desktop's panel: its own least width and the width it had before presenting.
+void Presentation::restoreControls() {
+    auto* scroll = qobject_cast<QScrollArea*>(m_controls->widget());
+    if (!scroll || m_scrollMinimum < 0) return;
+    scroll->setMinimumWidth(m_scrollMinimum);
+    const int width = m_controlsWidth;
+    m_window->resizeDocks({m_controls}, {width}, Qt::Horizontal);
+    // Once more after the window has its normal geometry back (which lays the docks out anew).
+    QTimer::singleShot(150, this, [this, width] {
+        if (!m_presenting) m_window->resizeDocks({m_controls}, {width}, Qt::Horizontal);
+    });
+}
+
 void Presentation::addActions(QMenu* view) {
     view->addSeparator();
     m_presentAction = view->addAction(tr("Presentation"), this, [this](bool on) { setPresenting(on); });
@@ -114,12 +148,7 @@ void Presentation::addActions(QMenu* view) {
     m_presentAction->setToolTip(tr("Full screen for a projector: large text and lines, the chosen plots (F11, Escape leaves)"));
     QAction* controls = view->addAction(tr("Show the Controls Panel"), this, [this] {
         m_controls->setVisible(!m_controls->isVisible());
-        // Presenting, the panel's large text needs more than the desktop's width: a third of
-        // the screen, or what its editors ask for if less.
-        if (m_presenting && m_controls->isVisible()) {
-            const int wanted = m_controls->widget() ? m_controls->widget()->sizeHint().width() : 0;
-            m_window->resizeDocks({m_controls}, {std::min(std::max(wanted, 400), m_window->width() / 3)}, Qt::Horizontal);
-        }
+        if (m_presenting && m_controls->isVisible()) fitControls();
     });
     controls->setObjectName("show-controls");
     controls->setShortcut(Qt::Key_F9);
@@ -188,6 +217,8 @@ void Presentation::setPresenting(bool on) {
     if (m_leaveAction) m_leaveAction->setEnabled(on);
     if (on) {
         m_controlsWereVisible = m_controls->isVisible();
+        m_controlsWidth = m_controls->width();
+        if (auto* scroll = qobject_cast<QScrollArea*>(m_controls->widget())) m_scrollMinimum = scroll->minimumWidth();
         m_wasMaximized = m_window->isMaximized();
         m_geometry = m_window->geometry();
         m_controls->hide();
@@ -216,6 +247,7 @@ void Presentation::setPresenting(bool on) {
             split->setSizes(m_splitSizes);
     }
     apply();
+    if (!on) restoreControls();
 }
 
 void Presentation::zoomBy(int steps) { setZoom(m_zoom * std::pow(kZoomStep, steps)); }
@@ -316,6 +348,7 @@ void Presentation::apply() {
     fitPlotText();
     QTimer::singleShot(250, this, [this] { fitPlotText(); });  // once the layout has given the plots their widths
     if (!m_presenting) m_caption->hide();
+    if (m_presenting && m_controls->isVisible()) fitControls();  // a zoom step: the panel's rows grow too
     emit lineScaleChanged(lineScale);
 }
 

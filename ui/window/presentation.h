@@ -91,6 +91,10 @@ private:
     QTimer* m_captionTimer = nullptr;
     void placeCaption();
     void fitPlotText();
+    void fitControls();
+    void restoreControls();
+    int m_controlsWidth = 0;   // px: the controls panel's width before presenting
+    int m_scrollMinimum = -1;  // px: its scroll area's least width then
 };
 
 }  // namespace gyro::ui
