@@ -10,6 +10,7 @@
 #include "ui/plots/instruments.h"
 #include "ui/plots/plotpanel.h"
 #include "ui/scene/cameracontroller.h"
+#include "ui/timeline/eventmarkers.h"
 #include "ui/widgets/parameterpanel.h"
 #include "ui/widgets/statusmessage.h"
 
@@ -55,6 +56,7 @@ class TestPlots : public QObject {
 private slots:
     void frictionUseReachesItsLimitAtLowFriction();
     void emptyPlotsStartWithFreshRanges();
+    void eventMarksGoWithTheRun();
     void pinnedReferenceIsNamed();
     void precessionEstimateOnlyWhereItHolds();
     void aNarrowPanelReflowsItsPlots();
@@ -109,6 +111,33 @@ void TestPlots::frictionUseReachesItsLimitAtLowFriction() {
         for (int g = 0; g < kFrictionUse; ++g) highestForce = std::max(highestForce, rangeOf(forces->graph(g)).upper);
         QVERIFY(forces->yAxis->range().upper < 1.2 * highestForce);
     }
+}
+
+// The marks of visible event lines (kicks, slips, changes) on the time plots.
+int shownEventMarks(const PlotPanel& panel) {
+    int shown = 0;
+    for (QCustomPlot* plot : panel.plots())
+        for (int i = 0; i < plot->itemCount(); ++i)
+            shown += plot->item(i)->objectName() == "event-marker" && plot->item(i)->visible();
+    return shown;
+}
+
+void TestPlots::eventMarksGoWithTheRun() {
+    // Case 1's kick and a slip are marked on every time plot; cleared for another preset (Free
+    // play starts paused, with no sample to draw and no event of its own), the marks go too.
+    const Parameters p = preset("case1");
+    const std::vector<Sample> samples = run(p, 2.0);
+    PlotPanel panel(nullptr, samples.size());
+    panel.resize(1000, 1200);
+    panel.show();
+    panel.markers()->setEvents({RunEvent{0.5, RunEventKind::Kick, "kick"}, RunEvent{1.2, RunEventKind::StickToSlip, "slip"}});
+    panel.append(samples, p);
+    panel.refresh(samples.back().t, 1000);
+    QVERIFY2(shownEventMarks(panel) >= 2, qPrintable(QString("%1 marks").arg(shownEventMarks(panel))));
+    panel.clear();
+    panel.refresh(0, 1000);
+    QCOMPARE(shownEventMarks(panel), 0);
+    QVERIFY(panel.markers()->events().empty());
 }
 
 void TestPlots::emptyPlotsStartWithFreshRanges() {

@@ -403,6 +403,8 @@ void PlotPanel::setWindowSeconds(double s) { m_window->setValue(s); }
 void PlotPanel::clear() {
     m_history.clear();
     m_now = 0;
+    // The last run's event marks go with it: an empty plot is not drawn again to hide them.
+    m_markers->clear();
     // Empty at once: a run that starts paused (an opened session) has no sample to draw yet.
     // The pinned reference's ghosts stay.
     // Every time plot starts again at one range, shown at once: a cycle held half drawn would

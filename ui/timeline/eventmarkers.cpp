@@ -68,6 +68,12 @@ EventMarkers::EventMarkers(const std::vector<QCustomPlot*>& timePlots, QObject* 
 
 void EventMarkers::setEvents(std::vector<RunEvent> events) { m_events = std::move(events); }
 
+void EventMarkers::clear() {
+    m_events.clear();
+    for (PlotItems& p : m_plots)
+        for (QCPItemStraightLine* line : p.pool) line->setVisible(false);
+}
+
 void EventMarkers::setCursor(double t) {
     m_cursor = t;
     for (PlotItems& p : m_plots) {

@@ -28,6 +28,8 @@ public:
     EventMarkers(const std::vector<QCustomPlot*>& timePlots, QObject* parent = nullptr);
 
     void setEvents(std::vector<RunEvent> events);
+    // No events, and no mark drawn: a new run (another preset) has none of the last one's.
+    void clear();
     const std::vector<RunEvent>& events() const { return m_events; }
     // The cursor at t (s) on every time plot; NaN hides it. Replots the time plots.
     void setCursor(double t);
