@@ -31,6 +31,7 @@ private slots:
     void userPlotsAreKeptWithTheLayout();
     void aNewUserPlotOpensDocked();
     void sweepFiguresReadTheTiltInDegrees();
+    void aQuantityTheSweepDoesNotChangeIsShownConstant();
     void plotDataExportIsWhatThePlotShows();
     void pictureSizeRule_data();
     void pictureSizeRule();
@@ -186,6 +187,33 @@ void TestInstruments::sweepFiguresReadTheTiltInDegrees() {
     // Tick labels in degrees: 25 lies on the axis; 0.1 .. 0.5 rad would tick 0.1, 0.2, ...
     QVERIFY2(text.contains(">25<"), "a tick at 25 deg");
     QVERIFY(!text.contains(">0.2<"));
+}
+
+// The text of an SVG figure, its runs of one font joined.
+QString svgWords(const QString& path) {
+    QFile svg(path);
+    if (!svg.open(QIODevice::ReadOnly)) return {};
+    QString words = QString::fromUtf8(svg.readAll());
+    return words.remove(QRegularExpression("<[^>]*>")).remove('\n');
+}
+
+void TestInstruments::aQuantityTheSweepDoesNotChangeIsShownConstant() {
+    // Over a 2x2 grid no run slips (slip_time 0 s everywhere) and every run lasts 2 s: such a
+    // figure says the one value and spans a readable scale about it, not +-1e-9 of noise; the
+    // final x, which varies, is drawn over its range as before.
+    const std::string table = "run,K1,mu,status,end_time,final_x,slip_time\n"
+                              "1,0.5,0.3,ok,2,0.1,0\n2,1,0.3,ok,2,0.2,0\n3,0.5,0.8,ok,2,0.3,0\n4,1,0.8,ok,2,0.4,0\n";
+    for (const std::vector<std::string>& axes : {std::vector<std::string>{"K1", "mu"}, std::vector<std::string>{"K1"}}) {
+        QTemporaryDir dir;
+        QVERIFY(writeSweepFigures(axes.size() == 2 ? table : "run,K1,status,end_time,final_x,slip_time\n1,0.5,ok,2,0.1,0\n2,1,ok,2,0.2,0\n",
+                                  axes, dir.path().toStdString()).empty());
+        for (const auto& [name, value] : {std::pair{"slip_time", "0"}, std::pair{"end_time", "2"}}) {
+            const QString words = svgWords(dir.filePath(QString(name) + ".svg"));
+            QVERIFY2(words.contains(QString("the same in every run: %1").arg(value)), qPrintable(words.left(400)));
+            QVERIFY2(!QRegularExpression(QString::fromUtf8("e-0?9|e-1\\d|0\\.0000|·10-")).match(words).hasMatch(), qPrintable(words.left(600)));
+        }
+        QVERIFY(!svgWords(dir.filePath("final_x.svg")).contains("the same in every run"));
+    }
 }
 
 void TestInstruments::plotDataExportIsWhatThePlotShows() {

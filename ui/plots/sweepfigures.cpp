@@ -24,8 +24,25 @@ namespace {
 // lupdate files a tr() of a free function under its namespace, gyro::ui: so does this.
 QString tr(const char* text) { return QCoreApplication::translate("gyro::ui", text); }
 
-// Half the width of the band a figure shows about a quantity with one value over the sweep.
-double constantBand(double value) { return std::max(1e-9, 0.05 * std::abs(value)); }
+// Half the width of the scale a figure shows about a quantity with one value over the sweep:
+// 5 % of the value, or one of its unit about zero (no slip, no drift).
+double constantBand(double value) { return value != 0 ? 0.05 * std::abs(value) : 1.0; }
+
+// The one value of a quantity that the sweep does not change (its runs agree to 1e-12 of its
+// size, rounding apart; all within 1e-12 of zero is zero); NaN where it varies or has no value.
+double constantValue(const std::vector<double>& values) {
+    double lowest = INFINITY, highest = -INFINITY;
+    for (const double v : values)
+        if (std::isfinite(v)) lowest = std::min(lowest, v), highest = std::max(highest, v);
+    if (!std::isfinite(lowest)) return NAN;
+    if (std::max(std::abs(lowest), std::abs(highest)) < 1e-12) return 0.0;
+    return highest - lowest > 1e-12 * std::max(1.0, std::abs(lowest)) ? NAN : 0.5 * (lowest + highest);
+}
+
+// What the title adds for such a quantity: its value, said once.
+QString constantNote(double constant) {
+    return std::isfinite(constant) ? tr(" (the same in every run: %1)").arg(QString::number(constant, 'g', 6)) : QString();
+}
 
 double number(const std::string& text) {
     char* end = nullptr;
@@ -73,7 +90,8 @@ QSharedPointer<QCPAxisTickerText> valueTicker(const std::vector<double>& values)
 // One swept parameter: the quantity against it, a point a run.
 void drawAgainst(QCustomPlot& plot, const QString& quantity, const std::string& axis, const std::vector<double>& x,
                  const std::vector<double>& values) {
-    styleAxes(&plot, quantity + tr(" against ") + QString::fromStdString(axis), parameterLabel(axis), quantity);
+    const double constant = constantValue(values);
+    styleAxes(&plot, quantity + tr(" against ") + QString::fromStdString(axis) + constantNote(constant), parameterLabel(axis), quantity);
     plot.legend->setVisible(false);
     QCPGraph* graph = plot.addGraph();
     graph->setPen(QPen(QColor(30, 80, 200), 1.5));
@@ -87,13 +105,15 @@ void drawAgainst(QCustomPlot& plot, const QString& quantity, const std::string& 
         const double pad = r.size() > 0 ? 0.06 * r.size() : constantBand(r.center());
         plotAxis->setRange(r.lower - pad, r.upper + pad);
     }
+    if (std::isfinite(constant)) plot.yAxis->setRange(constant - constantBand(constant), constant + constantBand(constant));
 }
 
 // Two swept parameters: a heat map of the quantity over their grid, one cell a run.
 void drawHeatMap(QCustomPlot& plot, const QString& quantity, const std::vector<std::string>& axes,
                  const std::vector<double>& xColumn, const std::vector<double>& yColumn, const std::vector<double>& values) {
+    const double constant = constantValue(values);
     styleAxes(&plot, quantity + tr(" over ") + QString::fromStdString(axes[0]) + tr(" and ") +
-                         QString::fromStdString(axes[1]),
+                         QString::fromStdString(axes[1]) + constantNote(constant),
               parameterLabel(axes[0]), parameterLabel(axes[1]));
     plot.legend->setVisible(false);
     const std::vector<double> xs = distinct(xColumn), ys = distinct(yColumn);
@@ -134,13 +154,8 @@ void drawHeatMap(QCustomPlot& plot, const QString& quantity, const std::vector<s
     double lowest = INFINITY, highest = -INFINITY;
     for (const double v : values)
         if (std::isfinite(v)) lowest = std::min(lowest, v), highest = std::max(highest, v);
-    if (std::isfinite(lowest)) {
-        if (!(highest - lowest > 1e-12 * std::max(1.0, std::abs(lowest)))) {
-            const double pad = constantBand(lowest);
-            lowest -= pad, highest += pad;
-        }
-        map->setDataRange(QCPRange(lowest, highest));
-    }
+    if (std::isfinite(constant)) lowest = constant - constantBand(constant), highest = constant + constantBand(constant);
+    if (std::isfinite(lowest)) map->setDataRange(QCPRange(lowest, highest));
     // The colour scale as tall as the axes.
     auto* group = new QCPMarginGroup(&plot);
     plot.axisRect()->setMarginGroup(QCP::msBottom | QCP::msTop, group);
