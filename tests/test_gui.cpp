@@ -101,6 +101,7 @@ private slots:
     void presetSwitchResets();
     void plotsReceiveData();
     void closingWhileRunningStopsTheThread();
+    void aStallNeverLetsTheRunRaceAhead();
     void manualDriveFollowsTheKeys();
     void liftOffPausesAndSaysSo();
     void thousandsOfChangesWhileRunning();
@@ -482,6 +483,51 @@ void TestGui::plotsReceiveData() {
     for (auto it = nutation->graph(0)->data()->begin(); it != nutation->graph(0)->data()->end(); ++it)
         lo = std::min(lo, it->value), hi = std::max(hi, it->value);
     QVERIFY(hi - lo > 1.0);
+}
+
+void TestGui::aStallNeverLetsTheRunRaceAhead() {
+    // Paced at 1x, simulated time follows the wall clock and never runs ahead of it. After a
+    // stall, as a build loading the machine makes one, the run goes on from where it was: with
+    // the simulation's thread held 0.4 s, no frame jumps by more than the re-anchoring lag
+    // (kResyncSeconds) and a frame; with the window's thread held 0.5 s (no frame taken), the
+    // next frame is at most that lag ahead of the last one shown (it was 0.5 s before).
+    SimulationThread thread(presetParameters(*findPreset("case2")), "case2", SimulationSettings{});
+    SimulationWorker* worker = thread.worker();
+    thread.post([worker] { worker->play(); });
+    QTRY_VERIFY(worker->isRunning());
+    const double lag = SimulationWorker::kResyncSeconds, frame = 2 * SimulationWorker::kFrameSeconds;
+    Snapshot s;
+    double shown = 0, largestJump = 0;
+    const auto showFor = [&](int ms) {  // the window's part: a frame every 10 ms
+        QElapsedTimer clock;
+        clock.start();
+        while (clock.elapsed() < ms) {
+            if (worker->takeSnapshot(s)) {
+                largestJump = std::max(largestJump, s.t - shown);
+                shown = s.t;
+            }
+            QThread::msleep(10);
+        }
+    };
+    QElapsedTimer wall;
+    wall.start();
+    showFor(300);
+    const double start = shown, startWall = wall.nsecsElapsed() * 1e-9;
+    thread.post([] { QThread::msleep(400); });
+    showFor(800);
+    qInfo("simulation thread held: largest jump %.3f s, %.3f s simulated in %.3f s", largestJump, shown - start,
+          wall.nsecsElapsed() * 1e-9 - startWall);
+    QVERIFY2(largestJump <= lag + frame, qPrintable(QString("a frame jumped %1 s").arg(largestJump)));
+    QVERIFY(shown - start <= wall.nsecsElapsed() * 1e-9 - startWall + 1e-3);
+    const double before = shown;
+    QThread::msleep(500);  // the window's thread held
+    QVERIFY(QTest::qWaitFor([&] { return worker->takeSnapshot(s); }, 5000));
+    qInfo("window held 0.5 s: the next frame %.3f s ahead", s.t - before);
+    QVERIFY2(s.t - before <= lag + frame, qPrintable(QString("%1 s ahead after the window was held").arg(s.t - before)));
+    const double resumed = shown = s.t;
+    showFor(400);
+    QVERIFY2(shown - resumed >= 0.2, "and it goes on");
+    thread.post([worker] { worker->pause(); });
 }
 
 void TestGui::closingWhileRunningStopsTheThread() {

@@ -4,6 +4,7 @@
 #include <QTimer>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace gyro::ui {
@@ -12,6 +13,11 @@ namespace {
 
 // "Case 2" from "Case 2: velocity feedback, ideal robot".
 QString shortTitle(const std::string& title) { return QString::fromStdString(title).section(':', 0, 0).trimmed(); }
+
+// The monotonic clock, read by both threads (a QElapsedTimer is one thread's).
+std::int64_t steadyNanoseconds() {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
 
 }  // namespace
 
@@ -301,8 +307,12 @@ void SimulationWorker::tick() {
         double target;
         if (m_speed > 0) {
             target = m_simAnchor + (now - m_wallAnchor) * m_speed;
-            // Behind by more than kResyncSeconds of wall time: re-anchor, never race to catch up.
-            if ((target - m_displayTime) / m_speed > kResyncSeconds) {
+            // Behind by more than kResyncSeconds of wall time (this thread was held), or the window
+            // has taken no frame for that long (its thread was held: what it shows next would jump
+            // ahead): re-anchor, never race to catch up.
+            const std::int64_t taken = m_lastTaken.load();
+            const bool windowHeld = taken >= 0 && (steadyNanoseconds() - taken) * 1e-9 > kResyncSeconds;
+            if (windowHeld || (target - m_displayTime) / m_speed > kResyncSeconds) {
                 m_wallAnchor = now;
                 m_simAnchor = m_displayTime;
                 target = m_displayTime;
@@ -401,6 +411,7 @@ bool SimulationWorker::takeSnapshot(Snapshot& out) {
     out = std::move(m_mailbox);
     m_mailbox = Snapshot();
     m_mailboxFresh = false;
+    m_lastTaken = steadyNanoseconds();
     return true;
 }
 

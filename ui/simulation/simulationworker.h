@@ -15,6 +15,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <deque>
 #include <memory>
 #include <vector>
@@ -73,7 +74,9 @@ public:
 
     static constexpr double kFrameSeconds = 1.0 / 60.0;
     static constexpr double kPhysicsShare = 0.7;   // of a frame, at most
-    static constexpr double kResyncSeconds = 0.1;  // lag after which the clocks re-anchor
+    // Lag after which the clocks re-anchor: the run's behind its wall-clock time, or the window
+    // took no snapshot for that long (then the run waits for it, as a stalled thread would).
+    static constexpr double kResyncSeconds = 0.1;
 
 public slots:
     void start();  // on the simulation thread: starts pacing
@@ -131,6 +134,7 @@ private:
     SimulationSettings m_settings;
     QTimer* m_timer = nullptr;
     QElapsedTimer m_wall;
+    std::atomic<std::int64_t> m_lastTaken{-1};  // ns, steady clock: the window's last takeSnapshot; -1: none yet
     double m_wallAnchor = 0, m_simAnchor = 0;
     double m_displayTime = 0;
     double m_stopAt = INFINITY;
