@@ -73,6 +73,13 @@ void TestLocale::headlessFilesUseThePoint() {
         }
     }
     QCOMPARE(lines[26].split(',')[0].toDouble(), 0.25);
+    if (!figures) return;
+    // The figures are read by a person: their titles in the locale's language, as the window's.
+    QFile eta(dir.filePath("figures/eta.svg"));
+    QVERIFY(eta.open(QIODevice::ReadOnly));
+    QString words = QString::fromUtf8(eta.readAll());
+    words.remove(QRegularExpression("<[^>]*>")).remove('\n');
+    QVERIFY2(words.contains(QString::fromUtf8("Neigung η der Kreiselachse")), qPrintable(words.left(300)));
 
 }
 

@@ -22,6 +22,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QMainWindow>
+#include <QRegularExpression>
 #include <QScrollArea>
 #include <QStatusBar>
 #include <QtTest>
@@ -228,6 +229,15 @@ void TestPlots::precessionEstimateOnlyWhereItHolds() {
     // Case 2 (feedback, no offsets): the reason is the feedback alone.
     const QString case2 = instruments.precessionText(0, preset("case2"));
     QVERIFY2(case2.contains("feedback") && !case2.contains("off the axis"), qPrintable(case2));
+    // In a locale of decimal commas the rates are written as the window's other numbers are.
+    const QLocale before;
+    QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany));
+    const QString german = instruments.precessionText(0, top);
+    QLocale::setDefault(before);
+    const QLocale de(QLocale::German, QLocale::Germany);
+    QCOMPARE(german, QString("precession %1 rad/s (estimate %2)")
+                         .arg(de.toString(instruments.measuredPrecession(0), 'f', 3), de.toString(instruments.estimatedPrecession(0), 'f', 3)));
+    QVERIFY2(german.contains(',') && !QRegularExpression("\\d\\.\\d").match(german).hasMatch(), qPrintable(german));
 }
 
 void TestPlots::aNarrowPanelReflowsItsPlots() {

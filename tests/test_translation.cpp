@@ -3,6 +3,7 @@
 // is left on the window that a German user reads.
 #include "windowsupport.h"
 
+#include "ui/simulation/simulationworker.h"
 #include "ui/widgets/parameterpanel.h"
 #include "ui/widgets/translation.h"
 
@@ -11,6 +12,8 @@
 #include <QDockWidget>
 #include <QSettings>
 #include <QTemporaryDir>
+#include <QTextDocumentFragment>
+#include <QStatusBar>
 #include <QGroupBox>
 #include <QLabel>
 #include <QMenuBar>
@@ -81,6 +84,8 @@ private slots:
     void noEnglishIsLeft();
     void helpListsEveryKey();
     void panelWidthsFitTheLanguage();
+    void theEndNoteNamesTheCaseInGerman();
+    void theStatusLineFitsTheLabLaptop();
 
 private:
     std::set<QString> m_english;
@@ -185,6 +190,42 @@ void TestTranslation::panelWidthsFitTheLanguage() {
         const bool restored = QByteArray(language) == "de_DE";
         QCOMPARE(w.findChild<QDockWidget*>("controls")->isVisible(), !restored);
     }
+}
+
+void TestTranslation::theEndNoteNamesTheCaseInGerman() {
+    // Case 2 run to its end (10 s): the note names the case as the preset menu does, "Fall 2".
+    ui::SimulationWorker worker(presetParameters(*findPreset("case2")), "case2", SimulationSettings{});
+    worker.setLockstep(true);
+    worker.stepTo(10.0);
+    ui::Snapshot s;
+    QVERIFY(worker.takeSnapshot(s));
+    QCOMPARE(s.endNote, QString("Ende von Fall 2 (10 s)"));
+}
+
+void TestTranslation::theStatusLineFitsTheLabLaptop() {
+    // A 1366x768 laptop in German, Case 3 (the longest precession line: both reasons the
+    // estimate does not apply): no label of the status line runs past its room. A label too
+    // long for it shows an ellipsis and keeps its whole text as its tooltip.
+    ui::MainWindow w(test::presetOptions("case3"));
+    w.resize(1366, 740);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(QTest::qWaitFor([&] { return w.framesHandled() >= 5; }, 10000));
+    QTest::qWait(200);
+    QStringList cut;
+    for (QLabel* l : w.statusBar()->findChildren<QLabel*>()) {
+        if (!l->isVisible() || l->text().isEmpty()) continue;
+        const QString plain = QTextDocumentFragment::fromHtml(l->text()).toPlainText();
+        const int needs = l->fontMetrics().horizontalAdvance(plain);
+        const QRect at(l->mapTo(&w, QPoint(0, 0)), l->size());
+        const bool elides = l->objectName() == "statusPrecession";
+        if (at.right() > w.width()) cut << QString("'%1' ends at %2 of %3 px").arg(plain).arg(at.right()).arg(w.width());
+        else if (needs > l->contentsRect().width() && !(elides && l->toolTip() == l->text()))
+            cut << QString("'%1' needs %2 px, has %3").arg(plain).arg(needs).arg(l->contentsRect().width());
+    }
+    QVERIFY2(cut.isEmpty(), qPrintable(cut.join("; ")));
+    auto* precession = w.statusBar()->findChild<QLabel*>("statusPrecession");
+    QVERIFY(precession && precession->text().startsWith(QString::fromUtf8("Präzession")));
 }
 
 QTEST_MAIN(TestTranslation)

@@ -3,6 +3,7 @@
 #include "app/cli/windowlibrary.h"
 #include "ui/plots/figures.h"
 #include "ui/plots/sweepfigures.h"
+#include "ui/widgets/translation.h"
 
 #include <QApplication>
 
@@ -30,6 +31,7 @@ std::unique_ptr<QApplication> applicationForFigures() {
     auto own = std::make_unique<QApplication>(argc, argv);
     starting.reset();
     keepNumbersInCLocale();
+    ui::installTranslators(*own);  // the figures' titles and axes in the locale's language, as the window's
     return own;
 }
 

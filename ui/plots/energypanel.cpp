@@ -3,6 +3,7 @@
 #include <qcustomplot.h>
 
 #include <QLabel>
+#include <QLocale>
 #include <QMenu>
 #include <QVBoxLayout>
 
@@ -141,7 +142,7 @@ void EnergyPanel::refresh(double from, double to) {
         taken << (i > 4 ? magnitude : 0.0);
         m_labels[i]->position->setCoords(i + 1, std::max(magnitude, kLowestBar));
         // Below the axis there is no bar to label: "0" when it is nothing at all, else "~0".
-        const QString text = magnitude >= kLowestBar ? QString::number(m_shown[i], 'g', 3)
+        const QString text = magnitude >= kLowestBar ? QLocale().toString(m_shown[i], 'g', 3)
                              : magnitude == 0       ? QString("0")
                                                     : QString("~0");
         m_labels[i]->setText(m_haveLatest ? text : QString());
@@ -171,9 +172,8 @@ void EnergyPanel::refresh(double from, double to) {
 
     m_residual->setText(m_haveLatest ? tr("Ledger residual E - E(0) - (work - dissipated): now %1 J; largest so far %2 J "
                                           "(%3 of the largest entry)")
-                                           .arg(l.residual, 0, 'e', 1)
-                                           .arg(m_largestResidual, 0, 'e', 1)
-                                           .arg(m_largestEntry > 0 ? m_largestResidual / m_largestEntry : 0.0, 0, 'e', 1)
+                                           .arg(QLocale().toString(l.residual, 'e', 1), QLocale().toString(m_largestResidual, 'e', 1),
+                                                QLocale().toString(m_largestEntry > 0 ? m_largestResidual / m_largestEntry : 0.0, 'e', 1))
                                      : QString());
 }
 

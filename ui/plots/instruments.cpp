@@ -5,6 +5,7 @@
 
 #include <QAction>
 #include <QDockWidget>
+#include <QLocale>
 #include <QMainWindow>
 
 #include <cmath>
@@ -53,10 +54,10 @@ void Instruments::refresh(const std::deque<CsvRow>& rows, double from, double to
 
 QString Instruments::precessionText(double from, const Parameters& p) const {
     const double measured = measuredPrecession(from), estimate = estimatedPrecession(from);
-    const QString rate = std::isfinite(measured) ? QString::number(measured, 'f', 3) : QString("-");
+    const QString rate = std::isfinite(measured) ? QLocale().toString(measured, 'f', 3) : QString("-");
     const PrecessionApplicability a = precessionApplicability(p);
     if (a.applies())
-        return tr("precession %1 rad/s (estimate %2)").arg(rate, std::isfinite(estimate) ? QString::number(estimate, 'f', 3) : QString("-"));
+        return tr("precession %1 rad/s (estimate %2)").arg(rate, std::isfinite(estimate) ? QLocale().toString(estimate, 'f', 3) : QString("-"));
     QStringList why;
     if (a.feedback) why << tr("the feedback couples case and shell");
     if (a.sidewaysOffset) why << tr("the mass centres lie off the axis");

@@ -8,6 +8,7 @@
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QMenu>
 #include <QVBoxLayout>
 
@@ -196,7 +197,7 @@ void UserPlot::redraw() {
         m_peakText->setVisible(peak);
         m_peakLine->point1->setCoords(s.peakFrequency, 0);
         m_peakLine->point2->setCoords(s.peakFrequency, 1);
-        m_peakText->setText(peak ? tr("peak %1 Hz (period %2 s)").arg(s.peakFrequency, 0, 'f', 4).arg(1.0 / s.peakFrequency, 0, 'f', 4)
+        m_peakText->setText(peak ? tr("peak %1 Hz (period %2 s)").arg(QLocale().toString(s.peakFrequency, 'f', 4), QLocale().toString(1.0 / s.peakFrequency, 'f', 4))
                                  : QString());
         const QString unit = csvColumns()[static_cast<std::size_t>(yi)].unit;
         m_plot->xAxis->setLabel(tr("frequency (Hz)"));

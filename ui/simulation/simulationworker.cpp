@@ -1,5 +1,7 @@
 #include "simulationworker.h"
 
+#include <QCoreApplication>
+#include <QLocale>
 #include <QMutexLocker>
 #include <QTimer>
 
@@ -11,8 +13,10 @@ namespace gyro::ui {
 
 namespace {
 
-// "Case 2" from "Case 2: velocity feedback, ideal robot".
-QString shortTitle(const std::string& title) { return QString::fromStdString(title).section(':', 0, 0).trimmed(); }
+// "Case 2" from "Case 2: velocity feedback, ideal robot", in the window's language ("Fall 2").
+QString shortTitle(const std::string& title) {
+    return QCoreApplication::translate("Presets", title.c_str()).section(':', 0, 0).trimmed();
+}
 
 // The monotonic clock, read by both threads (a QElapsedTimer is one thread's).
 std::int64_t steadyNanoseconds() {
@@ -386,7 +390,7 @@ void SimulationWorker::publish() {
     s.branches = m_branches;
     s.branchTime = m_branchTime;
     if (m_pausedAtEnd && !m_running && s.status == RunStatus::Running)
-        s.endNote = tr("end of %1 (%2 s)").arg(m_runTitle, QString::fromStdString(formatNumber(m_runLength)));
+        s.endNote = tr("end of %1 (%2 s)").arg(m_runTitle, QLocale().toString(m_runLength, 'g', 12));
 
     QMutexLocker lock(&m_mailboxMutex);
     if (m_mailboxFresh && m_mailbox.generation == s.generation && m_mailbox.branches != s.branches) {

@@ -4,6 +4,7 @@
 
 #include <QHeaderView>
 #include <QLabel>
+#include <QLocale>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -42,7 +43,7 @@ void EventListDialog::setEvents(const std::vector<RunEvent>& events) {
     m_table->setRowCount(static_cast<int>(m_events.size()));
     for (int row = 0; row < static_cast<int>(m_events.size()); ++row) {
         const RunEvent& e = m_events[static_cast<std::size_t>(row)];
-        auto* time = new QTableWidgetItem(QString::number(e.t, 'f', 6));
+        auto* time = new QTableWidgetItem(QLocale().toString(e.t, 'f', 6));
         time->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
         auto* kind = new QTableWidgetItem(eventKindText(e.kind));
         kind->setForeground(eventColour(e.kind));

@@ -3,6 +3,7 @@
 #include <qcustomplot.h>
 
 #include <QHelpEvent>
+#include <QLocale>
 #include <QToolTip>
 
 #include <algorithm>
@@ -117,7 +118,7 @@ QString EventMarkers::describeNear(std::size_t k, int x) const {
             lines << tr("... and more");
             break;
         }
-        lines << tr("t = %1 s: %2 (%3)").arg(e.t, 0, 'f', 4).arg(eventKindText(e.kind), QString::fromStdString(e.detail));
+        lines << tr("t = %1 s: %2 (%3)").arg(QLocale().toString(e.t, 'f', 4), eventKindText(e.kind), QString::fromStdString(e.detail));
     }
     return lines.join('\n');
 }

@@ -87,7 +87,7 @@ QString FrameGrabber::progressText() const {
                                                            : QFileInfo(m_settings.path).fileName())
         .arg(frames())
         .arg(QLocale().formattedDataSize(bytes(), 1))
-        .arg(m_window->lastSnapshot().t, 0, 'f', 2);
+        .arg(QLocale().toString(m_window->lastSnapshot().t, 'f', 2));
 }
 
 void FrameGrabber::request() {

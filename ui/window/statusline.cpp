@@ -1,6 +1,7 @@
 #include "statusline.h"
 
 #include "core/physics/model.h"
+#include "ui/widgets/elidedlabel.h"
 
 #include <QLabel>
 #include <QLocale>
@@ -30,8 +31,9 @@ QWidget* twoLines(QWidget* upper, QWidget* lower) {
 
 StatusLine::StatusLine(QStatusBar* bar)
     : QObject(bar), m_bar(bar), m_time(new QLabel), m_speed(new QLabel), m_contact(new QLabel), m_nutation(new QLabel),
-      m_precession(new QLabel), m_drift(new QLabel) {
+      m_precession(new ElidedLabel), m_drift(new QLabel) {
     m_precession->setObjectName("statusPrecession");
+    m_precession->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Preferred);  // its text's width where there is room
     // Two lines: nutation over precession (side by side they would not fit 1024 px), the contact
     // over the change of H (beside them, Case 3's precession line would not fit 1600 px).
     for (QWidget* l : std::initializer_list<QWidget*>{m_time, m_speed, twoLines(m_contact, m_drift), twoLines(m_nutation, m_precession)})
@@ -49,7 +51,7 @@ void StatusLine::show(const Snapshot& s, double shownTime, const QString& speed,
     m_nutation->setText(tr("nutation period: theory %1 s, measured %2")
                             .arg(std::isfinite(theory) ? number(theory, 'f', 4) : QString("-"),
                                  std::isfinite(measuredNutation) ? number(measuredNutation, 'f', 4) + " s" : QString("-")));
-    m_precession->setText(precession);
+    m_precession->setFullText(precession);
     m_drift->setText(tr("H change since start %1 (relative)").arg(number(s.hDriftRelative, 'e', 1)));
 }
 

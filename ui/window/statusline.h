@@ -16,6 +16,8 @@ class QWidget;
 
 namespace gyro::ui {
 
+class ElidedLabel;
+
 class StatusLine : public QObject {
     Q_OBJECT
 
@@ -42,7 +44,7 @@ private:
     QLabel* m_speed;
     QLabel* m_contact;
     QLabel* m_nutation;
-    QLabel* m_precession;
+    ElidedLabel* m_precession;  // its reasons run long (in German): cut with an ellipsis, whole in its tooltip
     QLabel* m_drift;
     QString m_runNote;  // the message showRunNote shows, while it shows
 };
