@@ -624,12 +624,17 @@
 <context>
     <name>gyro::ui</name>
     <message>
-        <location filename="../ui/plots/sweepfigures.cpp" line="+76"/>
+        <location filename="../ui/plots/sweepfigures.cpp" line="+44"/>
+        <source> (the same in every run: %1)</source>
+        <translation> (in jedem Lauf gleich: %1)</translation>
+    </message>
+    <message>
+        <location line="+50"/>
         <source> against </source>
         <translation> gegen </translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+21"/>
         <source> over </source>
         <translation> über </translation>
     </message>
@@ -1120,7 +1125,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::EnergyPanel</name>
     <message>
-        <location filename="../ui/plots/energypanel.cpp" line="+32"/>
+        <location filename="../ui/plots/energypanel.cpp" line="+33"/>
         <source>Where the energy is, and where it went</source>
         <translation>Wo die Energie ist und wohin sie ging</translation>
     </message>
@@ -1224,7 +1229,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::EventListDialog</name>
     <message>
-        <location filename="../ui/timeline/eventlist.cpp" line="+13"/>
+        <location filename="../ui/timeline/eventlist.cpp" line="+14"/>
         <source>Events of the run</source>
         <translation>Ereignisse des Laufs</translation>
     </message>
@@ -1260,7 +1265,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::EventMarkers</name>
     <message>
-        <location filename="../ui/timeline/eventmarkers.cpp" line="+36"/>
+        <location filename="../ui/timeline/eventmarkers.cpp" line="+37"/>
         <source>kick</source>
         <translation>Stoß</translation>
     </message>
@@ -1300,7 +1305,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Halt</translation>
     </message>
     <message>
-        <location line="+68"/>
+        <location line="+74"/>
         <source>... and more</source>
         <translation>... und weitere</translation>
     </message>
@@ -1313,12 +1318,12 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::FrameGrabber</name>
     <message>
-        <location filename="../ui/window/framegrabber.cpp" line="+82"/>
+        <location filename="../ui/window/framegrabber.cpp" line="+100"/>
         <source>%1: %2 frames, %3, t = %4 s</source>
         <translation>%1: %2 Bilder, %3, t = %4 s</translation>
     </message>
     <message>
-        <location line="+97"/>
+        <location line="+133"/>
         <source>the window&apos;s 3D view and plots (%1x%2) cannot hold every plot whole with the text a %3x%4 frame needs (2 % of its height): make the window larger, or choose a smaller size</source>
         <translation>die 3D-Ansicht und die Diagramme des Fensters (%1x%2) fassen nicht jedes Diagramm ganz mit der Schrift, die ein Bild von %3x%4 braucht (2 % seiner Höhe): vergrößern Sie das Fenster oder wählen Sie eine kleinere Größe</translation>
     </message>
@@ -1369,7 +1374,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::Instruments</name>
     <message>
-        <location filename="../ui/plots/instruments.cpp" line="+22"/>
+        <location filename="../ui/plots/instruments.cpp" line="+23"/>
         <source>Energy</source>
         <translation>Energie</translation>
     </message>
@@ -1455,13 +1460,13 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::MainWindow</name>
     <message>
-        <location filename="../ui/window/mainwindow.cpp" line="+65"/>
-        <location line="+460"/>
+        <location filename="../ui/window/mainwindow.cpp" line="+83"/>
+        <location line="+463"/>
         <source>as fast as possible</source>
         <translation>so schnell wie möglich</translation>
     </message>
     <message>
-        <location line="-452"/>
+        <location line="-455"/>
         <source>gyrosphere: a gyro-driven spherical robot</source>
         <translation>gyrosphere: ein kreiselgetriebener Kugelroboter</translation>
     </message>
@@ -1517,7 +1522,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
     </message>
     <message>
         <location line="+11"/>
-        <location line="+226"/>
+        <location line="+229"/>
         <source>Play</source>
         <translation>Abspielen</translation>
     </message>
@@ -1582,7 +1587,8 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Ihre Parametersätze</translation>
     </message>
     <message>
-        <location line="+100"/>
+        <location line="-129"/>
+        <location line="+229"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
@@ -1715,7 +1721,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Körper und Start (für Fortgeschrittene: wirkt beim Zurücksetzen)</translation>
     </message>
     <message>
-        <location line="+81"/>
+        <location line="+85"/>
         <source>Defaults</source>
         <translation>Standardwerte</translation>
     </message>
@@ -1766,7 +1772,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::PlotPanel</name>
     <message>
-        <location filename="../ui/plots/plotpanel.cpp" line="+139"/>
+        <location filename="../ui/plots/plotpanel.cpp" line="+163"/>
         <source>Position of the centre</source>
         <translation>Lage des Mittelpunkts</translation>
     </message>
@@ -1890,7 +1896,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::Presentation</name>
     <message>
-        <location filename="../ui/window/presentation.cpp" line="+108"/>
+        <location filename="../ui/window/presentation.cpp" line="+133"/>
         <source>Presentation</source>
         <translation>Präsentation</translation>
     </message>
@@ -1905,7 +1911,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Die Bedienelemente zeigen</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+6"/>
         <source>Plots in Presentation</source>
         <translation>Diagramme in der Präsentation</translation>
     </message>
@@ -2204,7 +2210,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::SimulationWorker</name>
     <message>
-        <location filename="../ui/simulation/simulationworker.cpp" line="+129"/>
+        <location filename="../ui/simulation/simulationworker.cpp" line="+139"/>
         <source>the session</source>
         <translation>die Sitzung</translation>
     </message>
@@ -2219,7 +2225,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>eine Änderung der geöffneten Sitzung bei t = %1 s wurde abgelehnt: %2</translation>
     </message>
     <message>
-        <location line="+164"/>
+        <location line="+168"/>
         <source>end of %1 (%2 s)</source>
         <translation>Ende von %1 (%2 s)</translation>
     </message>
@@ -2227,7 +2233,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::StatusLine</name>
     <message>
-        <location filename="../ui/window/statusline.cpp" line="+43"/>
+        <location filename="../ui/window/statusline.cpp" line="+45"/>
         <source>t = %1 s</source>
         <translation>t = %1 s</translation>
     </message>
@@ -2313,7 +2319,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::UserPlot</name>
     <message>
-        <location filename="../ui/plots/userplot.cpp" line="+57"/>
+        <location filename="../ui/plots/userplot.cpp" line="+58"/>
         <source>y against x</source>
         <translation>y gegen x</translation>
     </message>
