@@ -16,6 +16,7 @@
 #include <QAction>
 #include <QComboBox>
 #include <QDialog>
+#include <QDockWidget>
 #include <QDialogButtonBox>
 #include <QDir>
 #include <QJsonArray>
@@ -390,6 +391,10 @@ void TestVideo::recordedLayoutHoldsEveryPlot_data() {
     QTest::newRow("area 854x480") << QSize() << QSize(854, 480);
     QTest::newRow("window 1900x1000, 1280x720") << QSize(1900, 1000) << QSize(1280, 720);
     QTest::newRow("window 1900x1000, 1920x1080") << QSize(1900, 1000) << QSize(1920, 1080);
+    // As on the screen (no size): the 3D view and the plots of a laptop's window, which hold
+    // every plot only with the controls panel's width (it steps aside while recording).
+    QTest::newRow("window 1280x800, as on the screen") << QSize(1280, 800) << QSize();
+    QTest::newRow("window 1600x1000, as on the screen") << QSize(1600, 1000) << QSize();
 }
 
 // A 3d+plots recording: while it runs every plot is whole inside the recorded area (no scroll
@@ -398,6 +403,7 @@ void TestVideo::recordedLayoutHoldsEveryPlot_data() {
 void TestVideo::recordedLayoutHoldsEveryPlot() {
     QFETCH(QSize, window);
     QFETCH(QSize, frame);
+    const bool asOnScreen = !frame.isValid();
     QTemporaryDir dir;
     MainWindow w(test::presetOptions("case2"));
     w.resize(window.isValid() ? window : QSize(1600, 1000));
@@ -424,8 +430,11 @@ void TestVideo::recordedLayoutHoldsEveryPlot() {
     s.size = frame;
     s.duration = 0.5;  // five frames: paused after the first, it holds at the second
     WriteError error;
+    auto* controls = w.findChild<QDockWidget*>("controls");
+    const int controlsWidth = controls->width();
     QVERIFY2(w.startRecording(s, &error),
              qPrintable(QString("%1x%2 area: %3").arg(area->width()).arg(area->height()).arg(error.message.c_str())));
+    if (asOnScreen) frame = QSize(area->width() & ~1, area->height() & ~1);  // the area, as recorded
     QTRY_VERIFY_WITH_TIMEOUT(w.recording()->frames() >= 1, 60000);
     w.pause();
     QTRY_VERIFY_WITH_TIMEOUT(!w.lastSnapshot().running, 10000);
@@ -453,6 +462,12 @@ void TestVideo::recordedLayoutHoldsEveryPlot() {
                                 .arg(area->width()).arg(area->height())
                                 .arg(viewport.x()).arg(viewport.y()).arg(viewport.width()).arg(viewport.height())));
         QVERIFY2(QFontMetrics(title->font()).horizontalAdvance(title->text()) <= plot->width(), qPrintable(title->text()));
+        for (int i = 0; i < plot->legend->itemCount(); ++i) {
+            if (!plot->legend->item(i)) continue;  // an empty cell of the legend's grid
+            const QRect item = plot->legend->item(i)->outerRect();
+            QVERIFY2(item.left() >= 0 && item.right() <= plot->width(),
+                     qPrintable(QString("legend entry %1 of '%2' at %3..%4 in %5 px").arg(i).arg(title->text()).arg(item.left()).arg(item.right()).arg(plot->width())));
+        }
         QVERIFY2(plot->axisRect()->height() >= 2 * title->font().pixelSize(),
                  qPrintable(QString("'%1' has %2 px for its data").arg(title->text()).arg(plot->axisRect()->height())));
         for (const QFont& f : {title->font(), plot->xAxis->tickLabelFont(), plot->yAxis->tickLabelFont(),
@@ -480,6 +495,8 @@ void TestVideo::recordedLayoutHoldsEveryPlot() {
     QTRY_VERIFY_WITH_TIMEOUT(finished, 60000);
     QCOMPARE(QImage(QDir(s.path).filePath("frame-00000.png")).size(), frame);
     QCOMPARE(w.plots()->plots()[0]->xAxis->tickLabelFont(), before);  // the window's own look again
+    QVERIFY(controls->isVisible());  // and its controls, as wide as before
+    QTRY_VERIFY2(std::abs(controls->width() - controlsWidth) <= 2, qPrintable(QString("%1 px, %2 before").arg(controls->width()).arg(controlsWidth)));
 }
 
 // File > Record Video: the 3D view with the plots at 640x360 is refused in the dialog, which

@@ -77,10 +77,12 @@ inline RecordedLayout recordedLayout(int width, int height, int plots) {
     return recordedLayout(width, height, recordedTextPixels(height), plots);
 }
 
-// The smallest frame of width:height's shape (even sides, up to 7680x4320) that holds the
-// layout; {0, 0} when no frame of that shape does (too narrow for the plots beside the view).
-inline std::pair<int, int> smallestRecordedSize(int width, int height, int plots) {
-    for (int h = 16; h <= 4320; h += 2) {
+// The smallest frame of width:height's shape (even sides, up to 7680x4320), at least `from`
+// high, that holds the layout; {0, 0} when no frame of that shape does (too narrow for the plots
+// beside the view). The text's whole pixels make the rule hold in bands of sizes: a frame that
+// fails may lie above one that holds, so a proposal starts at the refused frame's height.
+inline std::pair<int, int> smallestRecordedSize(int width, int height, int plots, int from = 16) {
+    for (int h = std::max(16, from + from % 2); h <= 4320; h += 2) {
         int w = static_cast<int>(std::lround(static_cast<double>(h) * width / height));
         w += w % 2;
         if (w > 7680) break;
@@ -89,10 +91,10 @@ inline std::pair<int, int> smallestRecordedSize(int width, int height, int plots
     return {0, 0};
 }
 
-// The smallest width of a frame `height` high that holds the layout; 0 when none does (too low
-// for the plots' rows).
-inline int smallestRecordedWidth(int height, int plots) {
-    for (int w = 16; w <= 7680; w += 2)
+// The smallest width of a frame `height` high, at least `from` wide, that holds the layout; 0
+// when none does (too low for the plots' rows).
+inline int smallestRecordedWidth(int height, int plots, int from = 16) {
+    for (int w = std::max(16, from + from % 2); w <= 7680; w += 2)
         if (recordedLayout(w, height, plots).fits()) return w;
     return 0;
 }
@@ -104,9 +106,9 @@ struct ProposedSize {
     enum class Kind { SameShape, SameHeight, Widescreen } kind = Kind::SameShape;
 };
 inline ProposedSize proposedRecordedSize(int width, int height, int plots) {
-    if (const auto shaped = smallestRecordedSize(width, height, plots); shaped.first > 0)
+    if (const auto shaped = smallestRecordedSize(width, height, plots, height); shaped.first > 0)
         return {shaped.first, shaped.second, ProposedSize::Kind::SameShape};
-    if (const int w = smallestRecordedWidth(height, plots); w > 0) return {w, height, ProposedSize::Kind::SameHeight};
+    if (const int w = smallestRecordedWidth(height, plots, width); w > 0) return {w, height, ProposedSize::Kind::SameHeight};
     const auto wide = smallestRecordedSize(16, 9, plots);
     return {wide.first, wide.second, ProposedSize::Kind::Widescreen};
 }

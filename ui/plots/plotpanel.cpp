@@ -76,6 +76,30 @@ void styleAxes(QCustomPlot* plot, const QString& title, const QString& xLabel, c
     plot->setMinimumSize(300, 190);
 }
 
+namespace {
+
+// px: the widest row of a legend laid out `columns` entries a row.
+int legendRowWidth(QCPLegend* legend, int columns) {
+    int widest = 0, row = 0, inRow = 0;
+    for (int i = 0; i < legend->itemCount(); ++i) {
+        if (!legend->item(i)) continue;
+        row += legend->item(i)->minimumOuterSizeHint().width() + (inRow > 0 ? legend->columnSpacing() : 0);
+        if (++inRow == columns) widest = std::max(widest, row), row = 0, inRow = 0;
+    }
+    return std::max(widest, row) + legend->margins().left() + legend->margins().right();
+}
+
+}  // namespace
+
+void fitLegend(QCustomPlot* plot, int width) {
+    int columns = 3;
+    while (columns > 1 && legendRowWidth(plot->legend, columns) > width) --columns;
+    if (plot->legend->wrap() != columns) {
+        plot->legend->setWrap(columns);
+        plot->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);
+    }
+}
+
 void History::clear() {
     m_t.clear();
     for (auto& c : m_columns) c.clear();

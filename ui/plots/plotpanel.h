@@ -58,6 +58,9 @@ private:
 // The look of every plot of the window and of the figures: a bold title, the legend in a row
 // under it, labelled axes, drag and zoom.
 void styleAxes(QCustomPlot* plot, const QString& title, const QString& xLabel, const QString& yLabel);
+// The legend inside `width` px at its font: fewer entries a row (three at most, as styleAxes
+// lays it out) where a row would be wider.
+void fitLegend(QCustomPlot* plot, int width);
 
 // Points of y(t) over [from, to] reduced to at most two per pixel column (min and max).
 std::vector<std::pair<double, double>> decimate(const std::deque<double>& t, const std::deque<double>& y,

@@ -9,12 +9,14 @@
 
 #include <QCoreApplication>
 #include <QDir>
+#include <QDockWidget>
 #include <QFileInfo>
 #include <QLocale>
 #include <QLabel>
 #include <QPainter>
 #include <QScrollArea>
 #include <QSplitter>
+#include <QStyle>
 
 #include <cmath>
 
@@ -41,19 +43,32 @@ FrameGrabber::~FrameGrabber() {
 
 bool FrameGrabber::start(WriteError* error) {
     QWidget* scene = m_window->scene()->widget();
-    const QSize area = m_settings.view == VideoView::Scene           ? scene->size() * scene->devicePixelRatioF()
-                       : m_settings.view == VideoView::SceneAndPlots ? m_window->centralWidget()->size()
-                                                                     : m_window->size();
     if (m_settings.view == VideoView::SceneAndPlots) {
-        const RecordedLayout layout = layoutFor(m_window, m_settings);
+        bool setAside = false;
+        RecordedLayout layout = layoutFor(m_window, m_settings, &setAside);
+        if (layout.fits() && setAside) {
+            // The 3D view and the plots hold every plot only with the controls panel's width:
+            // the panel steps aside while recording (it is not in the picture) and comes back.
+            QDockWidget* controls = besideControls(m_window);
+            m_controlsWidth = controls->width();
+            m_controlsSetAside = true;
+            controls->hide();
+            QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+            layout = layoutFor(m_window, m_settings);
+            if (!layout.fits()) giveBackControls();
+        }
         if (!layout.fits()) {
             error->message = layoutRefusal(m_window, m_settings).toStdString();
             error->machine = false;
             return false;
         }
-        if (!m_encoder.open(m_settings, area, error)) return false;
+        if (!m_encoder.open(m_settings, m_window->centralWidget()->size(), error)) {
+            giveBackControls();
+            return false;
+        }
         applyLayout(layout);
-    } else if (!m_encoder.open(m_settings, area, error)) {
+    } else if (!m_encoder.open(m_settings, m_settings.view == VideoView::Scene ? scene->size() * scene->devicePixelRatioF() : m_window->size(),
+                               error)) {
         return false;
     }
     const Snapshot& s = m_window->lastSnapshot();
@@ -165,22 +180,52 @@ int FrameGrabber::shownPlots(MainWindow* window) {
     return static_cast<int>(plots->shownOnly().empty() ? plots->plots().size() : plots->shownOnly().size());
 }
 
-RecordedLayout FrameGrabber::layoutFor(MainWindow* window, const VideoSettings& settings) {
+QDockWidget* FrameGrabber::besideControls(MainWindow* window) {
+    auto* dock = window->findChild<QDockWidget*>("controls");
+    return dock && dock->isVisible() && !dock->isFloating() ? dock : nullptr;
+}
+
+void FrameGrabber::giveBackControls() {
+    if (!m_controlsSetAside) return;
+    m_controlsSetAside = false;
+    if (auto* dock = m_window->findChild<QDockWidget*>("controls")) {
+        dock->show();
+        m_window->resizeDocks({dock}, {m_controlsWidth}, Qt::Horizontal);
+    }
+}
+
+RecordedLayout FrameGrabber::layoutFor(MainWindow* window, const VideoSettings& settings, bool* setAside) {
     const QSize area = window->centralWidget()->size();
+    const RecordedLayout layout = layoutIn(area, settings, shownPlots(window));
+    if (setAside) *setAside = false;
+    const QDockWidget* controls = besideControls(window);
+    if (layout.fits() || !setAside || !controls) return layout;
+    // The area with the panel's width (and the separator beside it) added.
+    const int separator = window->style()->pixelMetric(QStyle::PM_DockWidgetSeparatorExtent, nullptr, window);
+    const RecordedLayout wider = layoutIn(QSize(area.width() + controls->width() + separator, area.height()), settings, shownPlots(window));
+    *setAside = wider.fits();
+    return wider.fits() ? wider : layout;
+}
+
+RecordedLayout FrameGrabber::layoutIn(QSize area, const VideoSettings& settings, int plots) {
     const QSize frame = settings.size.isValid() ? settings.size : QSize(area.width() & ~1, area.height() & ~1);
     // The encoder scales the area to fit the frame: text of the frame's share there is this
     // much larger or smaller in the area.
     const double scale = std::min(static_cast<double>(frame.width()) / area.width(),
                                   static_cast<double>(frame.height()) / area.height());
     const int framePixels = recordedTextPixels(frame.height());
-    RecordedLayout layout = recordedLayout(frame.width(), frame.height(), framePixels, shownPlots(window));
+    RecordedLayout layout = recordedLayout(frame.width(), frame.height(), framePixels, plots);
     if (!layout.fits()) return layout;  // the frame itself cannot hold the plots
-    const int areaPixels = static_cast<int>(std::ceil(framePixels / scale - 1e-9));
-    return recordedLayout(area.width(), area.height(), areaPixels, shownPlots(window));
+    // The area's text, scaled to the frame, at least 2 % of its height (not of framePixels, a
+    // whole pixel more: an odd area scaled to its even frame would ask a pixel more for nothing).
+    const double wanted = std::max<double>(kRecordedTextMinimum, kRecordedTextShare * frame.height());
+    const int areaPixels = static_cast<int>(std::ceil(wanted / scale - 1e-9));
+    return recordedLayout(area.width(), area.height(), areaPixels, plots);
 }
 
 QString FrameGrabber::layoutRefusal(MainWindow* window, const VideoSettings& settings) {
-    if (layoutFor(window, settings).fits()) return {};
+    bool setAside = false;
+    if (layoutFor(window, settings, &setAside).fits()) return {};
     const QSize area = window->centralWidget()->size();
     const QSize frame = settings.size.isValid() ? settings.size : QSize(area.width() & ~1, area.height() & ~1);
     const int plots = shownPlots(window);
@@ -217,6 +262,7 @@ void FrameGrabber::applyLayout(const RecordedLayout& layout) {
         look.minimum = plot->minimumSize();
         look.xTickCount = plot->xAxis->ticker()->tickCount();
         look.yTickCount = plot->yAxis->ticker()->tickCount();
+        look.legendWrap = plot->legend->wrap();
         m_looks.push_back(look);
 
         const auto sized = [&](QFont font) {
@@ -253,6 +299,12 @@ void FrameGrabber::applyLayout(const RecordedLayout& layout) {
         split->setSizes({layout.sceneWidth, total - layout.sceneWidth});
     }
     QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+    // Each legend inside its cell at the recorded text (a row of four entries ran past it).
+    for (QCustomPlot* plot : panel->plots())
+        if (plot->isVisible()) {
+            fitLegend(plot, plot->width() - 8);
+            plot->replot();
+        }
 }
 
 void FrameGrabber::restoreLayout() {
@@ -271,6 +323,8 @@ void FrameGrabber::restoreLayout() {
         plot->xAxis->ticker()->setTickCount(look.xTickCount);
         plot->yAxis->ticker()->setTickCount(look.yTickCount);
         plot->setMinimumSize(look.minimum);
+        plot->legend->setWrap(look.legendWrap);
+        plot->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);
         plot->replot();
     }
     panel->showOnly(m_only, m_onlyColumns);
@@ -293,6 +347,7 @@ void FrameGrabber::end() {
     disconnect(m_window, &MainWindow::frameShown, this, &FrameGrabber::onShown);
     m_window->setDrawEveryFrame(false);
     restoreLayout();
+    giveBackControls();
     m_window->simulation()->post([w = m_window->worker()] {
         w->pause();
         w->setLockstep(false);

@@ -16,8 +16,11 @@
 #include <QList>
 #include <QObject>
 #include <QPointer>
+#include <QSize>
 
 #include <vector>
+
+class QDockWidget;
 
 namespace gyro::ui {
 
@@ -47,8 +50,10 @@ public:
     // The plots the window shows (every plot, or presentation's choice).
     static int shownPlots(MainWindow* window);
     // The layout a recording of the 3D view with the plots at `settings` gives the window now:
-    // text in the area's pixels for the frame's share, the grid that holds it.
-    static RecordedLayout layoutFor(MainWindow* window, const VideoSettings& settings);
+    // text in the area's pixels for the frame's share, the grid that holds it. Given setAside,
+    // an area too small with the controls panel beside it is laid out with the panel's width
+    // too, and *setAside says so (the recording then hides the panel while it runs).
+    static RecordedLayout layoutFor(MainWindow* window, const VideoSettings& settings, bool* setAside = nullptr);
     // Why a recording of the 3D view with the plots at `settings` cannot be laid out in the
     // window now, with the smallest size that works; empty where it can.
     static QString layoutRefusal(MainWindow* window, const VideoSettings& settings);
@@ -66,12 +71,20 @@ private:
     void end();
     void applyLayout(const RecordedLayout& layout);
     void restoreLayout();
+    // The layout of an area of that size (the 3D view and the plots) for the frame of `settings`.
+    static RecordedLayout layoutIn(QSize area, const VideoSettings& settings, int plots);
+    // The controls panel, docked beside the 3D view and the plots; null when hidden or floating.
+    static QDockWidget* besideControls(MainWindow* window);
+    void giveBackControls();  // the panel set aside for the recording, back at its width
+    bool m_controlsSetAside = false;
+    int m_controlsWidth = 0;
 
     // The window's own look, put back at the end.
     struct PlotLook {
         QFont title, xLabel, yLabel, xTicks, yTicks, legend;
         QSize minimum;
         int xTickCount = 5, yTickCount = 5;
+        int legendWrap = 3;  // legend entries a row
     };
     std::vector<PlotLook> m_looks;
     QList<int> m_splitSizes;

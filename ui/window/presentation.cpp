@@ -46,17 +46,6 @@ QFont pixelFont(QFont font, int pixels) {
     return font;
 }
 
-// px: the widest row of a legend laid out `columns` entries a row.
-int legendRowWidth(QCPLegend* legend, int columns) {
-    int widest = 0, row = 0, inRow = 0;
-    for (int i = 0; i < legend->itemCount(); ++i) {
-        if (!legend->item(i)) continue;
-        row += legend->item(i)->minimumOuterSizeHint().width() + (inRow > 0 ? legend->columnSpacing() : 0);
-        if (++inRow == columns) widest = std::max(widest, row), row = 0, inRow = 0;
-    }
-    return std::max(widest, row) + legend->margins().left() + legend->margins().right();
-}
-
 }  // namespace
 
 Presentation::Presentation(QMainWindow* window, QDockWidget* controls, PlotPanel* plots, std::vector<QWidget*> scaled,
@@ -290,12 +279,7 @@ void Presentation::fitPlotText() {
             while (size > 8 && QFontMetrics(font).horizontalAdvance(title->text()) > width) font.setPixelSize(--size);
             if (font != title->font()) title->setFont(font);
         }
-        int columns = 3;
-        while (columns > 1 && legendRowWidth(plot->legend, columns) > width) --columns;
-        if (plot->legend->wrap() != columns) {
-            plot->legend->setWrap(columns);
-            plot->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);
-        }
+        fitLegend(plot, width);
         plot->replot(QCustomPlot::rpQueuedReplot);
     }
 }
