@@ -327,6 +327,16 @@ void TestPresentation::controlsFitTheirPresentationText() {
     QVERIFY2(refusal, "a refusal shown");
     QVERIFY2(px(refusal->font()) == text, qPrintable(QString("the refusal in %1 px, the rest in %2 px").arg(px(refusal->font())).arg(text)));
     QVERIFY(QFontMetrics(refusal->font()).height() >= text);
+    // Four plots chosen while presenting, beside the panel: each title inside its plot.
+    w.presentation()->setPresentedPlots({1, 6, 2, 7});
+    QTest::qWait(600);
+    for (QCustomPlot* p : visiblePlots(w)) {
+        auto* title = qobject_cast<QCPTextElement*>(p->plotLayout()->element(0, 0));
+        const int titleWidth = QFontMetrics(title->font()).horizontalAdvance(title->text());
+        QVERIFY2(titleWidth <= p->width(), qPrintable(QString("'%1' %2 px in a plot %3 px wide").arg(title->text()).arg(titleWidth).arg(p->width())));
+    }
+    QCOMPARE(visiblePlots(w).size(), std::size_t(4));
+    w.presentation()->setPresentedPlots({1, 6});
     // Ctrl +: the panel grows with its text.
     QTest::keyClick(&w, Qt::Key_Plus, Qt::ControlModifier);
     QTest::qWait(500);

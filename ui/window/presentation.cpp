@@ -195,7 +195,9 @@ void Presentation::setPresentedPlots(const std::vector<std::size_t>& plots) {
     m_presented = chosen;
     for (std::size_t i = 0; i < m_plotActions.size(); ++i)
         m_plotActions[i]->setChecked(std::find(m_presented.begin(), m_presented.end(), i) != m_presented.end());
-    if (m_presenting) m_plots->showOnly(m_presented, m_presented.size() <= 2 ? 1 : 2);
+    if (!m_presenting) return;
+    m_plots->showOnly(m_presented, m_presented.size() <= 2 ? 1 : 2);
+    apply();  // four plots take smaller titles; each title and legend fitted to its new width
 }
 
 void Presentation::setPresenting(bool on) {
