@@ -10,6 +10,7 @@
 
 #include <QCoreApplication>
 #include <QDir>
+#include <QLocale>
 
 #include <algorithm>
 #include <cmath>
@@ -41,7 +42,7 @@ double constantValue(const std::vector<double>& values) {
 
 // What the title adds for such a quantity: its value, said once.
 QString constantNote(double constant) {
-    return std::isfinite(constant) ? tr(" (the same in every run: %1)").arg(QString::number(constant, 'g', 6)) : QString();
+    return std::isfinite(constant) ? tr(" (the same in every run: %1)").arg(QLocale().toString(constant, 'g', 6)) : QString();
 }
 
 double number(const std::string& text) {
@@ -83,7 +84,7 @@ QSharedPointer<QCPAxisTickerText> valueTicker(const std::vector<double>& values)
     auto ticker = QSharedPointer<QCPAxisTickerText>::create();
     const std::size_t stride = std::max<std::size_t>(1, (values.size() + 7) / 8);
     for (std::size_t i = 0; i < values.size(); i += stride)
-        ticker->addTick(static_cast<double>(i), QString::number(values[i], 'g', 6));  // 0.6, not 0.6000000000000001
+        ticker->addTick(static_cast<double>(i), QLocale().toString(values[i], 'g', 6));  // 0.6, not 0.6000000000000001; 0,6 in German
     return ticker;
 }
 
