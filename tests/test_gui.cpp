@@ -975,7 +975,7 @@ void TestGui::runPausesAtItsEnd() {
 
 void TestGui::spaceStaysAtTheEnd() {
     // At the run's end, Space (the Play / pause action, pressed to pause just as the end came)
-    // leaves the run there; Continue Past the End goes on, the Play button reading so; a Reset
+    // leaves the run there; Continue Past the End goes on, the Play button reading Continue; a Reset
     // then lands paused at the start, and an edit lands at t = 0.
     MainWindow w(options("case1"));
     w.show();
@@ -984,7 +984,14 @@ void TestGui::spaceStaysAtTheEnd() {
     QTRY_VERIFY_WITH_TIMEOUT(!w.lastSnapshot().running && w.lastSnapshot().t > 0, 30000);
     QCOMPARE(w.lastSnapshot().t, 10.0);
     auto* play = w.findChild<QPushButton*>("play");
-    QTRY_COMPARE(play->text(), QString("Continue Past the End"));
+    QTRY_COMPARE(play->text(), QString("Continue"));
+    QVERIFY2(play->toolTip().contains("Continue Past the End"), qPrintable(play->toolTip()));
+    // Its longer words fit the panel as it was laid out: no horizontal scroll bar comes with them.
+    auto* scroll = w.findChild<QDockWidget*>("controls")->findChild<QScrollArea*>();
+    QTest::qWait(100);
+    QVERIFY2(scroll->widget()->minimumSizeHint().width() <= scroll->viewport()->width(),
+             qPrintable(QString("the panel's rows need %1 px, %2 shown").arg(scroll->widget()->minimumSizeHint().width()).arg(scroll->viewport()->width())));
+    QVERIFY(!scroll->horizontalScrollBar()->isVisible());
     w.action("play-pause")->trigger();
     w.simulation()->post([wk = w.worker()] { wk->togglePlay(); });  // as a Space that arrives late
     QTest::qWait(400);

@@ -1460,6 +1460,10 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::MainWindow</name>
     <message>
+        <source>Continue</source>
+        <translation>Weiter</translation>
+    </message>
+    <message>
         <location filename="../ui/window/mainwindow.cpp" line="+83"/>
         <location line="+463"/>
         <source>as fast as possible</source>

@@ -56,6 +56,24 @@ namespace gyro::ui {
 
 namespace {
 
+// A button whose words change (Play, Pause, Continue) asks from the start for the
+// room of its widest: its row, and so the controls panel, keep their width at any font (a
+// longer text at the run's end brought the panel a horizontal scroll bar).
+class WidestTextButton final : public QPushButton {
+public:
+    WidestTextButton(const QString& text, QStringList others) : QPushButton(text), m_others(std::move(others)) {}
+    QSize sizeHint() const override {
+        QSize hint = QPushButton::sizeHint();
+        const int around = hint.width() - fontMetrics().horizontalAdvance(text());  // margins and frame
+        for (const QString& other : m_others) hint.setWidth(std::max(hint.width(), around + fontMetrics().horizontalAdvance(other)));
+        return hint;
+    }
+    QSize minimumSizeHint() const override { return sizeHint(); }
+
+private:
+    QStringList m_others;
+};
+
 struct SpeedChoice {
     const char* label;
     double factor;  // 0: as fast as possible
@@ -280,7 +298,10 @@ QWidget* MainWindow::buildControls() {
         buttons->addWidget(b);
         return b;
     };
-    m_playButton = button(tr("Play"), "play", "play-pause");
+    m_playButton = new WidestTextButton(tr("Play"), {tr("Pause"), tr("Continue")});
+    m_playButton->setObjectName("play");
+    m_playButton->setToolTip(buttonToolTip(windowAction("play-pause")));
+    buttons->addWidget(m_playButton);
     QPushButton* step = button(tr("Step"), "step", "step");
     step->setAutoRepeat(true);
     QPushButton* reset = button(tr("Reset"), "reset", "reset");
@@ -506,7 +527,8 @@ double MainWindow::frameTime(const Snapshot& s) const {
 
 void MainWindow::updateStatus(const Snapshot& s, double shownTime) {
     const bool atEnd = !s.running && !s.endNote.isEmpty();
-    m_playButton->setText(s.running ? tr("Pause") : atEnd ? actionText(windowAction("continue-past-end")) : tr("Play"));
+    // At the run's end it reads Continue, and says Continue Past the End (Ctrl+Space) as its tooltip.
+    m_playButton->setText(s.running ? tr("Pause") : atEnd ? tr("Continue") : tr("Play"));
     m_playButton->setToolTip(buttonToolTip(windowAction(atEnd ? "continue-past-end" : "play-pause")));
     const bool stopped = s.status == RunStatus::LiftOff || s.status == RunStatus::IntegratorFailure;
     m_playButton->setEnabled(!stopped);
