@@ -95,6 +95,16 @@ Simulation::~Simulation() = default;
 
 double Simulation::time() const { return m_stepper->time(); }
 double Simulation::previousStepTime() const { return m_stepper->previousTime(); }
+const State& Simulation::state() const { return m_stepper->state(); }
+
+void Simulation::resampleController() {
+    if (!m_context.sampled || m_status != RunStatus::Running) return;
+    const double t = time(), period = m_controller->samplePeriod();
+    const long long taken = m_nextControlSample - 1;
+    if (std::abs(static_cast<double>(taken) * period - t) > timeSlack(t)) return;
+    m_nextControlSample = taken;
+    restart(m_stepper->state(), t);
+}
 
 void Simulation::reset() {
     m_stepper = makeStepper(m_settings.integrator, m_settings.sampleInterval);

@@ -102,6 +102,14 @@ public:
 
     // The sample at time t of the last step (previousStepTime() <= t <= time()).
     Sample sampleAt(double t);
+    // The integrated state at time() (at a segment boundary: after its projection).
+    const State& state() const;
+
+    // A sampled controller samples again at the sample instant the run stands at (time() is one,
+    // and its sample was taken on reaching it), and the stepper restarts there: its law has learnt
+    // something from outside since (an environment's next action, decided after seeing this
+    // instant's state). Nothing happens between sample instants or for a continuous controller.
+    void resampleController();
 
     double time() const;
     double previousStepTime() const;
