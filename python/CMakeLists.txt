@@ -31,7 +31,8 @@ if(NOT GYRO_PYTHON OR NOT pybind11_FOUND)
   return()
 endif()
 
-pybind11_add_module(gyrosphere_python NO_EXTRAS module.cpp parameters.cpp result.cpp simulation.cpp sessions.cpp sweep.cpp)
+pybind11_add_module(gyrosphere_python NO_EXTRAS module.cpp parameters.cpp result.cpp simulation.cpp sessions.cpp sweep.cpp
+                    observation.cpp env.cpp)
 target_link_libraries(gyrosphere_python PRIVATE gyrosphere_app)
 set_target_properties(gyrosphere_python PROPERTIES OUTPUT_NAME gyrosphere LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python
                       AUTOMOC OFF)
@@ -66,4 +67,23 @@ if(BUILD_TESTING)
     set_tests_properties(python_module PROPERTIES TIMEOUT 600 LABELS fast ENVIRONMENT
       "PYTHONPATH=${CMAKE_BINARY_DIR}/python;GYROSPHERE_EXE=$<TARGET_FILE:gyrosphere>;PYTHONDONTWRITEBYTECODE=1")
   endif()
+  # The notebooks of examples/ executed as a lecturer's students would run them, so that they
+  # never rot; the executed copies go to the build tree.
+  execute_process(COMMAND ${GYRO_PYTHON} -c "import nbconvert, ipykernel, matplotlib" RESULT_VARIABLE noJupyter
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(noJupyter)
+    message(STATUS "nbconvert, ipykernel or matplotlib not found for ${GYRO_PYTHON}: the notebooks are not run "
+                   "(apt-get install jupyter-nbconvert python3-ipykernel python3-matplotlib)")
+  else()
+    add_test(NAME python_notebooks COMMAND ${GYRO_PYTHON} -m nbconvert --to notebook --execute
+             --ExecutePreprocessor.timeout=120 --output-dir ${CMAKE_CURRENT_BINARY_DIR}/notebooks
+             ${CMAKE_SOURCE_DIR}/examples/lab.ipynb ${CMAKE_SOURCE_DIR}/examples/controller.ipynb)
+    set_tests_properties(python_notebooks PROPERTIES TIMEOUT 300 LABELS fast ENVIRONMENT
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;PYDEVD_DISABLE_FILE_VALIDATION=1")
+  endif()
 endif()
+
+# `cmake --build build --target bench_python` prints the module's speed figures beside their
+# targets (python/bench/bench_python.py; not a test).
+add_custom_target(bench_python COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python
+                  ${GYRO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_python.py DEPENDS gyrosphere_python USES_TERMINAL)

@@ -3,6 +3,7 @@
 // function converts Python values to the program's own types and back.
 #pragma once
 
+#include "core/control/controller.h"
 #include "core/files/export.h"
 #include "core/files/presets.h"
 #include "core/physics/parameters.h"
@@ -32,6 +33,10 @@ struct Record {
     std::array<std::vector<double>, kCsvColumns> columns;
     std::string summaryJson;  // the headless --summary document of the run up to this record's end
     void add(const Sample& s);
+    // Room for n samples in every column, so that a run's samples go in without a reallocation.
+    void reserve(std::size_t n) {
+        for (auto& c : columns) c.reserve(n);
+    }
     std::size_t size() const { return columns[0].size(); }
 };
 
@@ -78,6 +83,23 @@ py::list dictsOf(const Rows& rows, Fill fill) {
     return out;
 }
 
+// Three torques (N m) from a Python value: a tuple or list of three numbers, or anything NumPy
+// makes three floats of. False, with no Python error left, for anything else.
+bool readTorque(PyObject* value, control::Vec3& out);
+
+// A sampled controller whose torque is set from outside (a constant, an environment's action):
+// sampled at every multiple of `period`, it holds what `torque` says then.
+class HeldTorque final : public control::Controller {
+public:
+    HeldTorque(const control::Vec3& torque, double period) : m_torque(torque), m_period(period) {}
+    double samplePeriod() const override { return m_period; }
+    control::Vec3 torque(const control::Observation&) const override { return m_torque; }
+
+private:
+    const control::Vec3& m_torque;  // N m, case frame
+    double m_period;                // s
+};
+
 py::object wrapRecord(Record record);  // a Result owning the record
 py::object jsonToPython(const std::string& json);
 
@@ -86,5 +108,6 @@ void bindResult(py::module_& m);
 void bindSimulation(py::module_& m);
 void bindSessions(py::module_& m);
 void bindSweeps(py::module_& m);
+void bindEnv(py::module_& m);
 
 }  // namespace gyro::python

@@ -1,5 +1,6 @@
 // The module gyrosphere: its manual page (help(gyrosphere)) and the program's errors as Python's.
 #include "bindings.h"
+#include "observation.h"
 
 #include "core/files/fileio.h"
 
@@ -54,4 +55,6 @@ the likely one. docs/user/python.md is the manual.)";
     bindSimulation(m);
     bindSessions(m);
     bindSweeps(m);
+    bindObservation(m);
+    bindEnv(m);
 }

@@ -1,6 +1,7 @@
 // Simulation for Python: the program's Simulation, run to times a script chooses, with live
 // changes recorded as a session's timeline, and controllers written in Python.
 #include "bindings.h"
+#include "observation.h"
 
 #include "app/cli/runsummary.h"
 #include "core/files/presets.h"
@@ -20,28 +21,6 @@
 namespace gyro::python {
 
 namespace {
-
-py::array_t<double> arrayOf(const double* data, std::vector<py::ssize_t> shape) {
-    py::array_t<double> a(shape);
-    std::copy(data, data + a.size(), a.mutable_data());
-    return a;
-}
-
-// What a controller senses, by the Observation's names (core/control/controller.h).
-py::dict observationDict(const control::Observation& o) {
-    py::dict d;
-    d["t"] = o.t;
-    d["shell_attitude"] = arrayOf(o.shellAttitude.data(), {4});
-    d["case_attitude"] = arrayOf(o.caseAttitude.data(), {4});
-    const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> frame = o.caseFrame;
-    d["case_frame"] = arrayOf(frame.data(), {3, 3});
-    d["position"] = arrayOf(o.position.data(), {3});
-    d["velocity"] = arrayOf(o.velocity.data(), {3});
-    d["shell_rate"] = arrayOf(o.shellRate.data(), {3});
-    d["case_rate"] = arrayOf(o.caseRate.data(), {3});
-    d["gyro_spin_rate"] = o.gyroSpinRate;
-    return d;
-}
 
 class PythonSimulation;
 
@@ -78,6 +57,8 @@ public:
                                   " s, and goes on to a later time");
         validate(m_run.settings, t);
         Record record;
+        // The samples to come (a run that stops early takes fewer); past a million the columns grow.
+        record.reserve(static_cast<std::size_t>(std::min(1e6, (t - m_time) / m_run.settings.sampleInterval)) + 2);
         const auto start = std::chrono::steady_clock::now();
         run([&](const Simulation::SampleSink& sink) { m_sim->advanceLanding(t, sink); }, record);
         m_time = t;
@@ -116,16 +97,25 @@ public:
 
     void setController(const py::object& fn, double rate) {
         usable();
+        if (!fn.is_none() && !(std::isfinite(rate) && rate > 0 && rate <= 1e6))
+            throw py::value_error("rate = " + formatNumber(rate) + " is out of range (allowed: a number in (0, 1e6] Hz)");
+        const double period = 1.0 / rate;
         if (fn.is_none()) {
             m_controller = py::none();
             callPython([&] { m_sim->useController({}); });
-        } else {
-            if (!PyCallable_Check(fn.ptr())) throw py::type_error("the controller is a function fn(t, obs) -> three torques");
-            if (!(std::isfinite(rate) && rate > 0 && rate <= 1e6))
-                throw py::value_error("rate = " + formatNumber(rate) + " is out of range (allowed: a number in (0, 1e6] Hz)");
+        } else if (PyCallable_Check(fn.ptr())) {
             m_controller = fn;
-            const double period = 1.0 / rate;
+            m_observation.emplace();
             callPython([&] { m_sim->useController([this, period] { return std::make_unique<PythonController>(*this, period); }); });
+        } else {
+            // Three numbers: a constant torque, held by a controller of the program's own.
+            if (!readTorque(fn.ptr(), m_constantTorque))
+                throw py::type_error("the controller is a function fn(t, obs) -> three torques, or three torques (N m, case "
+                                     "frame) held constant; not " + py::repr(fn).cast<std::string>());
+            if (!m_constantTorque.allFinite())
+                throw py::value_error("the constant torque " + py::repr(fn).cast<std::string>() + " is not finite");
+            m_controller = fn;
+            callPython([&] { m_sim->useController([this, period] { return std::make_unique<HeldTorque>(m_constantTorque, period); }); });
         }
         // The run starts again from t = 0 under the new law, with the set in force now.
         m_run.start = m_sim->parameters();
@@ -157,6 +147,7 @@ public:
     // The Python error the run stopped on; the controller and the sink set it.
     void raisedInRun(py::error_already_set error) { m_pending.emplace(std::move(error)); }
     const py::object& controller() const { return m_controller; }
+    ObservationObject& observation() { return *m_observation; }
 
 private:
     void usable() const {
@@ -210,7 +201,9 @@ private:
     Session m_run;                       // where the run started and every change since: session()
     std::optional<app::RunMeter> m_meter;  // the run's statistics since t = 0
     double m_time = 0;                   // s: the time the run was advanced to
-    py::object m_controller = py::none();
+    py::object m_controller = py::none();  // the function, the constant torque, or None
+    std::optional<ObservationObject> m_observation;  // what a Python controller is called with
+    Vec3 m_constantTorque = Vec3::Zero();  // N m, case frame: a constant controller's torque
     std::optional<py::error_already_set> m_pending;
     std::string m_broken;                // why the run cannot go on; "" while it can
     bool m_busy = false;                 // a call runs it (the GIL may be released meanwhile)
@@ -219,15 +212,21 @@ private:
 Vec3 PythonController::sample(const control::Observation& o) {
     py::gil_scoped_acquire gil;
     try {
-        const py::object out = m_owner.controller()(o.t, observationDict(o));
-        const auto tau = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(out);
-        if (!tau || tau.size() != 3) {
+        ObservationObject& obs = m_owner.observation();
+        PyObject* args[] = {nullptr, nullptr, nullptr};
+        args[2] = obs.update(o);
+        args[1] = obs.time();
+        // args[0] is scratch space the callee may use (PY_VECTORCALL_ARGUMENTS_OFFSET).
+        const py::object out = py::reinterpret_steal<py::object>(
+            PyObject_Vectorcall(m_owner.controller().ptr(), args + 1, 2 | PY_VECTORCALL_ARGUMENTS_OFFSET, nullptr));
+        if (!out) throw py::error_already_set();
+        Vec3 v;
+        if (!readTorque(out.ptr(), v)) {
             PyErr_SetString(PyExc_TypeError, ("the controller returned " + py::repr(out).cast<std::string>() +
                                               " at t = " + formatNumber(o.t) +
                                               " s; it returns three motor torques (N m, case frame)").c_str());
             throw py::error_already_set();
         }
-        const Vec3 v(tau.data()[0], tau.data()[1], tau.data()[2]);
         if (!v.allFinite()) {
             PyErr_SetString(PyExc_ValueError, ("the controller returned a torque that is not finite at t = " +
                                                formatNumber(o.t) + " s: " + py::repr(out).cast<std::string>()).c_str());
@@ -243,8 +242,46 @@ Vec3 PythonController::sample(const control::Observation& o) {
 
 }  // namespace
 
+bool readTorque(PyObject* value, control::Vec3& out) {
+    if (PyTuple_Check(value) || PyList_Check(value)) {
+        if (PySequence_Fast_GET_SIZE(value) != 3) return false;
+        PyObject** items = PySequence_Fast_ITEMS(value);
+        for (int i = 0; i < 3; ++i) {
+            out[i] = PyFloat_AsDouble(items[i]);
+            if (out[i] == -1.0 && PyErr_Occurred()) {
+                PyErr_Clear();
+                return false;
+            }
+        }
+        return true;
+    }
+    const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
+    if (!a || a.size() != 3) {
+        PyErr_Clear();
+        return false;
+    }
+    out = control::Vec3(a.data()[0], a.data()[1], a.data()[2]);
+    return true;
+}
+
 void bindSimulation(py::module_& m) {
     const SimulationSettings defaults;
+    m.def("_cpp_run_seconds", [defaults](const ParameterSet& params, double duration, const std::string& stepper, double rtol,
+                                 double atol, double sampleDt) {
+              const SimulationSettings settings = runSettings(stepper, rtol, atol, defaults.integrator.dt, sampleDt);
+              validate(params.values);
+              py::gil_scoped_release released;
+              const auto start = std::chrono::steady_clock::now();
+              Simulation sim(params.values, settings);
+              long samples = 0;
+              sim.advanceTo(duration, [&](const Sample&) { ++samples; });
+              return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          },
+          py::arg("params"), py::arg("duration"), py::arg("stepper") = stepperName(defaults.integrator.stepper),
+          py::arg("rtol") = defaults.integrator.rtol, py::arg("atol") = defaults.integrator.atol,
+          py::arg("sample_dt") = defaults.sampleInterval,
+          "For the bench: wall seconds of the same run in C++ in this process (the samples counted, not kept), "
+          "as bench/bench.cpp times the reference cases.");
     py::class_<PythonSimulation>(m, "Simulation", R"(One run of the robot, advanced to the times a script chooses.
 
     sim = gyrosphere.Simulation(gyrosphere.preset("case2"))
@@ -279,13 +316,16 @@ and the whole set's (ValueError with the program's message), recorded in the ses
         .def("set_controller", &PythonSimulation::setController, py::arg("fn"), py::arg("rate") = 200.0,
              R"(Drives the motor by fn(t, obs) -> (tau_x, tau_y, tau_z), N m in the case frame a^(2), called
 `rate` times a second (Hz) with the torque held in between: every sample instant is a boundary
-of the integration's segments, so the run stays exact. obs is a dict of what the robot senses
+of the integration's segments, so the run stays exact. obs is a gyrosphere.Observation, a dict
+whose keys are also attributes (obs.position is obs["position"]), of what the robot senses
 (core/control/controller.h's Observation): t (s), shell_attitude and case_attitude (Euler
 parameters, scalar first), case_frame (3x3, case-frame components to inertial ones), position
-(m), velocity (m/s), shell_rate and case_rate (rad/s, inertial), gyro_spin_rate (rad/s). The
-model clips the torque like any controller's. An exception in fn stops the run and is raised
-again with its traceback. The run starts again from t = 0; fn None gives the motor back to
-the parameters' controller.)")
+(m), velocity (m/s), shell_rate and case_rate (rad/s, inertial), gyro_spin_rate (rad/s). It is
+one object updated in place at every call, its arrays read-only: copy what you keep. fn may
+also be three numbers: a constant torque held by the program's own sampled controller (what a
+Python function returning them does, without the call). The model clips the torque like any
+controller's. An exception in fn stops the run and is raised again with its traceback. The run
+starts again from t = 0; fn None gives the motor back to the parameters' controller.)")
         .def("session", &PythonSimulation::session,
              "The session of the run so far: start, settings, duration (sim.time) and every change; replay() or the command line reproduces it to the bit.")
         .def_property_readonly("state", &PythonSimulation::state, "The state at sim.time: a dict of the CSV's columns.")

@@ -1,0 +1,55 @@
+// What a controller senses (core/control/controller.h's Observation) as Python sees it: one table
+// of its fields, written into a flat buffer, and gyrosphere.Observation, a dict whose keys are
+// also its attributes, made once and updated in place at every call of a controller.
+#pragma once
+
+#include "core/control/controller.h"
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <array>
+
+namespace gyro::python {
+
+namespace py = pybind11;
+
+// One field of the observation: its name (the key and attribute), its values in the flat buffer
+// and their shape, unit, meaning and bound (|value| <= bound: a run stops beyond the rates and
+// speeds it can give a meaning, core/physics/simulation.cpp; INFINITY: none).
+struct ObservationField {
+    const char* name;
+    int offset;  // first value in the buffer
+    int size;
+    int rows;    // 3 for the 3x3 case frame (row-major), else 1
+    const char* unit;
+    const char* meaning;
+    double bound;
+};
+
+// In the order of the flat buffer; gyro_spin_rate last.
+const std::array<ObservationField, 8>& observationFields();
+constexpr int kObservationValues = 30;
+
+// The fields of o in observationFields()'s order (kObservationValues numbers).
+void writeObservation(const control::Observation& o, double* out);
+
+// The Observation a Python controller is called with, made once (GIL held) and updated in place:
+// its arrays are read-only views of one buffer, so that a call makes no Python object but the
+// two floats t and gyro_spin_rate.
+class ObservationObject {
+public:
+    ObservationObject();
+    // GIL held: o's values written in. Returns the object; time() is its t as a Python float.
+    PyObject* update(const control::Observation& o);
+    PyObject* time() const { return m_time.ptr(); }
+
+private:
+    py::object m_obs;
+    py::array_t<double> m_buffer;
+    py::object m_time;
+};
+
+void bindObservation(py::module_& m);
+
+}  // namespace gyro::python
