@@ -10,7 +10,8 @@ GYRO_PACKAGES=(cmake g++ make python3 qt6-base-dev qt6-3d-dev qt6-svg-dev libqcu
                desktop-file-utils appstream dpkg-dev groff-base locales
                qt6-l10n-tools qt6-translations-l10n x11-utils ffmpeg parallel
                openbox xdotool
-               pybind11-dev python3-dev python3-numpy python3-pytest)
+               pybind11-dev python3-dev python3-numpy python3-pytest
+               jupyter-nbconvert python3-ipykernel python3-matplotlib)
 # The locale test writes files under a locale with decimal commas.
 GYRO_TEST_LOCALE=de_DE
 
