@@ -133,6 +133,11 @@ def check_python_module(root, label):
            f"{label}: the installed Python module imports and runs ({out.stdout.strip()} {out.stderr.strip()[-300:] if out.returncode else ''})")
     expect(loaded and all(l.startswith(private) for l in loaded),
            f"{label}: the Python module loads the installed lib/gyrosphere libraries {loaded}")
+    # The README's and python.md's first line, as a user types it.
+    out = run([python, "-c", "import gyrosphere; print(gyrosphere.preset('case1'))"], env=dict(os.environ, PYTHONPATH=folder),
+              cwd=root)
+    expect(out.returncode == 0 and out.stdout.startswith("Parameters(preset 'case1'):") and "theta_dot0 = " in out.stdout,
+           f"{label}: print(gyrosphere.preset('case1')) from the installed module ({out.stdout[:80]} {out.stderr.strip()[-300:]})")
 
 
 def main():
