@@ -13,6 +13,7 @@
 
 #include <array>
 #include <chrono>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,16 +28,59 @@ struct ParameterSet {
     std::string presetName = "case2";
 };
 
+// Where the columns of a long record live: one mapping from the system for all of them, advised
+// for huge pages, so that a run's few megabytes of samples cost a few page faults instead of
+// hundreds, and giving them back one unmapping instead of the heap's trimming (on a virtual
+// machine each of those is dear). Columns take their room from it in turn.
+class ColumnBlock {
+public:
+    explicit ColumnBlock(std::size_t bytes);
+    ~ColumnBlock();
+    ColumnBlock(const ColumnBlock&) = delete;
+    ColumnBlock& operator=(const ColumnBlock&) = delete;
+    double* take(std::size_t n);  // room for n numbers; nullptr when the block is full
+    bool holds(const double* p) const { return m_base != nullptr && p >= m_base && p < m_base + m_capacity; }
+
+private:
+    double* m_base = nullptr;
+    std::size_t m_capacity = 0, m_used = 0;  // numbers
+    void* m_mapping = nullptr;
+    std::size_t m_mappingBytes = 0;
+};
+
+// A column's allocator: from its record's block while there is room, else from the heap.
+template <class T>
+struct BlockAllocator {
+    using value_type = T;
+    using propagate_on_container_move_assignment = std::true_type;
+    std::shared_ptr<ColumnBlock> block;
+    BlockAllocator() = default;
+    explicit BlockAllocator(std::shared_ptr<ColumnBlock> b) : block(std::move(b)) {}
+    template <class U>
+    BlockAllocator(const BlockAllocator<U>& o) : block(o.block) {}
+    T* allocate(std::size_t n) {
+        if (block)
+            if (double* p = block->take(n)) return p;
+        return std::allocator<T>().allocate(n);
+    }
+    void deallocate(T* p, std::size_t n) {
+        if (block && block->holds(p)) return;  // the block goes with its last column
+        std::allocator<T>().deallocate(p, n);
+    }
+    bool operator==(const BlockAllocator& o) const { return block == o.block; }
+    bool operator!=(const BlockAllocator& o) const { return block != o.block; }
+};
+using Column = std::vector<double, BlockAllocator<double>>;
+
 // The samples of one run (or of one part of it), column by column in the order of the CSV's
 // table (core/files/export.h): the NumPy arrays a Result gives view these buffers.
 struct Record {
-    std::array<std::vector<double>, kCsvColumns> columns;
+    std::array<Column, kCsvColumns> columns;
     std::string summaryJson;  // the headless --summary document of the run up to this record's end
     void add(const Sample& s);
-    // Room for n samples in every column, so that a run's samples go in without a reallocation.
-    void reserve(std::size_t n) {
-        for (auto& c : columns) c.reserve(n);
-    }
+    // Room for n samples in every column, so that a run's samples go in without a reallocation
+    // (on an empty record; past a megabyte in one block).
+    void reserve(std::size_t n);
     std::size_t size() const { return columns[0].size(); }
 };
 

@@ -36,6 +36,8 @@ table, presets, simulation, sessions and sweeps; no physics lives in the binding
     s = sim.session(); s.save("run.json")   # gyrosphere --headless --session run.json replays it
     gyrosphere.replay(gyrosphere.load_session("run.json"))
     gyrosphere.sweep({"K1": [0.5, 1, 2]}, preset="case2", duration=2, out_dir="sweep")
+    sim.set_controller(lambda t, obs: (0.0, 0.1, 0.0), rate=200)  # a controller in Python
+    env = gyrosphere.Env(task="goal")       # the goal task step by step: reset(seed), step(action)
 
 Units are SI; frames are those of docs/MODEL.md (the parameter table says each row's). A
 refused value raises ValueError with the command line's message, an unknown name KeyError with

@@ -7,6 +7,10 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <sys/mman.h>
+
+#include <cstdint>
+
 namespace gyro::python {
 
 namespace {
@@ -21,7 +25,7 @@ std::size_t columnIndex(const std::string& name) {
 }
 
 // A read-only array over one column; `owner` (the Result) is its base and keeps the buffer alive.
-py::array columnArray(const py::object& owner, const std::vector<double>& column) {
+py::array columnArray(const py::object& owner, const Column& column) {
     py::array a(py::dtype::of<double>(), {column.size()}, {sizeof(double)}, column.data(), owner);
     py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
     return a;
@@ -33,6 +37,39 @@ py::object summaryEntry(const Record& r, const char* key) {
 }
 
 }  // namespace
+
+ColumnBlock::ColumnBlock(std::size_t bytes) {
+    // Aligned to a huge page, so that the kernel can back it with huge pages where it has them.
+    constexpr std::size_t kHuge = 2u << 20;
+    const std::size_t size = (bytes + kHuge - 1) / kHuge * kHuge;
+    void* p = mmap(nullptr, size + kHuge, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) return;  // every column then takes the heap's memory
+    m_mapping = p;
+    m_mappingBytes = size + kHuge;
+    const auto start = (reinterpret_cast<std::uintptr_t>(p) + kHuge - 1) / kHuge * kHuge;
+    m_base = reinterpret_cast<double*>(start);
+    m_capacity = size / sizeof(double);
+    madvise(m_base, size, MADV_HUGEPAGE);
+}
+
+ColumnBlock::~ColumnBlock() {
+    if (m_mapping) munmap(m_mapping, m_mappingBytes);
+}
+
+double* ColumnBlock::take(std::size_t n) {
+    if (m_base == nullptr || n > m_capacity - m_used) return nullptr;
+    double* p = m_base + m_used;
+    m_used += n;
+    return p;
+}
+
+void Record::reserve(std::size_t n) {
+    if (n * kCsvColumns * sizeof(double) >= (1u << 20)) {
+        const auto block = std::make_shared<ColumnBlock>(n * kCsvColumns * sizeof(double));
+        for (auto& c : columns) c = Column(BlockAllocator<double>(block));
+    }
+    for (auto& c : columns) c.reserve(n);
+}
 
 void Record::add(const Sample& s) {
     const CsvRow row = csvRow(s);

@@ -109,6 +109,6 @@ def test_a_reset_row_cannot_change_while_running():
 def test_help_reads_as_a_manual():
     assert "docs/user/python.md" in gyrosphere.__doc__
     for item in ("preset", "presets", "parameter_table", "Simulation", "Result", "Session", "load_session", "replay",
-                 "sweep", "read_sweep", "Parameters"):
+                 "sweep", "read_sweep", "Parameters", "Env", "Box", "Observation"):
         doc = getattr(gyrosphere, item).__doc__
         assert doc and len(doc) > 60, item
