@@ -5,6 +5,7 @@
 #include "bindings.h"
 #include "observation.h"
 
+#include "app/cli/draws.h"
 #include "core/physics/model.h"
 #include "core/physics/simulation.h"
 
@@ -20,25 +21,15 @@ namespace gyro::python {
 
 namespace {
 
-// splitmix64: every draw fixed by the seed, on every machine (the sweep's random plans draw so).
-class Draws {
+// The program's own generator (the random plans' draws), and the draws a Box samples from it.
+class Draws : public app::Draws {
 public:
-    explicit Draws(std::uint64_t seed = 0) : m_state(seed) {}
-    std::uint64_t next() {
-        std::uint64_t z = (m_state += 0x9e3779b97f4a7c15ULL);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-        return z ^ (z >> 31);
-    }
-    double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // in [0, 1)
+    using app::Draws::Draws;
     double normal() {  // Box-Muller: one standard normal draw from two uniform ones
         const double u = 1.0 - uniform(), v = uniform();
         return std::sqrt(-2.0 * std::log(u)) * std::cos(2 * M_PI * v);
     }
     double exponential() { return -std::log(1.0 - uniform()); }
-
-private:
-    std::uint64_t m_state;
 };
 
 std::uint64_t seedOf(const py::object& seed) {

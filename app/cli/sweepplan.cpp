@@ -1,5 +1,7 @@
 #include "sweepplan.h"
 
+#include "draws.h"
+
 #include "core/files/sessionfile.h"
 
 #include <QJsonArray>
@@ -31,22 +33,6 @@ void validateRuns(const SweepPlan& plan, const char* option) {
 Vec3 vectorParameter(const Parameters& p, const std::string& name) {
     return p.*std::get<Vec3 Parameters::*>(findParameter(name)->field);
 }
-
-// splitmix64: a small generator whose every output is fixed by the seed, on every machine.
-class Draws {
-public:
-    explicit Draws(std::uint64_t seed) : m_state(seed) {}
-    double uniform() {  // in [0, 1), 53 random bits
-        std::uint64_t z = (m_state += 0x9e3779b97f4a7c15ULL);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-        z ^= z >> 31;
-        return static_cast<double>(z >> 11) * 0x1.0p-53;
-    }
-
-private:
-    std::uint64_t m_state;
-};
 
 }  // namespace
 
