@@ -37,6 +37,9 @@ set_target_properties(gyrosphere_python PROPERTIES OUTPUT_NAME gyrosphere LIBRAR
                       AUTOMOC OFF)
 # Python's headers name a member `slots`, one of Qt's keywords.
 target_compile_definitions(gyrosphere_python PRIVATE QT_NO_KEYWORDS)
+# pybind11's headers are most of each file's 9 s compile: parsed once for the module.
+target_precompile_headers(gyrosphere_python PRIVATE <pybind11/pybind11.h> <pybind11/numpy.h> <pybind11/stl.h>
+  <Eigen/Core> <Eigen/Geometry>)
 # The static command-line library is linked into a shared module.
 set_target_properties(gyrosphere_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

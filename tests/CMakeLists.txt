@@ -10,11 +10,41 @@ endif()
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
+# The test executables parse the same large headers (QtTest, QtWidgets, QCustomPlot, Eigen): about 10 s of a test's 10-11 s compile. They share precompiled headers, one for each set
+# of libraries a test links (a precompiled header holds only under the definitions it was made
+# with), each made once by a small donor target. -Winvalid-pch says when one is not taken.
+set(GYRO_TEST_PCH_HEADERS <QtTest> <algorithm> <cmath> <map> <random> <string> <vector>)
+set(GYRO_TEST_PCH_CORE_HEADERS ${GYRO_TEST_PCH_HEADERS} <Eigen/Core> <Eigen/Geometry>)
+set(GYRO_TEST_PCH_WINDOW_HEADERS ${GYRO_TEST_PCH_CORE_HEADERS} <QtWidgets> <qcustomplot.h>)
+function(gyro_test_pch name)
+  string(MAKE_C_IDENTIFIER "${ARGN}" libraries)
+  set(donor gyro_test_pch_${libraries})
+  if(NOT TARGET ${donor})
+    add_library(${donor} OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/pch_donor.cpp)
+    target_link_libraries(${donor} PRIVATE ${ARGN} Qt6::Test)
+    target_include_directories(${donor} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    if("gyrosphere_ui" IN_LIST ARGN)
+      target_precompile_headers(${donor} PRIVATE ${GYRO_TEST_PCH_WINDOW_HEADERS})
+    elseif("${ARGN}" MATCHES "gyrosphere_")
+      target_precompile_headers(${donor} PRIVATE ${GYRO_TEST_PCH_CORE_HEADERS})
+    else()
+      target_precompile_headers(${donor} PRIVATE ${GYRO_TEST_PCH_HEADERS})
+    endif()
+  endif()
+  target_precompile_headers(${name} REUSE_FROM ${donor})
+  target_compile_options(${name} PRIVATE -Winvalid-pch)
+  # A test includes its moc output itself; the generated file left to AUTOMOC is empty, and loading
+  # the header for it would cost 1-2 s.
+  set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/${name}_autogen/mocs_compilation.cpp
+    TARGET_DIRECTORY ${name} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+endfunction()
+
 # One QtTest executable per concept; all run on the offscreen platform.
 function(gyro_add_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${ARGN} Qt6::Test)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gyro_test_pch(${name} ${ARGN})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "${GYRO_TEST_ENVIRONMENT}" TIMEOUT ${GYRO_TEST_TIMEOUT})
 endfunction()
@@ -118,6 +148,7 @@ function(gyro_add_window_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE gyrosphere_ui Qt6::Test)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gyro_test_pch(${name} gyrosphere_ui)
   target_compile_definitions(${name} PRIVATE GYROSPHERE_EXE="$<TARGET_FILE:gyrosphere>")
   add_dependencies(${name} gyrosphere)
   add_test(NAME ${name} COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" $<TARGET_FILE:${name}>)

@@ -115,7 +115,7 @@ QString standIn(const QTemporaryDir& dir, const QString& body) {
 std::string freeDisplay() {
     for (int n = 55; n < 200; ++n)
         if (!QFile::exists(QString("/tmp/.X11-unix/X%1").arg(n)) && !QFile::exists(QString("/tmp/.X%1-lock").arg(n)))
-            return ":" + std::to_string(n);
+            return QString(":%1").arg(n).toStdString();
     return ":199";
 }
 

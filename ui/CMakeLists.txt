@@ -5,10 +5,19 @@ add_library(gyrosphere_ui_qt INTERFACE)  # what every part of the window is buil
 target_link_libraries(gyrosphere_ui_qt INTERFACE gyrosphere_files Qt6::Widgets Qt6::Svg Qt6::OpenGL Qt6::3DCore
   Qt6::3DRender Qt6::3DExtras Qt6::3DInput Qt6::3DLogic QCustomPlotQt6::QCustomPlotQt6)
 
+# The headers nearly every part of the window parses: Qt Widgets, QCustomPlot's one header of
+# 7,000 lines over them, and Eigen. Parsed once for the whole window, in this precompiled
+# header that every part takes (5-6 s of a window file's 8-9 s compile otherwise).
+add_library(gyrosphere_ui_pch OBJECT pch.cpp)
+set_target_properties(gyrosphere_ui_pch PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(gyrosphere_ui_pch PRIVATE gyrosphere_ui_qt)
+target_precompile_headers(gyrosphere_ui_pch PRIVATE <QtWidgets> <qcustomplot.h> <Eigen/Core> <Eigen/Geometry>
+  <functional> <map> <memory> <optional> <string> <vector>)
+
 # gyro_add_ui_part(NAME SOURCES... USES PARTS...): the folder's object library gyrosphere_ui_NAME,
 # built with what the window needs and the headers of the parts it uses.
 function(gyro_add_ui_part name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "USES;PRECOMPILE")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "USES")
   add_library(gyrosphere_ui_${name} OBJECT ${arg_UNPARSED_ARGUMENTS})
   set_target_properties(gyrosphere_ui_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)  # in the window's library
   target_link_libraries(gyrosphere_ui_${name} PUBLIC gyrosphere_ui_qt)
@@ -16,10 +25,8 @@ function(gyro_add_ui_part name)
     target_link_libraries(gyrosphere_ui_${name} PUBLIC gyrosphere_ui_${part})
   endforeach()
   gyro_expose_headers(gyrosphere_ui_${name})
-  # QCustomPlot's one header is 7,000 lines over most of Qt Widgets: parsed once a part.
-  if(arg_PRECOMPILE)
-    target_precompile_headers(gyrosphere_ui_${name} PRIVATE ${arg_PRECOMPILE})
-  endif()
+  target_precompile_headers(gyrosphere_ui_${name} REUSE_FROM gyrosphere_ui_pch)
+  target_compile_options(gyrosphere_ui_${name} PRIVATE -Winvalid-pch)
 endfunction()
 
 set(GYRO_UI_PARTS simulation widgets scene timeline plots recording window)

@@ -1,0 +1,1 @@
+// Compiles the window's shared precompiled header (ui/CMakeLists.txt); it has no code of its own.
