@@ -4,7 +4,7 @@
 <context>
     <name>About</name>
     <message>
-        <location filename="../ui/widgets/aboutdialog.cpp" line="+25"/>
+        <location filename="../ui/widgets/aboutdialog.cpp" line="+26"/>
         <source>built into the program (not installed)</source>
         <translation>im Programm eingebaut (nicht installiert)</translation>
     </message>
@@ -517,7 +517,7 @@
         <translation>Geschwindigkeitsregelung ohne Sollwert: Steuern Sie die Kugel selbst und sehen Sie, wie die Kreiselachse kippt und nutiert, während der Antrieb ihren Drehimpuls borgt.</translation>
     </message>
     <message>
-        <location filename="../core/files/presets.cpp" line="+19"/>
+        <location line="+1"/>
         <source>Case 3&apos;s robot sent to a goal</source>
         <translation>Der Roboter von Fall 3 fährt ein Ziel an</translation>
     </message>
@@ -624,7 +624,7 @@
 <context>
     <name>gyro::ui</name>
     <message>
-        <location filename="../ui/plots/sweepfigures.cpp" line="+44"/>
+        <location filename="../ui/plots/sweepfigures.cpp" line="+45"/>
         <source> (the same in every run: %1)</source>
         <translation> (in jedem Lauf gleich: %1)</translation>
     </message>
@@ -1460,17 +1460,19 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::MainWindow</name>
     <message>
+        <location filename="../ui/window/mainwindow.cpp" line="+301"/>
+        <location line="+230"/>
         <source>Continue</source>
         <translation>Weiter</translation>
     </message>
     <message>
-        <location filename="../ui/window/mainwindow.cpp" line="+83"/>
-        <location line="+463"/>
+        <location line="-448"/>
+        <location line="+464"/>
         <source>as fast as possible</source>
         <translation>so schnell wie möglich</translation>
     </message>
     <message>
-        <location line="-455"/>
+        <location line="-456"/>
         <source>gyrosphere: a gyro-driven spherical robot</source>
         <translation>gyrosphere: ein kreiselgetriebener Kugelroboter</translation>
     </message>
@@ -1526,12 +1528,12 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
     </message>
     <message>
         <location line="+11"/>
-        <location line="+229"/>
+        <location line="+230"/>
         <source>Play</source>
         <translation>Abspielen</translation>
     </message>
     <message>
-        <location line="-225"/>
+        <location line="-226"/>
         <source>Step</source>
         <translation>Schritt</translation>
     </message>
@@ -1592,7 +1594,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
     </message>
     <message>
         <location line="-129"/>
-        <location line="+229"/>
+        <location line="+230"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>

@@ -8,17 +8,11 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 
 namespace gyro {
 
 namespace {
-
-// The texts of the presets shipped after ui/widgets/translation.cpp's list of them (kPresetTexts),
-// for lupdate; the window translates every preset's title and what to look for (context "Presets").
-[[maybe_unused]] const char* const kLaterPresetTexts[] = {
-    QT_TRANSLATE_NOOP("Presets", "Case 3's robot sent to a goal"),
-    QT_TRANSLATE_NOOP("Presets", "The goal controller drives Case 3's robot to (1, 0.5) m and holds it there. Gravity on the offset mass centres still tilts the gyro, but the controller damps its precession, so the tilt grows to the hanging 1.13 rad, where the mass centre is straight below the centre, and stops there; the robot is within 5 mm of the goal by 30 s and stays, at under 1 mm/s."),
-};
 
 // Reads every parameter-set file of a folder; a file with a preset's name replaces it, others
 // are added. A bad file is reported and passed over: it never takes the program down.
@@ -37,7 +31,17 @@ void readPresetFolder(const QDir& dir, std::vector<Preset>& out) {
 
 }  // namespace
 
+namespace {
+std::optional<QString>& namedPresetFolder() {
+    static std::optional<QString> folder;
+    return folder;
+}
+}  // namespace
+
+void setInstalledPresetFolder(const QString& folder) { namedPresetFolder() = folder; }
+
 QString installedPresetFolder() {
+    if (namedPresetFolder()) return *namedPresetFolder();
     // The executable's own path, without needing an application object (headless runs have none).
     const QFileInfo exe(QFileInfo(QStringLiteral("/proc/self/exe")).canonicalFilePath());
     return QDir::cleanPath(exe.absolutePath() + QStringLiteral("/../share/gyrosphere/presets"));
@@ -49,8 +53,8 @@ const std::vector<Preset>& presets() {
     static const std::vector<Preset> list = [] {
         std::vector<Preset> out;
         readPresetFolder(QDir(QStringLiteral(":/presets")), out);
-        const QDir installed(installedPresetFolder());
-        if (installed.exists()) readPresetFolder(installed, out);
+        const QString folder = installedPresetFolder();
+        if (!folder.isEmpty() && QDir(folder).exists()) readPresetFolder(QDir(folder), out);
         return out;
     }();
     return list;

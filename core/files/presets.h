@@ -21,8 +21,13 @@ struct Preset {
 
 // The compiled-in presets, then those of installedPresetFolder() (same name: the file wins).
 const std::vector<Preset>& presets();
-// PREFIX/share/gyrosphere/presets beside the running executable's PREFIX/bin.
+// PREFIX/share/gyrosphere/presets beside the running executable's PREFIX/bin, or the folder a
+// library loaded by another program (the Python module in python3) named for itself with
+// setInstalledPresetFolder(); empty when there is none.
 QString installedPresetFolder();
+// Takes the place of the executable's folder; called before the first presets(). An empty folder:
+// the compiled-in presets only.
+void setInstalledPresetFolder(const QString& folder);
 const Preset* findPreset(const std::string& name);
 Parameters presetParameters(const Preset& preset);
 

@@ -20,8 +20,9 @@ QString folderRow(const QString& what, const QString& path) {
 
 QString aboutText() {
     const QString userSets = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/parameter-sets");
-    const QString presets = QDir(installedPresetFolder()).exists()
-                                ? installedPresetFolder()
+    const QString installed = installedPresetFolder();
+    const QString presets = !installed.isEmpty() && QDir(installed).exists()
+                                ? installed
                                 : QCoreApplication::translate("About", "built into the program (not installed)");
     return QCoreApplication::translate("About",
                "<h3>gyrosphere %1</h3>"

@@ -19,6 +19,8 @@ namespace {
     QT_TRANSLATE_NOOP("Presets", "Gravity on the offset mass centres precesses the gyro like a spinning top: the tilt keeps growing and the shell cannot come to rest."),
     QT_TRANSLATE_NOOP("Presets", "Free play"),
     QT_TRANSLATE_NOOP("Presets", "Velocity feedback with no set-point: steer the sphere yourself and watch the gyro axis tilt and nutate as the drive borrows its angular momentum."),
+    QT_TRANSLATE_NOOP("Presets", "Case 3's robot sent to a goal"),
+    QT_TRANSLATE_NOOP("Presets", "The goal controller drives Case 3's robot to (1, 0.5) m and holds it there. Gravity on the offset mass centres still tilts the gyro, but the controller damps its precession, so the tilt grows to the hanging 1.13 rad, where the mass centre is straight below the centre, and stops there; the robot is within 5 mm of the goal by 30 s and stays, at under 1 mm/s."),
 };
 
 }  // namespace
