@@ -52,6 +52,8 @@ set(GYRO_INSTALL_PYTHONDIR ${GYRO_PYTHON_DIR_DEFAULT} CACHE STRING "Where the Py
 file(RELATIVE_PATH GYRO_PYTHON_TO_LIB /${GYRO_INSTALL_PYTHONDIR} /${GYRO_INSTALL_PRIVATE_LIBDIR})
 set_target_properties(gyrosphere_python PROPERTIES INSTALL_RPATH "$ORIGIN/${GYRO_PYTHON_TO_LIB}")
 install(TARGETS gyrosphere_python LIBRARY DESTINATION ${GYRO_INSTALL_PYTHONDIR})
+# The module finds the installed presets from its own folder (python3's says nothing of it).
+target_compile_definitions(gyrosphere_python PRIVATE GYRO_INSTALL_PYTHONDIR="${GYRO_INSTALL_PYTHONDIR}")
 # The Python versions whose ABI the module has, for the package's Suggests (cmake/install.cmake).
 math(EXPR next ${PYTHON_VERSION_MINOR}+1)
 set(PYTHON_VERSION_MAJOR ${PYTHON_VERSION_MAJOR} PARENT_SCOPE)

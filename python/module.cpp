@@ -3,6 +3,12 @@
 #include "observation.h"
 
 #include "core/files/fileio.h"
+#include "core/files/presets.h"
+
+#include <QDir>
+#include <QFileInfo>
+
+#include <dlfcn.h>
 
 namespace gyro::python {
 
@@ -17,11 +23,29 @@ void SignalWatch::operator()() {
     }
 }
 
+namespace {
+
+// The module runs inside python3, whose executable says nothing of where gyrosphere is installed:
+// an installed module (PREFIX/GYRO_INSTALL_PYTHONDIR) reads PREFIX/share/gyrosphere/presets; one
+// in a build tree reads the compiled-in presets only, never those of another installation.
+void nameThePresetFolder() {
+    Dl_info info{};
+    if (dladdr(reinterpret_cast<void*>(&nameThePresetFolder), &info) == 0 || !info.dli_fname) return;
+    const QString dir = QFileInfo(QString::fromLocal8Bit(info.dli_fname)).canonicalPath();
+    const QString installedIn = QStringLiteral("/" GYRO_INSTALL_PYTHONDIR);
+    gyro::setInstalledPresetFolder(dir.endsWith(installedIn)
+        ? QDir::cleanPath(dir.chopped(installedIn.size()) + QStringLiteral("/share/gyrosphere/presets"))
+        : QString());
+}
+
+}  // namespace
+
 }  // namespace gyro::python
 
 PYBIND11_MODULE(gyrosphere, m) {
     namespace py = pybind11;
     using namespace gyro::python;
+    nameThePresetFolder();
     m.doc() = R"(gyrosphere: the simulator of a spherical robot driven by a gyro inside its shell, from Python.
 
 The same program as the command line `gyrosphere --headless`, bound thinly: its parameter

@@ -103,6 +103,7 @@ def check_tree(root, label):
             f.write(lab)
         out = run([exe, "--headless", "--preset", "lab", "--duration", "0.5"], cwd=work)
         expect(out.returncode == 0 and "gyrosphere lab:" in out.stdout, f"{label}: a preset added to share/gyrosphere/presets runs ({out.stderr.strip()})")
+        check_python_presets(root, label)
         os.remove(os.path.join(share, "gyrosphere", "presets", "lab.json"))
 
 
@@ -138,6 +139,24 @@ def check_python_module(root, label):
               cwd=root)
     expect(out.returncode == 0 and out.stdout.startswith("Parameters(preset 'case1'):") and "theta_dot0 = " in out.stdout,
            f"{label}: print(gyrosphere.preset('case1')) from the installed module ({out.stdout[:80]} {out.stderr.strip()[-300:]})")
+
+
+def check_python_presets(root, label):
+    """The installed module reads its own prefix's presets (the lab's preset is there); the build tree's module reads the
+    compiled-in ones only, never those of an installation (python3's executable says nothing of either)."""
+    cache = open(os.path.join(BUILD, "CMakeCache.txt"), encoding="utf-8").read()
+    python = re.search(r"^GYRO_PYTHON:FILEPATH=(.*)$", cache, re.M)
+    where = re.search(r"^GYRO_INSTALL_PYTHONDIR:STRING=(.*)$", cache, re.M)
+    if not python or not where or not glob.glob(os.path.join(BUILD, "python", "gyrosphere.cpython-*.so")):
+        return
+    script = ("import gyrosphere\ntry:\n    print(gyrosphere.preset('lab')['theta_dot0'])\n"
+              "except ValueError as e:\n    print('refused:', e)")
+    for folder, found in ((os.path.join(root, where.group(1)), True), (os.path.join(BUILD, "python"), False)):
+        out = run([python.group(1), "-c", script], env=dict(os.environ, PYTHONPATH=folder), cwd=root)
+        said = out.stdout.strip()
+        expect(out.returncode == 0 and (said.startswith("refused:") != found),
+               f"{label}: the module in {os.path.relpath(folder, root) if found else 'the build tree'} "
+               f"{'finds' if found else 'does not take'} the installed lab preset ({said} {out.stderr.strip()[-300:]})")
 
 
 def main():
