@@ -67,7 +67,7 @@ gyro_asan_build() {
         cmake -S "$GYRO_ROOT" -B "$GYRO_ASAN_BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGYRO_ASAN=ON \
               -DGYRO_WINDOW_LIBRARY_FROM="$(cd "$GYRO_BUILD" && pwd)" >&2
     fi
-    cmake --build "$GYRO_ASAN_BUILD" -j "$(nproc)" --target "${GYRO_ASAN_TESTS[@]}" >&2
+    nice -n 19 cmake --build "$GYRO_ASAN_BUILD" -j "$(nproc)" --target "${GYRO_ASAN_TESTS[@]}" >&2
 }
 
 gyro_install
