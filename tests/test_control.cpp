@@ -133,8 +133,8 @@ void TestControl::impulseSwitchesAreBoundaries() {
 
 void TestControl::controllersAreOneList() {
     const auto list = control::controllers();
-    QCOMPARE(list.size(), std::size_t(4));
-    const char* names[] = {"none", "impulse", "feedback", "goal"};
+    QCOMPARE(list.size(), std::size_t(5));
+    const char* names[] = {"none", "impulse", "feedback", "goal", "baseline"};
     Parameters p = Parameters::defaults();
     for (std::size_t i = 0; i < list.size(); ++i) {
         QCOMPARE(QString(list[i].name), QString(names[i]));
@@ -150,7 +150,7 @@ void TestControl::controllersAreOneList() {
         QFAIL("a controller that is not in the list was taken");
     } catch (const InputError& e) {
         QCOMPARE(QString(e.what()),
-                 QString("parameter controller: 'pid' is not a controller (allowed: none, impulse, feedback or goal (or 0, 1, 2, 3))"));
+                 QString("parameter controller: 'pid' is not a controller (allowed: none, impulse, feedback, goal or baseline (or 0, 1, 2, 3, 4))"));
     }
 }
 

@@ -85,7 +85,7 @@ void TestParameters::rules_data() {
     QTest::newRow("text-for-number") << "mu=abc" << "mu" << "not a number";
     QTest::newRow("short-vector") << "R2=0.1,0.2" << "R2" << "2 component(s)";
     QTest::newRow("bad-switch") << "friction_spin=maybe" << "friction_spin" << "on or off";
-    QTest::newRow("bad-controller") << "controller=pid" << "controller" << "none, impulse, feedback or goal";
+    QTest::newRow("bad-controller") << "controller=pid" << "controller" << "none, impulse, feedback, goal or baseline";
     QTest::newRow("zero-v_eps") << "v_eps=0" << "v_eps" << "out of range";
     // v_eps below what explicit steppers integrate (1e-12) and below what its square
     // holds (1e-300, which made the forces NaN).

@@ -1,5 +1,6 @@
 #include "controllers.h"
 
+#include "baseline.h"
 #include "feedback.h"
 #include "goal.h"
 #include "impulse.h"
@@ -20,6 +21,8 @@ const ControllerInfo kControllers[] = {
     {.name = "feedback", .label = GYRO_TRANSLATE_NOOP("Controllers", "velocity feedback (controller 2)"),
      .make = makeFeedbackController},
     {.name = "goal", .label = GYRO_TRANSLATE_NOOP("Controllers", "goal seeking and path following"), .make = makeGoalController},
+    {.name = "baseline", .label = GYRO_TRANSLATE_NOOP("Controllers", "controller 2 sent to the goal (baseline)"),
+     .make = makeBaselineController},
 };
 
 }  // namespace

@@ -8,6 +8,9 @@
 
 namespace gyro::control {
 
+// Controller 2's law at o for the desired shell rate omega_10d (rad/s, inertial): tau2, case frame.
+Vec3 shellRateLaw(const Observation& o, double K1, double K2, const Vec3& desiredShellRate);
+
 class FeedbackController final : public Controller {
 public:
     FeedbackController(double K1, double K2, const Vec3& desiredShellRate, double setPointStep)

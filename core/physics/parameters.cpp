@@ -185,7 +185,7 @@ const std::vector<ParamSpec> kTable = {
      .symbol = "p*", .unit = "m", .kind = ParamKind::Vector, .defaultValue = "0,0,0",
      .min = -1000, .max = 1000, .minExclusive = false, .applies = Applies::Live, .field = &P::goal,
      .group = "controller", .sliderMin = -2, .sliderMax = 2,
-     .description = GYRO_TRANSLATE_NOOP("Parameters", "the goal controller's goal, inertial a^(0), a point on the floor (z must be 0); the centre of "
+     .description = GYRO_TRANSLATE_NOOP("Parameters", "the goal of the goal and baseline controllers, inertial a^(0), a point on the floor (z must be 0); the centre of "
      "the circle and the crossing of the figure eight")},
     {.name = "path", .words = GYRO_TRANSLATE_NOOP("Parameters", "path to follow"), .notation = "",
      .symbol = "", .unit = "", .kind = ParamKind::Choice, .defaultValue = "point",

@@ -20,7 +20,7 @@ namespace gyro {
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 
-enum class ControllerKind { None = 0, Impulse = 1, Feedback = 2, Goal = 3 };
+enum class ControllerKind { None = 0, Impulse = 1, Feedback = 2, Goal = 3, Baseline = 4 };
 using control::PathKind;
 
 // Points on the floor, m, inertial (x, y; z = 0): a row of the List kind, written "x,y;x,y;...",

@@ -481,7 +481,7 @@ std::string Simulation::tooStiffReason(double meanStep) const {
                          1.0 / rate, p.mu_r, p.v_eps);
     // Controller 2's gains drive the inner subsystem at a rate of about K / (J2x + J3x).
     const double gain = std::max(p.K1, p.K2) / (p.J2.x() + p.J3.x());  // 1/s
-    if (p.controller == ControllerKind::Feedback && gain * meanStep > 0.1)
+    if ((p.controller == ControllerKind::Feedback || p.controller == ControllerKind::Baseline) && gain * meanStep > 0.1)
         return why + fmt("; the feedback gains (K1 = %g, K2 = %g N m s/rad) act on a time scale of %.2g s, too fast "
                          "to follow: lower them",
                          p.K1, p.K2, 1.0 / gain);
