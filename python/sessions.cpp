@@ -70,7 +70,7 @@ sessions) hold exactly this; replay(session) reproduces the run to the bit.)")
               const auto start = std::chrono::steady_clock::now();
               std::optional<py::error_already_set> interrupted;
               SignalWatch watch(interrupted);
-              app::RunMeter meter(session.start);
+              app::RunMeter meter(session);
               try {
                   py::gil_scoped_release released;
                   sim = replaySession(session, [&](const Sample& s) {

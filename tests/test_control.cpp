@@ -4,7 +4,9 @@
 // parameter rules.
 #include "support.h"
 
+#include "core/control/baseline.h"
 #include "core/control/controllers.h"
+#include "core/control/feedback.h"
 #include "core/control/impulse.h"
 
 #include <QtTest>
@@ -49,6 +51,7 @@ private slots:
     void torqueIsClippedPerCaseComponent();
     void impulseSwitchesAreBoundaries();
     void controllersAreOneList();
+    void baselineIsControllerTwoWithAPositionLoop();
 };
 
 void TestControl::sampledControllerHoldsItsTorque() {
@@ -152,6 +155,30 @@ void TestControl::controllersAreOneList() {
         QCOMPARE(QString(e.what()),
                  QString("parameter controller: 'pid' is not a controller (allowed: none, impulse, feedback, goal or baseline (or 0, 1, 2, 3, 4))"));
     }
+}
+
+void TestControl::baselineIsControllerTwoWithAPositionLoop() {
+    // Far from the goal the wanted speed is 0.15 m/s towards it; near it 0.5 1/s times the error.
+    // Either way the torque is controller 2's with w_d = e_z x v_d / r.
+    const double K1 = 1.3, K2 = 0.7, r = 0.15;
+    const Vec3 goal(1, 0.5, 0.2);  // its z is ignored
+    control::BaselineController baseline(K1, K2, goal, r);
+    control::Observation o;
+    o.caseFrame = Eigen::AngleAxisd(0.4, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+    o.shellRate = Vec3(0.3, -0.2, 0.05);
+    o.caseRate = Vec3(-0.1, 0.4, 2.0);
+    const auto controllerTwo = [&](const Vec3& wantedSpeed) {
+        control::FeedbackController feedback(K1, K2, Vec3::UnitZ().cross(wantedSpeed) / r, INFINITY);
+        feedback.startSegment(0);
+        return feedback.torque(o);
+    };
+    o.position = Vec3(-2, -3.5, 0.15);  // 5 m away along (3, 4)
+    QVERIFY((baseline.torque(o) - controllerTwo(Vec3(0.09, 0.12, 0))).norm() < 1e-12);
+    o.position = Vec3(0.97, 0.54, 0.15);  // 5 cm away along (0.6, -0.8): 25 mm/s
+    QVERIFY((baseline.torque(o) - controllerTwo(Vec3(0.015, -0.02, 0))).norm() < 1e-12);
+    o.position = Vec3(1, 0.5, 0.15);  // at the goal: controller 2 holding the shell still
+    QVERIFY((baseline.torque(o) - controllerTwo(Vec3::Zero())).norm() == 0);
+    QVERIFY(baseline.torque(o).norm() > 0.1);  // the rates above are not nothing
 }
 
 QTEST_APPLESS_MAIN(TestControl)

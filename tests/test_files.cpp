@@ -462,12 +462,13 @@ void TestFiles::sweepTableMatchesItsRuns() {
     QVERIFY(table.open(QIODevice::ReadOnly));
     header = QString::fromUtf8(table.readLine()).trimmed();
     QCOMPARE(header, QString("run,K1,mu_i,status,end_time,final_x,final_y,peak_eta,H_drift_relative,slip_time,stop_time,"
-                             "precession_rate,precession_rate_estimate,wall_time_s"));
+                             "precession_rate,precession_rate_estimate,goal_error_final,time_to_goal,hold_speed_max,"
+                             "path_rms_error,tau_peak,offset_estimate,offset_moment,wall_time_s"));
     const std::vector<std::pair<double, double>> combos = {{0.5, 0.05}, {0.5, 0.2}, {2, 0.05}, {2, 0.2}};
     int rows = 0;
     while (!table.atEnd()) {
         const QStringList cells = QString::fromUtf8(table.readLine()).trimmed().split(',');
-        QCOMPARE(cells.size(), 14);
+        QCOMPARE(cells.size(), 21);
         const int k = rows++;
         QCOMPARE(cells[0], QString("run-%1").arg(k + 1, 3, 10, QChar('0')));
         QCOMPARE(cells[1].toDouble(), combos[k].first);

@@ -6,11 +6,16 @@
 #include "support.h"
 
 #include "app/cli/cli.h"
+#include "app/cli/runstats.h"
+#include "app/cli/sweep.h"
+#include "core/control/path.h"
 #include "core/control/goal.h"
 #include "core/files/export.h"
 #include "core/files/sessionfile.h"
 #include "core/physics/session.h"
 
+#include <QFile>
+#include <QTemporaryDir>
 #include <QtTest>
 
 #include <cmath>
@@ -58,6 +63,11 @@ private slots:
     void refusesBadValues_data();
     void refusesBadValues();
     void waypointsAreNotSwept();
+    void distanceToEachPath();
+    void meterFollowsTheGoalInForce();
+    void pathRmsErrorIsTheDistanceToThePath();
+    void baselineIsMeasuredAsAGoalRun();
+    void sweepRowsHaveTheGoalColumns();
 };
 
 void TestGoal::holdsTheGoalWithTheGyroHanging() {
@@ -278,6 +288,131 @@ void TestGoal::waypointsAreNotSwept() {
         QCOMPARE(QString(e.what()), QString("option --sweep 'waypoints=0,0;1,1': waypoints is a list of points, not a "
                                             "number; a sweep varies one scalar parameter"));
     }
+}
+
+void TestGoal::distanceToEachPath() {
+    control::PathSettings path;
+    path.goal = Vec3(1, 2, 0);
+    QCOMPARE(control::distanceToPath(path, Vec3(4, 6, 0.3)), 5.0);  // the point: 3-4-5, z ignored
+    path.kind = control::PathKind::Waypoints;
+    path.waypoints = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0)};
+    QCOMPARE(control::distanceToPath(path, Vec3(0.5, 0.2, 0)), 0.2);    // beside the first leg
+    QCOMPARE(control::distanceToPath(path, Vec3(1.25, 0.5, 0)), 0.25);  // beside the second
+    QCOMPARE(control::distanceToPath(path, Vec3(-3, -4, 0)), 5.0);      // before the first corner
+    QCOMPARE(control::distanceToPath(path, Vec3(1, 3, 0)), 2.0);        // past the last
+    path.kind = control::PathKind::Circle;
+    path.radius = 0.5;
+    QCOMPARE(control::distanceToPath(path, Vec3(1, 2.75, 0)), 0.25);  // outside
+    QCOMPARE(control::distanceToPath(path, Vec3(1.1, 2, 0)), 0.4);    // inside
+    path.kind = control::PathKind::Figure8;  // loops about (1, 2.5) and (1, 1.5)
+    QCOMPARE(control::distanceToPath(path, Vec3(1, 3.5, 0)), 0.5);
+    QCOMPARE(control::distanceToPath(path, Vec3(1, 0.5, 0)), 0.5);
+    QCOMPARE(control::distanceToPath(path, Vec3(1, 2, 0)), 0.0);  // the crossing
+}
+
+void TestGoal::meterFollowsTheGoalInForce() {
+    // Case 3's robot sent to (1, 0.5) m, and at 2 s to (0.2, 0.1) m.
+    Session session;
+    session.presetName = "case3-goal";
+    session.start = presetWith("case3-goal");
+    session.duration = 3;
+    SessionChange change;
+    change.t = 2;
+    change.assignments = {{"goal", "0.2,0.1,0"}};
+    session.timeline.push_back(change);
+    app::RunMeter followed(session), atStart(session.start);
+    std::vector<Sample> samples;
+    const auto sim = replaySession(session, [&](const Sample& s) {
+        followed.add(s);
+        atStart.add(s);
+        samples.push_back(s);
+    });
+    const app::RunStatistics st = followed.finish(*sim), st0 = atStart.finish(*sim);
+    QVERIFY(st.goal.applies && !st.goal.pathApplies);
+    const Sample& last = samples.back();
+    QCOMPARE(st.headline.goalErrorFinal, distanceTo(last, Vec3(0.2, 0.1, 0)));
+    QCOMPARE(st0.headline.goalErrorFinal, distanceTo(last, kGoal));
+    QVERIFY(std::abs(st.headline.goalErrorFinal - st0.headline.goalErrorFinal) > 0.5);  // the goals are 0.89 m apart
+    // Not there at 3 s: no time to the goal, no hold speed.
+    QVERIFY(std::isnan(st.headline.timeToGoal) && std::isnan(st.headline.holdSpeedMax));
+    // The torque peak and the offset estimate beside the truth.
+    double peak = 0;
+    for (const Sample& s : samples) peak = std::max(peak, s.contact.motorTorque.cwiseAbs().maxCoeff());
+    QCOMPARE(st.headline.torquePeak, peak);
+    QCOMPARE(st.headline.offsetEstimate, sim->controller().offsetMomentEstimate()->norm());
+    QCOMPARE(st.headline.offsetMoment, innerOffsetMoment(session.start).norm());
+    QVERIFY2(std::abs(st.headline.offsetEstimate / st.headline.offsetMoment - 1) < 0.05,
+             qPrintable(QString("estimate %1, true %2 kg m").arg(st.headline.offsetEstimate).arg(st.headline.offsetMoment)));
+}
+
+void TestGoal::pathRmsErrorIsTheDistanceToThePath() {
+    // The circle of followsACircle for 3 s: the meter's RMS against the distance to the circle by hand.
+    const Parameters p = presetWith("case3", {"controller=goal", "goal=0,0.5,0", "path=circle", "path_radius=0.5",
+                                              "path_speed=0.1"});
+    Simulation sim(p, SimulationSettings{});
+    app::RunMeter meter(p);
+    double squares = 0;
+    int n = 0;
+    sim.advanceTo(3, [&](const Sample& s) {
+        meter.add(s);
+        const Vec3 r = vec3At(s.x, idx::r0) - Vec3(0, 0.5, 0);
+        const double crossTrack = std::hypot(r.x(), r.y()) - 0.5;
+        squares += crossTrack * crossTrack;
+        ++n;
+    });
+    const app::RunStatistics st = meter.finish(sim);
+    QVERIFY(st.goal.pathApplies && !st.goal.applies && std::isnan(st.headline.goalErrorFinal));
+    const double rms = std::sqrt(squares / n);
+    QVERIFY2(std::abs(st.headline.pathRmsError - rms) < 1e-12, qPrintable(QString("%1 against %2 m").arg(st.headline.pathRmsError).arg(rms)));
+    QVERIFY2(rms > 1e-4 && rms < 0.02, qPrintable(QString("RMS %1 m").arg(rms)));  // it follows, not perfectly
+}
+
+void TestGoal::baselineIsMeasuredAsAGoalRun() {
+    // The baseline holds the goal too: its runs get the goal's figures, and no offset estimate.
+    const Parameters p = presetWith("case3-goal", {"controller=baseline"});
+    Simulation sim(p, SimulationSettings{});
+    app::RunMeter meter(p);
+    Sample last;
+    sim.advanceTo(2, [&](const Sample& s) {
+        meter.add(s);
+        last = s;
+    });
+    const app::RunStatistics st = meter.finish(sim);
+    QVERIFY(st.goal.applies);
+    QCOMPARE(st.headline.goalErrorFinal, distanceTo(last, kGoal));
+    QVERIFY(std::isnan(st.headline.offsetEstimate) && std::isnan(st.headline.pathRmsError));
+}
+
+void TestGoal::sweepRowsHaveTheGoalColumns() {
+    QTemporaryDir dir;
+    const auto cl = app::parseCommandLine({"--headless", "--preset", "case3-goal", "--duration", "2", "--sweep",
+                                           "goal_kp=0.5,1", "--jobs", "1", "--out-dir", dir.path().toStdString()});
+    std::ostringstream out, err;
+    QCOMPARE(app::runSweep(cl, out, err), 0);
+    QFile table(dir.filePath("sweep.csv"));
+    QVERIFY(table.open(QIODevice::ReadOnly));
+    const QStringList header = QString::fromUtf8(table.readLine()).trimmed().split(',');
+    const auto cell = [&](const QStringList& row, const char* name) {
+        const int i = header.indexOf(name);
+        if (i < 0) qFatal("no column %s", name);
+        return row.value(i);
+    };
+    const double truth = innerOffsetMoment(presetWith("case3-goal")).norm();
+    int rows = 0;
+    while (!table.atEnd()) {
+        const QStringList row = QString::fromUtf8(table.readLine()).trimmed().split(',');
+        ++rows;
+        const double x = cell(row, "final_x").toDouble(), y = cell(row, "final_y").toDouble();
+        QVERIFY(std::abs(cell(row, "goal_error_final").toDouble() - std::hypot(x - 1, y - 0.5)) < 1e-12);
+        QVERIFY(cell(row, "time_to_goal").isEmpty() && cell(row, "hold_speed_max").isEmpty());  // 2 s: still on its way
+        QVERIFY(cell(row, "path_rms_error").isEmpty());  // a point, no path
+        // The first sample asks for K1 w_d at v_max (docs/control.md section 8), within tau_max.
+        const double peak = cell(row, "tau_peak").toDouble();
+        QVERIFY2(peak > 0.5 && peak <= 1.0, qPrintable(cell(row, "tau_peak")));
+        QCOMPARE(cell(row, "offset_moment").toDouble(), truth);
+        QVERIFY(std::abs(cell(row, "offset_estimate").toDouble() / truth - 1) < 0.1);
+    }
+    QCOMPARE(rows, 2);
 }
 
 QTEST_APPLESS_MAIN(TestGoal)

@@ -87,15 +87,20 @@ void writeHumanSummary(std::ostream& out, const RunDescription& d, const Simulat
         std::snprintf(line, sizeof line, "precession of the gyro axis: none measured (the axis stayed vertical)\n");
     out << line;
     if (st.goal.applies) {
-        if (std::isfinite(st.goal.timeToGoal))
+        const RunHeadline& h = st.headline;
+        if (std::isfinite(h.timeToGoal))
             std::snprintf(line, sizeof line,
                           "goal (%.6g, %.6g) m: final error %.3f mm; within %.0f mm for good from t = %.3f s, largest speed "
                           "since %.3f mm/s\n",
-                          p.goal.x(), p.goal.y(), st.goal.errorFinal * 1e3, st.goal.tolerance * 1e3, st.goal.timeToGoal,
-                          st.goal.holdSpeedMax * 1e3);
+                          sim.parameters().goal.x(), sim.parameters().goal.y(), h.goalErrorFinal * 1e3, st.goal.tolerance * 1e3, h.timeToGoal,
+                          h.holdSpeedMax * 1e3);
         else
             std::snprintf(line, sizeof line, "goal (%.6g, %.6g) m: final error %.3f mm, not within %.0f mm at the end\n",
-                          p.goal.x(), p.goal.y(), st.goal.errorFinal * 1e3, st.goal.tolerance * 1e3);
+                          sim.parameters().goal.x(), sim.parameters().goal.y(), h.goalErrorFinal * 1e3, st.goal.tolerance * 1e3);
+        out << line;
+    }
+    if (st.goal.pathApplies) {
+        std::snprintf(line, sizeof line, "path: RMS distance to it %.3f mm\n", st.headline.pathRmsError * 1e3);
         out << line;
     }
     if (const auto estimate = sim.controller().offsetMomentEstimate()) {
@@ -135,7 +140,7 @@ int runSingle(const RunDescription& d, const RunOutputs& outputs, std::ostream& 
     }
 
     FigureSamples kept;  // for the figures, in bounded memory
-    RunMeter meter(d.run.start);
+    RunMeter meter(d.run);
     const auto sink = [&](const Sample& s) {
         meter.add(s);
         if (csv.active()) writeCsvRow(csv.stream(), s);

@@ -1,11 +1,31 @@
 #include "runstats.h"
 
 #include "core/physics/events.h"
+#include "core/physics/model.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace gyro::app {
+
+namespace {
+
+bool holdsPoint(const Parameters& p) {
+    return (p.controller == ControllerKind::Goal && p.path == PathKind::Point) || p.controller == ControllerKind::Baseline;
+}
+bool followsPath(const Parameters& p) { return p.controller == ControllerKind::Goal && p.path != PathKind::Point; }
+
+Session sessionOf(const Parameters& p) {
+    Session s;
+    s.start = p;
+    return s;
+}
+
+}  // namespace
+
+RunMeter::RunMeter(const Parameters& p) : RunMeter(sessionOf(p)) {}
+
+RunMeter::RunMeter(const Session& session) : m_params(session.start), m_session(session), m_inForce(session.start) {}
 
 void RunMeter::add(const Sample& s) {
     if (m_first) {
@@ -13,6 +33,11 @@ void RunMeter::add(const Sample& s) {
         m_first = false;
     }
     m_s.last = s;
+    const auto& timeline = m_session.timeline;
+    if (m_changesApplied < timeline.size() && timeline[m_changesApplied].t < s.t) {
+        while (m_changesApplied < timeline.size() && timeline[m_changesApplied].t < s.t) ++m_changesApplied;
+        m_inForce = sessionStateAfter(m_session, m_changesApplied).parameters;
+    }
     const Diagnostics& d = s.diagnostics;
     RunHeadline& h = m_s.headline;
     h.finalX = s.x[idx::r0];
@@ -24,19 +49,26 @@ void RunMeter::add(const Sample& s) {
     m_s.ledgerResidualMax = std::max(m_s.ledgerResidualMax, std::abs(s.ledger.residual));
     m_s.ledgerLargestEntry = std::max(m_s.ledgerLargestEntry, s.ledger.largestEntry());
     m_precession.add(s.t, d.spinAxis, precessionRateEstimate(m_params, d));
-    m_s.torquePeak = std::max(m_s.torquePeak, s.contact.motorTorque.cwiseAbs().maxCoeff());
-    if (m_params.controller == ControllerKind::Goal && m_params.path == PathKind::Point) {
-        const double error = std::hypot(s.x[idx::r0] - m_params.goal.x(), s.x[idx::r0 + 1] - m_params.goal.y());
-        m_s.goal.errorFinal = error;
-        const double speed = vec3At(s.x, idx::v).norm();
+    h.torquePeak = std::max(h.torquePeak, s.contact.motorTorque.cwiseAbs().maxCoeff());
+    const double speed = vec3At(s.x, idx::v).norm();  // m/s, the centre's
+    const Vec3 centre(s.x[idx::r0], s.x[idx::r0 + 1], 0);
+    if (holdsPoint(m_inForce)) {
+        m_s.goal.applies = true;
+        const double error = std::hypot(centre.x() - m_inForce.goal.x(), centre.y() - m_inForce.goal.y());
+        h.goalErrorFinal = error;
         if (error >= m_s.goal.tolerance) {
             m_lastAway = s.t;
             m_holdSpeedMax = 0;
         } else {
             m_holdSpeedMax = std::max(m_holdSpeedMax, speed);
         }
+    } else if (followsPath(m_inForce)) {
+        m_s.goal.pathApplies = true;
+        const double distance = control::distanceToPath(pathSettings(m_inForce), centre);
+        m_pathSquares += distance * distance;
+        ++m_pathSamples;
     }
-    if (vec3At(s.x, idx::v).norm() >= kRestSpeed) {
+    if (speed >= kRestSpeed) {
         m_lastMoving = s.t;
         m_everMoving = true;
     }
@@ -68,13 +100,15 @@ RunStatistics RunMeter::finish(const Simulation& sim) const {
         }
     }
     if (std::isfinite(slipStart)) h.slipTime += h.endTime - slipStart;
-    if (m_params.controller == ControllerKind::Goal && m_params.path == PathKind::Point) {
-        s.goal.applies = true;
-        // Within the tolerance from the sample after the last one outside it, if it is inside at the end.
-        if (s.goal.errorFinal < s.goal.tolerance) {
-            s.goal.timeToGoal = m_lastAway < 0 ? s.first.t : m_lastAway;
-            s.goal.holdSpeedMax = m_holdSpeedMax;
-        }
+    // Within the tolerance from the sample after the last one outside it, if it is inside at the end.
+    if (s.goal.applies && h.goalErrorFinal < s.goal.tolerance) {
+        h.timeToGoal = m_lastAway < 0 ? s.first.t : m_lastAway;
+        h.holdSpeedMax = m_holdSpeedMax;
+    }
+    if (m_pathSamples > 0) h.pathRmsError = std::sqrt(m_pathSquares / static_cast<double>(m_pathSamples));
+    if (const auto estimate = sim.controller().offsetMomentEstimate()) {
+        h.offsetEstimate = estimate->norm();
+        h.offsetMoment = innerOffsetMoment(sim.parameters()).norm();
     }
     h.precessionRate = m_precession.measuredRate();
     h.precessionRateEstimate = m_precession.estimatedRate();

@@ -4,18 +4,17 @@
 
 #include "core/files/sweeptable.h"
 #include "core/physics/precession.h"
+#include "core/physics/session.h"
 #include "core/physics/simulation.h"
 
 namespace gyro::app {
 
-// A goal run (the goal controller holding a point): how it got there and held. Measured against
-// the goal it starts with.
+// Whether a run had a goal or a path (their figures are in the headline), each measured against
+// the goal and path in force at the sample, as a session's timeline changes them.
 struct GoalStatistics {
-    bool applies = false;         // the goal controller with a point goal
+    bool applies = false;         // some sample had the goal or the baseline controller holding a point
+    bool pathApplies = false;     // some sample had the goal controller following a path
     double tolerance = 0.005;     // m: "at the goal"
-    double errorFinal = NAN;      // m, |p - goal| at the last sample
-    double timeToGoal = NAN;      // s: from here on within the tolerance; NaN if it never stays
-    double holdSpeedMax = NAN;    // m/s, the largest speed from timeToGoal on
 };
 
 struct RunStatistics {
@@ -27,14 +26,16 @@ struct RunStatistics {
     double ledgerResidualMax = 0;      // J: the energy ledger's largest residual
     double ledgerLargestEntry = 0;     // J: its largest entry
     double ledgerResidualRelative = 0; // ledgerResidualMax / ledgerLargestEntry
-    double torquePeak = 0;             // N m, the largest case-frame motor torque component
     GoalStatistics goal;
 };
 
 class RunMeter {
 public:
     // p: the run's parameters at its start (the precession estimate's masses and offsets).
-    explicit RunMeter(const Parameters& p) : m_params(p) {}
+    explicit RunMeter(const Parameters& p);
+    // A session's run: the goal and path followed through its timeline (a change at t applies to
+    // the samples after t, as a replay lands on t first).
+    explicit RunMeter(const Session& session);
     void add(const Sample& s);
     // With the run's end: its status, its events (the time slipping) and its end time.
     RunStatistics finish(const Simulation& sim) const;
@@ -45,9 +46,14 @@ private:
     double m_lastMoving = 0;  // s: the last sample at or above kRestSpeed
     bool m_everMoving = false;
     Parameters m_params;
+    Session m_session;
+    std::size_t m_changesApplied = 0;  // of m_session's timeline, in m_inForce
+    Parameters m_inForce;              // at the current sample
     PrecessionFit m_precession;
     double m_lastAway = -1;       // s: the last sample outside the goal's tolerance
     double m_holdSpeedMax = 0;    // m/s since then
+    double m_pathSquares = 0;     // m^2, sum over the samples that follow a path
+    std::size_t m_pathSamples = 0;
 };
 
 }  // namespace gyro::app

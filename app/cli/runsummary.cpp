@@ -90,14 +90,15 @@ QJsonObject summaryJson(const RunDescription& d, const Simulation& sim, const Ru
     o["ledger_residual_relative"] = st.ledgerResidualRelative;
     o["precession_rate"] = finiteOrNull(st.headline.precessionRate);
     o["precession_rate_estimate"] = finiteOrNull(st.headline.precessionRateEstimate);
-    o["tau_peak"] = st.torquePeak;
+    o["tau_peak"] = st.headline.torquePeak;
     const auto vector = [](const Vec3& v) { return QJsonArray{v.x(), v.y(), v.z()}; };
     if (st.goal.applies) {
         o["goal_tolerance"] = st.goal.tolerance;
-        o["goal_error_final"] = finiteOrNull(st.goal.errorFinal);
-        o["time_to_goal"] = finiteOrNull(st.goal.timeToGoal);
-        o["hold_speed_max"] = finiteOrNull(st.goal.holdSpeedMax);
+        o["goal_error_final"] = finiteOrNull(st.headline.goalErrorFinal);
+        o["time_to_goal"] = finiteOrNull(st.headline.timeToGoal);
+        o["hold_speed_max"] = finiteOrNull(st.headline.holdSpeedMax);
     }
+    if (st.goal.pathApplies) o["path_rms_error"] = finiteOrNull(st.headline.pathRmsError);
     if (const auto estimate = sim.controller().offsetMomentEstimate()) {
         // kg m, case frame: the inner subsystem's offset mass moment m2 R2 + m3 R3, estimated and true.
         o["offset_moment_estimate"] = vector(*estimate);

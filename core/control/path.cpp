@@ -1,5 +1,6 @@
 #include "path.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace gyro::control {
@@ -30,6 +31,20 @@ Reference alongPolyline(const std::vector<Vec3>& corners, double d, double speed
     return {corners.empty() ? Vec3::Zero() : flat(corners.back()), Vec3::Zero()};
 }
 
+double toPolyline(const std::vector<Vec3>& corners, const Vec3& p) {
+    if (corners.empty()) return p.norm();
+    double nearest = (p - flat(corners.front())).norm();
+    for (std::size_t i = 0; i + 1 < corners.size(); ++i) {
+        const Vec3 a = flat(corners[i]), b = flat(corners[i + 1]);
+        const double length2 = (b - a).squaredNorm();
+        const double along = length2 > 0 ? std::clamp((p - a).dot(b - a) / length2, 0.0, 1.0) : 0.0;
+        nearest = std::min(nearest, (p - (a + along * (b - a))).norm());
+    }
+    return nearest;
+}
+
+double toCircle(const Vec3& centre, double radius, const Vec3& p) { return std::abs((p - centre).norm() - radius); }
+
 }  // namespace
 
 std::span<const char* const> pathKindNames() {
@@ -53,6 +68,20 @@ Reference referenceAt(const PathSettings& path, double s) {
     }
     }
     return {goal, Vec3::Zero()};
+}
+
+double distanceToPath(const PathSettings& path, const Vec3& p) {
+    const Vec3 at = flat(p), goal = flat(path.goal);
+    switch (path.kind) {
+    case PathKind::Point: return (at - goal).norm();
+    case PathKind::Waypoints: return toPolyline(path.waypoints, at);
+    case PathKind::Circle: return toCircle(goal, path.radius, at);
+    case PathKind::Figure8: {
+        const Vec3 up(0, path.radius, 0);
+        return std::min(toCircle(goal + up, path.radius, at), toCircle(goal - up, path.radius, at));
+    }
+    }
+    return (at - goal).norm();
 }
 
 }  // namespace gyro::control

@@ -39,4 +39,8 @@ struct Reference {
 // The reference at time s (s) after the path started.
 Reference referenceAt(const PathSettings& path, double s);
 
+// m: the horizontal distance from p to the nearest point of the path's curve (the cross-track
+// error): to the goal, to the polyline, to the circle, to the nearer of the figure eight's loops.
+double distanceToPath(const PathSettings& path, const Vec3& p);
+
 }  // namespace gyro::control

@@ -22,6 +22,15 @@ struct RunHeadline {
     double stopTime = NAN;          // s: from here on the centre's speed stays below kRestSpeed; NaN if it never rests
     double precessionRate = NAN;          // rad/s, measured over the run (core/physics/precession.h); NaN: no azimuth
     double precessionRateEstimate = NAN;  // rad/s, the gravity-torque estimate over the same samples
+    // A goal run (the goal or the baseline controller holding a point), measured against the goal
+    // in force at each sample; NaN where none applies.
+    double goalErrorFinal = NAN;    // m, |p - goal| at the last sample that had a goal
+    double timeToGoal = NAN;        // s: from here on within the tolerance; NaN if it does not stay
+    double holdSpeedMax = NAN;      // m/s, the centre's largest speed from timeToGoal on
+    double pathRmsError = NAN;      // m, RMS distance to the path's curve over the samples that follow a path
+    double torquePeak = 0;          // N m, the largest case-frame motor torque component
+    double offsetEstimate = NAN;    // kg m, |estimate of m2 R2 + m3 R3| at the end (a controller that makes one)
+    double offsetMoment = NAN;      // kg m, |m2 R2 + m3 R3| of the parameters, beside the estimate
     double wallTime = 0;            // s the run took
 };
 

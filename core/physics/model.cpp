@@ -85,6 +85,16 @@ control::Observation Model::observe(const State& x, double t) {
     return observation(x, rotationMatrix(quatAt(x, idx::p)) * rotationMatrix(quatAt(x, idx::q)), t);
 }
 
+control::PathSettings pathSettings(const Parameters& p) {
+    control::PathSettings path;
+    path.kind = p.path;
+    path.goal = p.goal;
+    path.waypoints = p.waypoints.points;
+    path.speed = p.path_speed;
+    path.radius = p.path_radius;
+    return path;
+}
+
 std::unique_ptr<control::Controller> makeController(const Parameters& p) {
     control::ControllerSettings s;
     s.impulse = p.impulse;
@@ -100,11 +110,7 @@ std::unique_ptr<control::Controller> makeController(const Parameters& p) {
     goal.robot.J3 = p.J3;
     goal.robot.mu_i = p.friction_internal ? p.mu_i : 0.0;
     goal.robot.g = p.g;
-    goal.path.kind = p.path;
-    goal.path.goal = p.goal;
-    goal.path.waypoints = p.waypoints.points;
-    goal.path.speed = p.path_speed;
-    goal.path.radius = p.path_radius;
+    goal.path = pathSettings(p);
     goal.gains.K1 = p.K1;
     goal.gains.kp = p.goal_kp;
     goal.gains.ki = p.goal_ki;

@@ -126,6 +126,8 @@ Diagnostics diagnose(const State& x, const Parameters& p);
 // kg m, case frame a^(2): the inner subsystem's offset mass moment c23^(2) = m2 R2 + m3 R3, what
 // the goal controller estimates (docs/control.md section 4).
 Vec3 innerOffsetMoment(const Parameters& p);
+// The goal controller's reference as the parameters give it (goal, path, waypoints, path_speed, path_radius).
+control::PathSettings pathSettings(const Parameters& p);
 
 // The controller p chooses (core/control/controllers.h), made from the controller rows of p.
 std::unique_ptr<control::Controller> makeController(const Parameters& p);
