@@ -267,6 +267,12 @@ void TestGoal::refusesBadValues_data() {
         << "parameter goal_dt = 0.005 is not physical: the goal controller's held torque would diverge: its fastest mode, "
            "about (goal_Kz + goal_Kc + 2 K1) / (J2x + J3x) = 631 1/s, times goal_dt must stay below 2; at these gains "
            "goal_dt may be at most 0.00316 s";
+    // A light shell: while it slips, the shell-rate loop turns it on J1 alone, faster than the case.
+    QTest::newRow("goal_dt-slipping")
+        << "J1=0.001,0.001,0.001"
+        << "parameter goal_dt = 0.002 is not physical: the goal controller's held torque would diverge: its fastest mode, "
+           "the shell-rate loop on a slipping shell, about K1 (1 / J1 + 1 / (J2x + J3x)) = 1049 1/s, times goal_dt must "
+           "stay below 2; at these gains goal_dt may be at most 0.0019 s";
     QTest::newRow("offset_feedforward") << "offset_feedforward=maybe"
                                         << "parameter offset_feedforward: 'maybe' is not a switch value (allowed: on or off)";
     QTest::newRow("tau_max-zero") << "tau_max=0" << "parameter tau_max = 0 is out of range (allowed: " + inRange + "(0, 1000000])";

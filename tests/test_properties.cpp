@@ -10,6 +10,7 @@
 // failure), GYRO_PROPERTY_RUNS=K sets the number of runs (default 1000).
 #include "support.h"
 
+#include "core/control/controllers.h"
 #include "core/physics/session.h"
 
 #include <QtTest>
@@ -32,6 +33,12 @@ struct Random {
     int below(int n) { return std::uniform_int_distribution<int>(0, n - 1)(engine); }
     bool chance(double p) { return uniform(0, 1) < p; }
 };
+
+// Any controller of the list: the paper's, the goal controller (with a random goal or path, since
+// those rows are drawn too) and the baseline.
+ControllerKind randomController(Random& rnd) {
+    return static_cast<ControllerKind>(rnd.below(static_cast<int>(control::controllers().size())));
+}
 
 // A value for one row inside the slider's span (the range worth exploring); times inside the run.
 std::string randomValue(Random& rnd, const ParamSpec& spec, double t0) {
@@ -61,7 +68,7 @@ std::string randomValue(Random& rnd, const ParamSpec& spec, double t0) {
     case ParamKind::Switch: return rnd.chance(0.7) ? "on" : "off";
     case ParamKind::Choice:
         if (name == "path") return control::pathKindNames()[static_cast<std::size_t>(rnd.below(4))];
-        return controllerName(static_cast<ControllerKind>(rnd.below(3)));  // the paper's controllers
+        return controllerName(randomController(rnd));
     case ParamKind::List: {
         std::ostringstream points;
         points << one() << ',' << one();
@@ -100,7 +107,13 @@ SessionChange randomChange(Random& rnd, const Parameters& current, double t) {
         break;
     case 1:
         c.kind = ChangeKind::Controller;
-        next.controller = static_cast<ControllerKind>(rnd.below(3));
+        next.controller = randomController(rnd);
+        if (rnd.chance(0.5)) next.goal = Vec3(rnd.uniform(-2, 2), rnd.uniform(-2, 2), 0);
+        try {
+            validate(next);  // the goal controller's sample period may not suit the gains drawn before
+        } catch (const InputError&) {
+            next = current;
+        }
         break;
     case 2:
         c.kind = ChangeKind::Kick;
@@ -141,6 +154,7 @@ struct Outcome {
     std::string why;
     RunStatus status = RunStatus::Running;
     bool slipped = false;
+    int goalSamples = 0;  // samples with the goal or the baseline controller in force
 };
 
 Outcome runOne(std::uint64_t seed) {
@@ -204,6 +218,12 @@ Outcome runOne(std::uint64_t seed) {
             ++nextChange;
         }
         out.slipped = out.slipped || s.slipping;
+        // The model clips every controller's torque to tau_max, per case-frame component.
+        const double limit = inForce.tau_max >= kNoTorqueLimit ? INFINITY : inForce.tau_max;
+        if (!(s.contact.motorTorque.cwiseAbs().maxCoeff() <= limit))
+            fail("a motor torque of " + formatNumber(s.contact.motorTorque.cwiseAbs().maxCoeff()) + " N m past tau_max = " +
+                 formatNumber(inForce.tau_max) + " N m at t = " + formatNumber(s.t) + " s");
+        if (inForce.controller == ControllerKind::Goal || inForce.controller == ControllerKind::Baseline) ++out.goalSamples;
         if (!(s.contact.normalForce > -1e-9) && firstPull < 0) firstPull = s.t, pull = s.contact.normalForce;
         const double cone = inForce.mu * s.contact.normalForce;
         if (inForce.friction_sliding && !s.slipping && s.contact.frictionForce.norm() > cone * (1 + 1e-6) + 1e-9)
@@ -261,7 +281,7 @@ void TestProperties::randomRunsKeepTheModelsPromises() {
     const std::uint64_t runs = envNumber("GYRO_PROPERTY_RUNS", 1000);
     const std::uint64_t only = envNumber("GYRO_PROPERTY_SEED", 0);
     const std::uint64_t first = only ? only : 1, last = only ? only : runs;
-    int liftOffs = 0, guards = 0, slipping = 0, failures = 0;
+    int liftOffs = 0, guards = 0, slipping = 0, failures = 0, goalRuns = 0;
     QElapsedTimer clock;
     clock.start();
     for (std::uint64_t seed = first; seed <= last; ++seed) {
@@ -277,6 +297,7 @@ void TestProperties::randomRunsKeepTheModelsPromises() {
         if (o.ok && o.status == RunStatus::IntegratorFailure)
             qInfo("seed %llu stopped by a guard: %s", static_cast<unsigned long long>(seed), o.why.c_str());
         slipping += o.slipped;
+        goalRuns += o.goalSamples > 0;
         if (!o.ok) {
             ++failures;
             qWarning("seed %llu (rerun with GYRO_PROPERTY_SEED=%llu): %s", static_cast<unsigned long long>(seed),
@@ -284,9 +305,11 @@ void TestProperties::randomRunsKeepTheModelsPromises() {
         }
     }
     qInfo("%llu runs of %.1f s in %.1f s: %d slipped at some time, %d lifted off, %d stopped by the stiffness or "
-          "chattering guard, %d broke a property",
+          "chattering guard, %d ran the goal or the baseline controller, %d broke a property",
           static_cast<unsigned long long>(last - first + 1), kRunSeconds, clock.elapsed() * 1e-3, slipping, liftOffs,
-          guards, failures);
+          guards, goalRuns, failures);
+    // The goal and baseline controllers are in the draw: a fair share of the runs has them.
+    if (!only) QVERIFY2(goalRuns * 5 > static_cast<int>(last - first + 1), qPrintable(QString("%1 goal runs").arg(goalRuns)));
     QCOMPARE(failures, 0);
 }
 

@@ -610,13 +610,20 @@ void validate(const Parameters& p) {
         // sections 6 and 8), estimated from above, within 16 % over Kz 5-20, K1 and Kc 1-5, by
         // (Kz + Kc + 2 K1) / (J2x + J3x). Held over a sample period T_s, a mode of rate lambda
         // diverges once lambda T_s > 2 (Case 3: 3.3 ms runs, 3.4 ms lifts off).
+        // While the contact slips the shell turns on its own inertia J1, and the shell-rate loop
+        // acts between it and the inner subsystem at about K1 (1 / J1 + 1 / (J2x + J3x)).
         const double inertia = std::min(p.J2.x() + p.J3.x(), p.J2.y() + p.J3.y());
-        const double fastest = (p.goal_Kz + p.goal_Kc + 2 * p.K1) / inertia;  // 1/s
+        const double onCase = (p.goal_Kz + p.goal_Kc + 2 * p.K1) / inertia;  // 1/s
+        const double slipping = p.K1 * (1 / p.J1.minCoeff() + 1 / inertia);  // 1/s
+        const double fastest = std::max(onCase, slipping);
+        const std::string mode = onCase >= slipping
+                                     ? "its fastest mode, about (goal_Kz + goal_Kc + 2 K1) / (J2x + J3x) = "
+                                     : "its fastest mode, the shell-rate loop on a slipping shell, about K1 (1 / J1 + 1 / (J2x + J3x)) = ";
         if (fastest * p.goal_dt > 2)
             fail(p, "goal_dt",
-                 "the goal controller's held torque would diverge: its fastest mode, about (goal_Kz + goal_Kc + 2 K1) / "
-                 "(J2x + J3x) = " + formatNumber(std::round(fastest)) + " 1/s, times goal_dt must stay below 2; at "
-                 "these gains goal_dt may be at most " + formatNumber(std::floor(2e5 / fastest) / 1e5) + " s");
+                 "the goal controller's held torque would diverge: " + mode + formatNumber(std::round(fastest)) +
+                     " 1/s, times goal_dt must stay below 2; at these gains goal_dt may be at most " +
+                     formatNumber(std::floor(2e5 / fastest) / 1e5) + " s");
     }
     if (p.mu_k > p.mu)
         fail(p, "mu_k", "the kinetic coefficient may not exceed the static one (mu = " + formatNumber(p.mu) +
