@@ -14,7 +14,7 @@ namespace gyro::control {
 // The goal controller's gains (docs/control.md section 4).
 struct GoalGains {
     double K1 = 1.0;    // N m s/rad, shell-rate error
-    double kp = 0.5;    // 1/s, position error to wanted speed
+    double kp = 1.0;    // 1/s, position error to wanted speed
     double ki = 0.1;    // 1/s^2, integral of the position error to wanted speed
     double Kz = 10.0;   // N m s/rad, the case's rate about the vertical
     double Kc = 1.0;    // N m s/rad, the case's rate across its spin axis

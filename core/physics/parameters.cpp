@@ -213,7 +213,7 @@ const std::vector<ParamSpec> kTable = {
      .group = "controller", .sliderMin = 0.05, .sliderMax = 2,
      .description = GYRO_TRANSLATE_NOOP("Parameters", "the radius of path = circle, and of each of the two loops of path = figure8")},
     {.name = "goal_kp", .words = GYRO_TRANSLATE_NOOP("Parameters", "goal position gain"), .notation = "k<sub>p</sub>",
-     .symbol = "kp", .unit = "1/s", .kind = ParamKind::Scalar, .defaultValue = "0.5",
+     .symbol = "kp", .unit = "1/s", .kind = ParamKind::Scalar, .defaultValue = "1.0",
      .min = 0, .max = 100, .minExclusive = false, .applies = Applies::Live, .field = &P::goal_kp,
      .group = "controller", .sliderMin = 0, .sliderMax = 2,
      .description = GYRO_TRANSLATE_NOOP("Parameters", "the goal controller's wanted speed per metre of position error")},
