@@ -8,6 +8,7 @@
 #include <QJsonObject>
 #include <QElapsedTimer>
 #include <QProcess>
+#include <QDir>
 #include <QTemporaryDir>
 
 #include "core/physics/parameters.h"
@@ -28,6 +29,7 @@ private slots:
     void initTestCase();
     void cleanupTestCase();
     void goalSummary();
+    void goalFigures();
     void refusesBadFiles_data();
     void refusesBadFiles();
     void fullDiskFailsWithExit4_data();
@@ -104,6 +106,36 @@ void TestCli::goalSummary() {
     // A run of another controller has no goal figures and no estimate.
     const QJsonObject other = QJsonDocument::fromJson(run({"--headless", "--preset", "case2", "--duration", "1", "--summary", "-"}).out.toUtf8()).object();
     QVERIFY(!other.contains("time_to_goal") && !other.contains("offset_moment_estimate"));
+}
+
+void TestCli::goalFigures() {
+    // --figures of a goal run adds the centre's track against the goal and its distance over time;
+    // of a path run, against the path. Other runs have neither.
+    QTemporaryDir dir;
+    const QString point = dir.filePath("point"), circle = dir.filePath("circle"), other = dir.filePath("other");
+    QCOMPARE(run({"--headless", "--preset", "case3-goal", "--duration", "2", "--figures", point}).code, 0);
+    QCOMPARE(run({"--headless", "--preset", "case3-goal", "--duration", "2", "--set", "goal=0,0.5,0", "--set", "path=circle",
+                  "--set", "path_radius=0.5", "--figures", circle})
+                 .code,
+             0);
+    QCOMPARE(run({"--headless", "--preset", "case2", "--duration", "0.5", "--figures", other}).code, 0);
+    const auto svg = [](const QString& file) {
+        QFile f(file);
+        return f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString();
+    };
+    for (const QString& folder : {point, circle}) {
+        for (const char* name : {"goal-track.png", "goal-distance.png"}) {
+            QFile f(QDir(folder).filePath(name));
+            QVERIFY2(f.open(QIODevice::ReadOnly), qPrintable(f.fileName()));
+            const QByteArray bytes = f.readAll();
+            QVERIFY(bytes.startsWith("\x89PNG") && bytes.right(8).startsWith("IEND") && bytes.size() > 5000);
+        }
+    }
+    QVERIFY(svg(QDir(point).filePath("goal-track.svg")).contains("Track of the centre against the goal"));
+    QVERIFY(svg(QDir(point).filePath("goal-distance.svg")).contains("Distance to the goal"));
+    QVERIFY(svg(QDir(circle).filePath("goal-track.svg")).contains("Track of the centre against the path"));
+    QVERIFY(svg(QDir(circle).filePath("goal-distance.svg")).contains("Distance to the path"));
+    QVERIFY(QFile::exists(QDir(other).filePath("eta.png")) && !QFile::exists(QDir(other).filePath("goal-track.png")));
 }
 
 void TestCli::initTestCase() {

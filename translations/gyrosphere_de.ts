@@ -37,7 +37,7 @@
 <context>
     <name>Controllers</name>
     <message>
-        <location filename="../core/control/controllers.cpp" line="+18"/>
+        <location filename="../core/control/controllers.cpp" line="+19"/>
         <source>none</source>
         <translation>keiner</translation>
     </message>
@@ -55,6 +55,11 @@
         <location line="+2"/>
         <source>goal seeking and path following</source>
         <translation>Zielanfahrt und Bahnfolge</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>controller 2 sent to the goal (baseline)</source>
+        <translation>Regler 2 zum Ziel geschickt (Vergleich)</translation>
     </message>
 </context>
 <context>
@@ -234,12 +239,7 @@
         <translation>Zielpunkt, Bodensystem</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <source>the goal controller&apos;s goal, inertial a^(0), a point on the floor (z must be 0); the centre of the circle and the crossing of the figure eight</source>
-        <translation>das Ziel des Zielreglers, inertial a^(0), ein Punkt auf dem Boden (z muss 0 sein); der Mittelpunkt des Kreises und der Kreuzungspunkt der Acht</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+6"/>
         <source>path to follow</source>
         <translation>zu folgende Bahn</translation>
     </message>
@@ -319,7 +319,12 @@
         <translation>Verstärkung der Nutationsdämpfung des Zielreglers</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="-44"/>
+        <source>the goal of the goal and baseline controllers, inertial a^(0), a point on the floor (z must be 0); the centre of the circle and the crossing of the figure eight</source>
+        <translation>das Ziel des Zielreglers und des Vergleichsreglers, inertial a^(0), ein Punkt auf dem Boden (z muss 0 sein); der Mittelpunkt des Kreises und der Kreuzungspunkt der Acht</translation>
+    </message>
+    <message>
+        <location line="+48"/>
         <source>the goal controller&apos;s damping of the gyro case&apos;s rate across its spin axis (the nutation)</source>
         <translation>die Dämpfung der Drehrate des Kreiselgehäuses quer zu seiner Drehachse (der Nutation) durch den Zielregler</translation>
     </message>
@@ -620,6 +625,41 @@
         <source>time it comes to rest (s)</source>
         <translation>Zeitpunkt der Ruhe (s)</translation>
     </message>
+    <message>
+        <location line="+5"/>
+        <source>final distance to the goal (m)</source>
+        <translation>Abstand zum Ziel am Ende (m)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>time it arrives at the goal to stay (s)</source>
+        <translation>Zeitpunkt, ab dem es am Ziel bleibt (s)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>largest speed at the goal (m/s)</source>
+        <translation>größte Geschwindigkeit am Ziel (m/s)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>RMS distance to the path (m)</source>
+        <translation>RMS-Abstand zur Bahn (m)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>largest motor torque component (N m)</source>
+        <translation>größte Komponente des Motormoments (N m)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>estimated offset mass moment (kg m)</source>
+        <translation>geschätztes Massenmoment der Versätze (kg m)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>offset mass moment (kg m)</source>
+        <translation>Massenmoment der Versätze (kg m)</translation>
+    </message>
 </context>
 <context>
     <name>gyro::ui</name>
@@ -787,6 +827,81 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <location line="+16"/>
         <source>Size: %1.</source>
         <translation>Größe: %1.</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots/figures.cpp" line="+101"/>
+        <source>Track of the centre against the goal</source>
+        <translation>Spur des Mittelpunkts und das Ziel</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Track of the centre against the path</source>
+        <translation>Spur des Mittelpunkts und die Bahn</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>x (m)</source>
+        <translation>x (m)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>y (m)</source>
+        <translation>y (m)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Distance to the goal</source>
+        <translation>Abstand zum Ziel</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Distance to the path</source>
+        <translation>Abstand zur Bahn</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>t (s)</source>
+        <translation>t (s)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>distance (mm)</source>
+        <translation>Abstand (mm)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>centre</source>
+        <translation>Mittelpunkt</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>path</source>
+        <translation>Bahn</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>waypoints</source>
+        <translation>Wegpunkte</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>goal</source>
+        <translation>Ziel</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>goal (centre)</source>
+        <translation>Ziel (Mittelpunkt)</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>distance to the goal</source>
+        <translation>Abstand zum Ziel</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>distance to the path</source>
+        <translation>Abstand zur Bahn</translation>
     </message>
 </context>
 <context>
@@ -1313,12 +1428,12 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::FrameGrabber</name>
     <message>
-        <location filename="../ui/window/framegrabber.cpp" line="+82"/>
+        <location filename="../ui/window/framegrabber.cpp" line="+85"/>
         <source>%1: %2 frames, %3, t = %4 s</source>
         <translation>%1: %2 Bilder, %3, t = %4 s</translation>
     </message>
     <message>
-        <location line="+97"/>
+        <location line="+103"/>
         <source>the window&apos;s 3D view and plots (%1x%2) cannot hold every plot whole with the text a %3x%4 frame needs (2 % of its height): make the window larger, or choose a smaller size</source>
         <translation>die 3D-Ansicht und die Diagramme des Fensters (%1x%2) fassen nicht jedes Diagramm ganz mit der Schrift, die ein Bild von %3x%4 braucht (2 % seiner Höhe): vergrößern Sie das Fenster oder wählen Sie eine kleinere Größe</translation>
     </message>
@@ -1890,7 +2005,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::Presentation</name>
     <message>
-        <location filename="../ui/window/presentation.cpp" line="+108"/>
+        <location filename="../ui/window/presentation.cpp" line="+110"/>
         <source>Presentation</source>
         <translation>Präsentation</translation>
     </message>
