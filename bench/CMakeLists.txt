@@ -29,3 +29,11 @@ add_custom_target(bench_figures_memory COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/figur
 # goal controller (core/control/goal.h) closed (docs/control.md).
 add_executable(gyrosphere_linearise linearise.cpp)
 target_link_libraries(gyrosphere_linearise PRIVATE gyrosphere_core)
+
+# `cmake --build build --target bench_goal` runs the goal controller's benchmark (the measured
+# targets of docs/control.md: Case 3 to the goal, the Monte-Carlo, the circle, the study's cost).
+add_executable(gyrosphere_bench_goal goal.cpp)
+target_link_libraries(gyrosphere_bench_goal PRIVATE gyrosphere_app)
+target_compile_definitions(gyrosphere_bench_goal PRIVATE GYROSPHERE_EXE="$<TARGET_FILE:gyrosphere>")
+add_dependencies(gyrosphere_bench_goal gyrosphere)
+add_custom_target(bench_goal COMMAND gyrosphere_bench_goal DEPENDS gyrosphere_bench_goal USES_TERMINAL)
