@@ -101,9 +101,13 @@ void bindSweeps(py::module_& m) {
                 }
                 plan = app::gridPlan(presetName, base, settings, runDuration, std::move(list));
             } else {
-                if (runs < 1 || runs > app::kMaxSweepRuns)
-                    throw py::value_error("runs = " + std::to_string(runs) + " is not allowed: a whole number of runs from 1 to "
-                                          "the most a sweep may have, " + std::to_string(app::kMaxSweepRuns));
+                if (runs < 1 || runs > app::kMaxSweepRuns) {
+                    std::string message = "runs = ";
+                    message += std::to_string(runs);
+                    message += " is not allowed: a whole number of runs from 1 to the most a sweep may have, ";
+                    message += std::to_string(app::kMaxSweepRuns);
+                    throw py::value_error(message);
+                }
                 // Each sample as --sample's text: "mu=0.3:0.8", "R2=sphere:0:0.007".
                 std::vector<app::SampleSpec> specs;
                 for (const auto& [name, spec] : *samples) {

@@ -834,7 +834,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Größe: %1.</translation>
     </message>
     <message>
-        <location filename="../ui/plots/figures.cpp" line="+101"/>
+        <location filename="../ui/plots/figures.cpp" line="+104"/>
         <source>Track of the centre against the goal</source>
         <translation>Spur des Mittelpunkts und das Ziel</translation>
     </message>
@@ -1433,12 +1433,12 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::FrameGrabber</name>
     <message>
-        <location filename="../ui/window/framegrabber.cpp" line="+85"/>
+        <location filename="../ui/window/framegrabber.cpp" line="+100"/>
         <source>%1: %2 frames, %3, t = %4 s</source>
         <translation>%1: %2 Bilder, %3, t = %4 s</translation>
     </message>
     <message>
-        <location line="+103"/>
+        <location line="+133"/>
         <source>the window&apos;s 3D view and plots (%1x%2) cannot hold every plot whole with the text a %3x%4 frame needs (2 % of its height): make the window larger, or choose a smaller size</source>
         <translation>die 3D-Ansicht und die Diagramme des Fensters (%1x%2) fassen nicht jedes Diagramm ganz mit der Schrift, die ein Bild von %3x%4 braucht (2 % seiner Höhe): vergrößern Sie das Fenster oder wählen Sie eine kleinere Größe</translation>
     </message>
@@ -2017,7 +2017,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::Presentation</name>
     <message>
-        <location filename="../ui/window/presentation.cpp" line="+110"/>
+        <location filename="../ui/window/presentation.cpp" line="+133"/>
         <source>Presentation</source>
         <translation>Präsentation</translation>
     </message>

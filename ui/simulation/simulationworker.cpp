@@ -314,7 +314,7 @@ void SimulationWorker::tick() {
             // Behind by more than kResyncSeconds of wall time (this thread was held), or the window
             // has taken no frame for that long (its thread was held: what it shows next would jump
             // ahead): re-anchor, never race to catch up.
-            const std::int64_t taken = m_lastTaken.load();
+            const std::int64_t taken = m_lastTaken;  // an atomic read
             const bool windowHeld = taken >= 0 && (steadyNanoseconds() - taken) * 1e-9 > kResyncSeconds;
             if (windowHeld || (target - m_displayTime) / m_speed > kResyncSeconds) {
                 m_wallAnchor = now;
