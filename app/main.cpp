@@ -1,6 +1,7 @@
 // gyrosphere's entry point: the command line, the headless runner, sweeps and the window.
 #include "app/cli/cli.h"
 #include "app/cli/headless.h"
+#include "app/cli/scriptlibrary.h"
 #include "app/cli/windowlibrary.h"
 #include "core/files/fileio.h"
 
@@ -50,7 +51,7 @@ int main(int argc, char** argv) {
             return app::kExitBadInput;
         }
         try {
-            return app::windowLibrary().runWindow(argc, argv, cl);
+            return app::windowLibrary().runWindow(argc, argv, cl, app::ProgramServices{&app::scriptControllerMaker});
         } catch (const IoError& e) {
             std::cerr << "gyrosphere: error: " << e.what() << "\n";
             return app::kExitIoFailure;

@@ -31,7 +31,8 @@ if(NOT GYRO_PYTHON OR NOT pybind11_FOUND)
   return()
 endif()
 
-pybind11_add_module(gyrosphere_python NO_EXTRAS module.cpp parameters.cpp result.cpp simulation.cpp sessions.cpp sweep.cpp)
+pybind11_add_module(gyrosphere_python NO_EXTRAS module.cpp parameters.cpp result.cpp simulation.cpp sessions.cpp sweep.cpp
+  observation.cpp)
 target_link_libraries(gyrosphere_python PRIVATE gyrosphere_app)
 set_target_properties(gyrosphere_python PROPERTIES OUTPUT_NAME gyrosphere LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python
                       AUTOMOC OFF)
@@ -39,6 +40,9 @@ set_target_properties(gyrosphere_python PROPERTIES OUTPUT_NAME gyrosphere LIBRAR
 target_compile_definitions(gyrosphere_python PRIVATE QT_NO_KEYWORDS)
 # The static command-line library is linked into a shared module.
 set_target_properties(gyrosphere_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
+gyro_expose_headers(gyrosphere_python)
+# The interpreter that runs controller scripts in the program (--controller-script).
+add_subdirectory(script)
 
 # Where the interpreter takes packages from under the install prefix: Debian's dist-packages
 # (lib/python3/dist-packages, what the .deb holds), else its own platlib.

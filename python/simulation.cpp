@@ -1,6 +1,7 @@
 // Simulation for Python: the program's Simulation, run to times a script chooses, with live
 // changes recorded as a session's timeline, and controllers written in Python.
 #include "bindings.h"
+#include "observation.h"
 
 #include "app/cli/runsummary.h"
 #include "core/files/presets.h"
@@ -20,28 +21,6 @@
 namespace gyro::python {
 
 namespace {
-
-py::array_t<double> arrayOf(const double* data, std::vector<py::ssize_t> shape) {
-    py::array_t<double> a(shape);
-    std::copy(data, data + a.size(), a.mutable_data());
-    return a;
-}
-
-// What a controller senses, by the Observation's names (core/control/controller.h).
-py::dict observationDict(const control::Observation& o) {
-    py::dict d;
-    d["t"] = o.t;
-    d["shell_attitude"] = arrayOf(o.shellAttitude.data(), {4});
-    d["case_attitude"] = arrayOf(o.caseAttitude.data(), {4});
-    const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> frame = o.caseFrame;
-    d["case_frame"] = arrayOf(frame.data(), {3, 3});
-    d["position"] = arrayOf(o.position.data(), {3});
-    d["velocity"] = arrayOf(o.velocity.data(), {3});
-    d["shell_rate"] = arrayOf(o.shellRate.data(), {3});
-    d["case_rate"] = arrayOf(o.caseRate.data(), {3});
-    d["gyro_spin_rate"] = o.gyroSpinRate;
-    return d;
-}
 
 class PythonSimulation;
 
@@ -219,21 +198,7 @@ private:
 Vec3 PythonController::sample(const control::Observation& o) {
     py::gil_scoped_acquire gil;
     try {
-        const py::object out = m_owner.controller()(o.t, observationDict(o));
-        const auto tau = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(out);
-        if (!tau || tau.size() != 3) {
-            PyErr_SetString(PyExc_TypeError, ("the controller returned " + py::repr(out).cast<std::string>() +
-                                              " at t = " + formatNumber(o.t) +
-                                              " s; it returns three motor torques (N m, case frame)").c_str());
-            throw py::error_already_set();
-        }
-        const Vec3 v(tau.data()[0], tau.data()[1], tau.data()[2]);
-        if (!v.allFinite()) {
-            PyErr_SetString(PyExc_ValueError, ("the controller returned a torque that is not finite at t = " +
-                                               formatNumber(o.t) + " s: " + py::repr(out).cast<std::string>()).c_str());
-            throw py::error_already_set();
-        }
-        m_held = v;
+        m_held = returnedTorque(m_owner.controller()(o.t, observationDict(o)), o.t);
         return m_held;
     } catch (py::error_already_set& e) {
         m_owner.raisedInRun(std::move(e));

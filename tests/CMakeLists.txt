@@ -72,6 +72,9 @@ target_include_directories(test_files PRIVATE ${CMAKE_BINARY_DIR}/include/ui_wid
 gyro_add_test(test_windowlibrary Qt6::Core)
 target_compile_definitions(test_windowlibrary PRIVATE GYROSPHERE_EXE="$<TARGET_FILE:gyrosphere>")
 add_dependencies(test_windowlibrary gyrosphere)
+if(TARGET gyrosphere_script)
+  target_compile_definitions(test_windowlibrary PRIVATE GYRO_SCRIPT_LIBRARY_BUILT)
+endif()
 
 # Sweeps as slices and as a job list run by GNU parallel, merged; the sweep figures.
 gyro_add_test(test_sweep Qt6::Gui)
@@ -190,6 +193,15 @@ endif()
 # Presentation mode's text and lines at 1920x1080, measured (xvfb-run: the 3D view needs GL).
 gyro_add_window_test(test_presentation)
 
+# Controller scripts in the window: a failing and a too slow script stopped with their traceback in
+# a dialog and the status line, the window answering meanwhile; a session's script run once agreed.
+if(TARGET gyrosphere_script)
+  gyro_add_window_test(test_scriptwindow TIMEOUT 120)
+  if(TARGET test_scriptwindow)
+    target_link_libraries(test_scriptwindow PRIVATE gyrosphere_app)
+  endif()
+endif()
+
 # The README and docs/: every relative link resolves; the README stays short.
 add_test(NAME doc_links COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/doc_links_check.py ${CMAKE_SOURCE_DIR})
 
@@ -227,7 +239,7 @@ set(GYRO_FAST_TESTS fuzz_corpus test_kinematics test_parameters test_case1 test_
     include_check include_check_refuses doc_links reference_docs model_contract_copy)
 set(GYRO_WINDOW_TESTS test_gui3d test_scenepaths translations window_small_screen window_small_screen_openbox_1024x700
     window_small_screen_openbox_1366x768 test_scrub test_video test_exports test_exports_opengl test_failures
-    test_presentation test_monkey)
+    test_presentation test_monkey test_scriptwindow)
 set(GYRO_SLOW_TESTS test_monkey install test_replay contract)
 foreach(label fast window slow)
   string(TOUPPER ${label} upper)

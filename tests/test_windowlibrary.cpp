@@ -1,6 +1,7 @@
 // The window's half of the program lives in libgyrosphere-window.so: a headless run never loads
 // it (nor Qt Gui, Widgets, Qt3D or QCustomPlot), --figures does, and a program whose library is
-// missing says so and exits with 4 instead of crashing.
+// missing says so and exits with 4 instead of crashing. Python is loaded (libgyrosphere-script.so,
+// libpython3) by a controller script alone.
 #include <QtTest>
 
 #include <QDir>
@@ -16,6 +17,7 @@ private slots:
     void headlessLoadsNoWindowLibraries_data();
     void headlessLoadsNoWindowLibraries();
     void figuresLoadTheWindowLibrary();
+    void aControllerScriptLoadsPython();
     void missingWindowLibraryIsAClearError_data();
     void missingWindowLibraryIsAClearError();
 
@@ -47,6 +49,10 @@ private:
         static const QRegularExpression window(R"(Qt6(Gui|Widgets|OpenGL|Svg|PrintSupport|3D)|qcustomplot|gyrosphere-window|libGL|libxcb)");
         return loaded.filter(window);
     }
+    static QStringList pythonLibraries(const QStringList& loaded) {
+        static const QRegularExpression python(R"(libpython|gyrosphere-script)");
+        return loaded.filter(python);
+    }
 };
 
 void TestWindowLibrary::headlessLoadsNoWindowLibraries_data() {
@@ -64,6 +70,26 @@ void TestWindowLibrary::headlessLoadsNoWindowLibraries() {
     // The trace is read: Qt Core and gyrosphere's own libraries are in it.
     QVERIFY2(!r.libraries.filter("libQt6Core").isEmpty(), qPrintable(r.libraries.join(' ')));
     QVERIFY2(!r.libraries.filter("libgyrosphere-files").isEmpty(), qPrintable(r.libraries.join(' ')));
+    QVERIFY2(windowLibraries(r.libraries).isEmpty(), qPrintable(windowLibraries(r.libraries).join(' ')));
+    QVERIFY2(pythonLibraries(r.libraries).isEmpty(), qPrintable(pythonLibraries(r.libraries).join(' ')));
+}
+
+void TestWindowLibrary::aControllerScriptLoadsPython() {
+    QTemporaryDir dir;
+    QFile script(dir.filePath("hold.py"));
+    QVERIFY(script.open(QIODevice::WriteOnly));
+    script.write("RATE = 100\n\ndef control(t, obs):\n    return (0.0, 0.0, 0.0)\n");
+    script.close();
+    const Result r = run(GYROSPHERE_EXE, {"--headless", "--preset", "case1", "--duration", "0.2", "--controller-script", script.fileName()}, true);
+#ifndef GYRO_SCRIPT_LIBRARY_BUILT
+    // A build without Python: the library is missing, and the program says so.
+    QCOMPARE(r.code, 4);
+    QVERIFY2(r.err.contains("libgyrosphere-script.so could not be loaded"), qPrintable(r.err.right(400)));
+    return;
+#endif
+    QVERIFY2(r.code == 0, qPrintable(r.err.right(400)));
+    QVERIFY2(!r.libraries.filter("libgyrosphere-script.so").isEmpty(), qPrintable(r.libraries.join(' ')));
+    QVERIFY2(!r.libraries.filter("libpython3").isEmpty(), qPrintable(r.libraries.join(' ')));
     QVERIFY2(windowLibraries(r.libraries).isEmpty(), qPrintable(windowLibraries(r.libraries).join(' ')));
 }
 

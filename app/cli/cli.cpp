@@ -2,6 +2,7 @@
 
 #include "core/physics/runsettings.h"
 #include "core/files/sessionfile.h"
+#include "core/files/scriptfile.h"
 
 #include <algorithm>
 #include <cmath>
@@ -173,6 +174,9 @@ const OptionRule kOptions[] = {
     {"--video-size", Window, true, false, GYRO_OPTION(parseVideoOption(option, value, cl.video))},
     {"--video-view", Window, true, false, GYRO_OPTION(parseVideoOption(option, value, cl.video))},
     {"--session", Window | Replay, true, true, GYRO_OPTION(cl.sessionPath = value)},
+    {"--allow-script", Replay, false, false, GYRO_OPTION(cl.allowScript = true)},
+    {"--controller-script", Window | Run, true, true, GYRO_OPTION(cl.scriptPath = value)},
+    {"--save-session", Run | Replay, true, false, GYRO_OPTION(cl.saveSessionPath = value)},
     {"--sweep", Sweep | Merge, true, false, GYRO_OPTION(cl.sweepTexts.push_back(value))},
     {"--sample", Sweep | Merge, true, false, GYRO_OPTION(cl.sampleTexts.push_back(value))},
     {"--runs", Sweep | Merge, true, false,
@@ -200,6 +204,7 @@ std::string hint(const std::string& option, unsigned mode) {
     if (mode == Merge && option == "--out-dir") return "--merge DIR names the sweep's folder";
     if (mode == Merge && (option == "--emit-jobs" || option == "--shard"))
         return "a merge gathers the runs that a sweep's shards or job list made; run those without --merge";
+    if (option == "--allow-script") return "it lets a session's controller script run: give it with --headless --session FILE";
     if (option == "--runs" || option == "--seed") return "it belongs to a seeded random plan: add --sample NAME=FROM:TO";
     if (option == "--jobs" || option == "--out-dir" || option == "--resume" || option == "--emit-jobs" ||
         option == "--shard")
@@ -276,8 +281,9 @@ void readOptions(const std::vector<std::string>& args, CommandLine& cl, std::vec
 // --session FILE: the session is the run.
 void resolveSession(CommandLine& cl, const std::vector<std::string>& given) {
     if (std::any_of(given.begin(), given.end(), [](const std::string& o) { return o != "--session" && findOption(o)->choosesRun; }))
-        throw InputError("option --session: the session fixes the preset, parameters, integrator and duration, so "
-                         "--preset, --params, --set, --duration and the integrator options cannot be given with it");
+        throw InputError("option --session: the session fixes the preset, parameters, integrator, duration and "
+                         "controller script, so --preset, --params, --set, --duration, the integrator options and "
+                         "--controller-script cannot be given with it");
     const QString path = QString::fromStdString(cl.sessionPath);
     try {
         cl.session = sessionFromJson(readFile(path));
@@ -286,6 +292,10 @@ void resolveSession(CommandLine& cl, const std::vector<std::string>& given) {
     } catch (const IoError& e) {
         throw IoError(std::string("option --session: ") + e.what());
     }
+    if (cl.session->script && cl.headless && !cl.allowScript)
+        throw InputError("option --session: " + cl.sessionPath + " carries a controller script (" + cl.session->script->file +
+                         ", Python code, in the file's \"controller_script\"), which runs only with --allow-script: "
+                         "read it first, then give --allow-script to replay the session");
     cl.presetName = cl.session->presetName;
     cl.parameters = cl.session->start;
     cl.settings = cl.session->settings;
@@ -322,6 +332,15 @@ void resolveRun(CommandLine& cl, unsigned mode, const std::vector<std::string>& 
     for (const auto& a : cl.assignments) applyAssignment(cl.parameters, a);
     validate(cl.parameters);
     cl.runDuration = cl.duration.value_or(cl.preset->duration);
+    if (!cl.scriptPath.empty()) {
+        try {
+            cl.script = readControllerScript(cl.scriptPath);
+        } catch (const InputError& e) {
+            throw InputError(std::string("option --controller-script: ") + e.what());
+        } catch (const IoError& e) {
+            throw IoError(std::string("option --controller-script: ") + e.what());
+        }
+    }
     if (mode != Window) {
         try {
             validate(cl.settings, cl.runDuration);
@@ -456,9 +475,9 @@ std::string helpText() {
          "  gyrosphere --headless [--preset NAME] [--duration S] [--set NAME=VALUE]...\n"
          "             [--stepper NAME] [--rtol X] [--atol X] [--dt S] [--sample-dt S]\n"
          "             [--csv FILE] [--summary FILE] [--figures DIR [--figure-size WxH]]\n"
-         "             [--params FILE]\n"
-         "  gyrosphere --headless --session FILE [--csv FILE] [--summary FILE] [--figures DIR]\n"
-         "             [--figure-size WxH]\n"
+         "             [--params FILE] [--controller-script FILE] [--save-session FILE]\n"
+         "  gyrosphere --headless --session FILE [--allow-script] [--csv FILE] [--summary FILE]\n"
+         "             [--figures DIR] [--figure-size WxH] [--save-session FILE]\n"
          "  gyrosphere --headless [--preset NAME] --sweep NAME=FROM:TO:COUNT|NAME=V1,V2,...\n"
          "             [--sweep ...]... [--jobs N] --out-dir DIR [--resume] [--figures DIR]\n"
          "             [--shard K/N | --emit-jobs FILE]\n"
@@ -486,6 +505,10 @@ std::string helpText() {
          "                     display run it under xvfb-run; .mp4 and .gif need ffmpeg)\n"
          "  --params FILE      start from a parameter-set file (JSON) instead of a preset\n"
          "  --session FILE     replay a saved session exactly (headless), or open it (window)\n"
+         "  --allow-script     headless: let the session's controller script (Python code it carries) run\n"
+         "  --controller-script FILE  drive the motor by the Python file's control(t, obs), called RATE\n"
+         "                     times a second with the torque held between calls (docs/user/python.md)\n"
+         "  --save-session FILE  headless: write the run's session (a script's source in it)\n"
          "  --figures DIR      PNG and SVG of the standard plots of the run; of a sweep or a merge, each\n"
          "                     result against the swept value, or its heat map over two swept values\n"
          "  --figure-size WxH  the pixel size of every --figures picture of a run, each side 100 to 8000\n"

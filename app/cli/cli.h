@@ -31,6 +31,9 @@ struct CommandLine {
     VideoOptions video;          // GUI: record --run-for S as a video, then exit
     std::string paramsPath;      // a parameter-set file instead of a preset
     std::string sessionPath;     // replay this session (headless) or open it (window)
+    bool allowScript = false;    // headless: a session's controller script may run
+    std::string scriptPath;      // --controller-script: a Python file that drives the motor
+    std::string saveSessionPath; // headless: write the run's session (the script's source in it)
     std::string figuresDir;      // headless: PNG and SVG of the standard plots
     int figureWidth = 0, figureHeight = 0;  // pixels, --figure-size; 0: each figure's own size
     std::vector<std::string> sweepTexts;  // headless: NAME=A:B:N or NAME=V1,V2,...
@@ -51,6 +54,7 @@ struct CommandLine {
     std::vector<SampleSpec> samples;  // ... or what a seeded random plan draws
     bool sweeps() const { return !sweep.empty() || !samples.empty(); }
     std::optional<Session> session;  // read from sessionPath
+    std::optional<control::ControllerScript> script;  // read from scriptPath
     std::shared_ptr<Preset> loadedSet;  // read from paramsPath
     bool runGiven = false;  // the command line chose the run (a preset, a file, a --set...)
 

@@ -7,6 +7,8 @@
 #include "runsummary.h"
 #include "sweep.h"
 #include "windowlibrary.h"
+#include "scriptlibrary.h"
+#include "core/files/sessionfile.h"
 #include "sweepmerge.h"
 #include "core/physics/precession.h"
 #include "core/physics/events.h"
@@ -30,11 +32,12 @@ void ExitCode::failed(const std::string& what, const WriteError& e) {
 
 RunDescription runOf(const CommandLine& cl) {
     if (cl.session) return RunDescription{*cl.session, true, cl.preset->title, cl.sessionPath};
-    return RunDescription{Session{cl.preset->name, cl.parameters, cl.settings, cl.runDuration, {}}, false, cl.preset->title, ""};
+    return RunDescription{Session{cl.preset->name, cl.parameters, cl.settings, cl.runDuration, {}, cl.script}, false,
+                          cl.preset->title, ""};
 }
 
 RunOutputs outputsOf(const CommandLine& cl) {
-    return RunOutputs{cl.csvPath, cl.summaryPath, cl.figuresDir, cl.figureWidth, cl.figureHeight};
+    return RunOutputs{cl.csvPath, cl.summaryPath, cl.figuresDir, cl.figureWidth, cl.figureHeight, cl.saveSessionPath};
 }
 
 int runHeadless(const CommandLine& cl, std::ostream& stdOut, std::ostream& err) {
@@ -55,6 +58,7 @@ void writeHumanSummary(std::ostream& out, const RunDescription& d, const Simulat
     std::snprintf(line, sizeof line, "gyrosphere %s: %s, %g s simulated with %s (rtol %g, atol %g)\n", run.presetName.c_str(),
                   d.title.c_str(), run.duration, stepperName(integ.stepper), integ.rtol, integ.atol);
     out << line;
+    if (run.script) out << "controller: the script " << run.script->file << " (called " << formatNumber(1 / sim.controller().samplePeriod()) << " times a second, torque held)\n";
     std::snprintf(line, sizeof line, "%s at t = %.6g s: %ld steps, %ld right-hand-side evaluations, %.3f s wall time\n",
                   end.early ? "stopped" : "finished", end.endTime, sim.steps(), sim.evaluations(), end.wall);
     out << line;
@@ -126,6 +130,7 @@ int runSingle(const RunDescription& d, const RunOutputs& outputs, std::ostream& 
     std::ostream& out = outputs.csvPath == "-" || outputs.summaryPath == "-" ? err : stdOut;
     AtomicFile csv("--csv", outputs.csvPath);
     AtomicFile summary("--summary", outputs.summaryPath);
+    AtomicFile session("--save-session", outputs.sessionPath);
     if (csv.active()) csv.stream() << csvHeader() << '\n';
     const bool figures = !outputs.figuresDir.empty();
     if (figures) {
@@ -141,13 +146,23 @@ int runSingle(const RunDescription& d, const RunOutputs& outputs, std::ostream& 
         if (csv.active()) writeCsvRow(csv.stream(), s);
         if (figures) kept.add(s);
     };
-    const auto start = std::chrono::steady_clock::now();
     std::unique_ptr<Simulation> ran;
-    if (d.replay) {
-        ran = replaySession(d.run, sink);
-    } else {
-        ran = std::make_unique<Simulation>(d.run.start, d.run.settings);
-        ran->advanceTo(d.run.duration, sink);
+    auto start = std::chrono::steady_clock::now();
+    try {
+        // A script is loaded (and refused when it does not load) before the run starts.
+        const Simulation::ControllerMaker script = d.run.script ? scriptControllerMaker(*d.run.script) : nullptr;
+        start = std::chrono::steady_clock::now();
+        if (d.replay) {
+            ran = replaySession(d.run, sink, script);
+        } else {
+            ran = std::make_unique<Simulation>(d.run.start, d.run.settings);
+            if (script) ran->useController(script);
+            ran->advanceTo(d.run.duration, sink);
+        }
+    } catch (const control::ControllerScriptError& e) {
+        // The run cannot go on from a failed call: no file is written (each .part is removed).
+        err << "gyrosphere: error: " << scriptFailureText(e);
+        return kExitBadInput;
     }
     Simulation& sim = *ran;
     const RunEnd end = runEndOf(sim, d.run.duration, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
@@ -163,6 +178,10 @@ int runSingle(const RunDescription& d, const RunOutputs& outputs, std::ostream& 
     WriteError error;
     if (!csv.commit(error)) exit.failed("option --csv", error);
     if (!summary.commit(error)) exit.failed("option --summary", error);
+    if (session.active()) {
+        session.stream() << sessionToJson(d.run, GYROSPHERE_VERSION).toStdString();
+        if (!session.commit(error)) exit.failed("option --save-session", error);
+    }
     out.flush();
     if (figures) {
         // The run's events marked on the figures: those of its session, or of its one set.

@@ -45,6 +45,7 @@ struct RunOutputs {
     std::string summaryPath;
     std::string figuresDir;
     int figureWidth = 0, figureHeight = 0;  // pixels; 0: each figure's own size
+    std::string sessionPath;  // the run's session, which replays it
 };
 
 RunDescription runOf(const CommandLine& cl);

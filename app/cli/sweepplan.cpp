@@ -197,7 +197,7 @@ std::string runName(std::size_t index) {
 }
 
 QByteArray runSessionJson(const SweepPlan& plan, std::size_t index) {
-    return sessionToJson(Session{plan.presetName, plan.runs[index].parameters, plan.settings, plan.duration, {}},
+    return sessionToJson(Session{plan.presetName, plan.runs[index].parameters, plan.settings, plan.duration, {}, {}},
                          GYROSPHERE_VERSION);
 }
 
@@ -205,7 +205,7 @@ namespace {
 
 QJsonObject baseJson(const SweepPlan& plan) {
     return QJsonDocument::fromJson(
-               sessionToJson(Session{plan.presetName, plan.base, plan.settings, plan.duration, {}}, GYROSPHERE_VERSION))
+               sessionToJson(Session{plan.presetName, plan.base, plan.settings, plan.duration, {}, {}}, GYROSPHERE_VERSION))
         .object();
 }
 
@@ -281,6 +281,8 @@ SweepPlan planFromJson(const QByteArray& bytes, const std::string& where) {
     } catch (const InputError& e) {
         bad(std::string("\"base\": ") + e.what());
     }
+    // A sweep runs the built-in controllers only: a script is code that no folder check runs.
+    if (base.script) bad("\"base\".controller_script: a sweep's plan carries no controller script (a sweep runs the built-in controllers)");
     SweepPlan plan;
     const QJsonArray runs = o["runs"].toArray();
     if (o.contains("samples")) {

@@ -16,13 +16,21 @@ namespace gyro::app {
 
 // Changes whenever WindowEntryPoints or a type it passes changes: a library of another build is
 // refused rather than called.
-constexpr int kWindowInterfaceVersion = 4;
+constexpr int kWindowInterfaceVersion = 5;
+
+// What the program lends the window's library, which does not link the command line's code.
+struct ProgramServices {
+    // The maker of a controller script's controller (scriptlibrary.h: the interpreter's library is
+    // loaded on first use); throws IoError when it cannot be loaded, ControllerScriptError when the
+    // script does not load.
+    Simulation::ControllerMaker (*scriptController)(const control::ControllerScript& script);
+};
 
 struct WindowEntryPoints {
     int interfaceVersion;
     unsigned commandLineSize;  // sizeof(CommandLine) in the library's build
     // The window (or the --run-for / --screenshot run); the program's exit code.
-    int (*runWindow)(int& argc, char** argv, const CommandLine& cl);
+    int (*runWindow)(int& argc, char** argv, const CommandLine& cl, const ProgramServices& services);
     // Makes the folder of --figures if needed and checks that files can be written there.
     bool (*prepareFigureFolder)(const std::string& dir, std::string& error);
     // The standard figures of a run as PNG and SVG (ui/plots/figures.h), drawn offscreen by an

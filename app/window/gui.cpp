@@ -78,7 +78,7 @@ void keepNumbersInCLocale() {
     std::setlocale(LC_NUMERIC, "C");
 }
 
-int runGui(int& argc, char** argv, const CommandLine& cl) {
+int runGui(int& argc, char** argv, const CommandLine& cl, const ProgramServices& services) {
     std::optional<PlatformStart> starting(std::in_place, &windowFailure);
     QApplication app(argc, argv);
     starting.reset();
@@ -93,6 +93,8 @@ int runGui(int& argc, char** argv, const CommandLine& cl) {
     options.parameters = cl.parameters;
     options.settings = cl.settings;
     options.session = cl.session;
+    options.script = cl.script;
+    options.scriptController = services.scriptController;
     if (cl.loadedSet) {
         options.runLength = cl.loadedSet->duration;
         options.runTitle = cl.loadedSet->title;

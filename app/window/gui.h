@@ -2,12 +2,13 @@
 #pragma once
 
 #include "app/cli/cli.h"
+#include "app/cli/windowlibrary.h"
 
 #include <string>
 
 namespace gyro::app {
 
-int runGui(int& argc, char** argv, const CommandLine& cl);
+int runGui(int& argc, char** argv, const CommandLine& cl, const ProgramServices& services);
 
 // Numbers in files and on the terminal stay in the C locale whatever the user's locale: called
 // right after every QApplication is made (Qt sets LC_NUMERIC from the environment).

@@ -352,6 +352,9 @@ QByteArray sessionToJson(const Session& s, const std::string& programVersion) {
         timeline.append(e);
     }
     o["timeline"] = timeline;
+    if (s.script)
+        o["controller_script"] = QJsonObject{{"file", QString::fromStdString(s.script->file)},
+                                             {"source", QString::fromStdString(s.script->source)}};
     return QJsonDocument(o).toJson(QJsonDocument::Indented);
 }
 
@@ -360,7 +363,7 @@ Session sessionFromJson(const QByteArray& bytes) {
     checkFormat(o, kSessionFormat, kSessionFormatVersion, "gyrosphere session");
     // "columns" and "export" describe the data of a window export, whose sidecar is a session.
     checkKeys(o, {"format", "version", "program", "preset", "parameters", "integrator", "sample_dt", "duration", "timeline",
-                  "columns", "export"},
+                  "columns", "export", "controller_script"},
               "");
     Session s;
     s.presetName = requireString(o, "preset", "");
@@ -406,6 +409,15 @@ Session sessionFromJson(const QByteArray& bytes) {
         else
             c.assignments = readAssignments(require(e, "set", path), path + ".set");
         s.timeline.push_back(std::move(c));
+    }
+    if (o.contains("controller_script")) {
+        const QJsonValue v = o["controller_script"];
+        if (!v.isObject()) fail("controller_script", std::string("expected an object {\"file\", \"source\"}, found ") + typeName(v));
+        const QJsonObject script = v.toObject();
+        checkKeys(script, {"file", "source"}, "controller_script");
+        s.script = control::ControllerScript{requireString(script, "file", "controller_script"),
+                                             requireString(script, "source", "controller_script")};
+        if (s.script->source.empty()) fail("controller_script.source", "empty (a script defines RATE and control(t, obs))");
     }
     checkSession(s);
     return s;

@@ -136,8 +136,13 @@ std::size_t branchSession(Session& session, double t) {
     return dropped;
 }
 
-std::unique_ptr<Simulation> replaySession(const Session& session, const Simulation::SampleSink& sink) {
+std::unique_ptr<Simulation> replaySession(const Session& session, const Simulation::SampleSink& sink,
+                                          const Simulation::ControllerMaker& scriptController) {
+    if (session.script && !scriptController)
+        throw InputError("the session's motor is driven by the controller script " + session.script->file +
+                         " (Python code it carries), which is not run here");
     auto sim = std::make_unique<Simulation>(session.start, session.settings);
+    if (session.script) sim->useController(scriptController);
     // Samples pass through here; before a branch at tBranch those after it are the dropped run's.
     double tBranch = INFINITY;
     bool haveLast = false;

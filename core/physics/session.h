@@ -5,6 +5,7 @@
 #pragma once
 
 #include "simulation.h"
+#include "core/control/script.h"
 
 #include <cmath>
 #include <memory>
@@ -41,6 +42,10 @@ struct Session {
     SimulationSettings settings;
     double duration = 0;  // s, simulated time the run covers
     std::vector<SessionChange> timeline;
+    // The controller script that drove the motor instead of the parameters' controller; none for
+    // a run of the built-in controllers. A session with a script is code: it runs only where the
+    // user agreed to run it.
+    std::optional<control::ControllerScript> script;
 };
 
 // The live rows that differ between two sets, as assignments that turn before into after.
@@ -69,7 +74,10 @@ SessionState sessionStateAfter(const Session& session, std::size_t n);
 std::size_t branchSession(Session& session, double t);
 
 // Runs the session from its start to its duration, each change at its time; every sample goes
-// to sink. Returns the simulation as it ended (status, events, steps).
-std::unique_ptr<Simulation> replaySession(const Session& session, const Simulation::SampleSink& sink);
+// to sink. Returns the simulation as it ended (status, events, steps). A session with a script
+// needs the maker of its script's controller (scriptController): without one it is refused
+// (InputError), never run with another controller.
+std::unique_ptr<Simulation> replaySession(const Session& session, const Simulation::SampleSink& sink,
+                                          const Simulation::ControllerMaker& scriptController = {});
 
 }  // namespace gyro

@@ -27,9 +27,33 @@ SimulationWorker::SimulationWorker(const Parameters& params, const std::string& 
 
 SimulationWorker::~SimulationWorker() = default;
 
+template <class F>
+void SimulationWorker::guarded(F f) {
+    if (m_scriptStopped) return;
+    try {
+        f();
+    } catch (const control::ControllerScriptError& e) {
+        scriptFailure(e);
+    }
+}
+
+void SimulationWorker::scriptFailure(const control::ControllerScriptError& e) {
+    // The simulation stays at the call that failed; nothing runs it on until a reset.
+    m_scriptStopped = true;
+    m_running = false;
+    const QString text = QString::fromStdString(e.message).trimmed();
+    const QString last = text.section('\n', -1).trimmed();
+    const QString file = m_script ? QString::fromStdString(m_script->file) : QString();
+    m_message = std::isnan(e.t) ? tr("the controller script %1 could not be loaded: %2").arg(file, last)
+                                : tr("the controller script %1 stopped the run at t = %2 s: %3")
+                                      .arg(file, QString::fromStdString(formatNumber(e.t)), last);
+    emit scriptFailed(file, e.t, text);
+}
+
 void SimulationWorker::rebuild() {
     QMutexLocker lock(&m_stateMutex);
     m_sim = std::make_unique<Simulation>(m_resetParams, m_settings);
+    m_scriptStopped = false;
     m_displayTime = 0;
     m_pendingSamples.clear();
     m_eventsPublished = 0;
@@ -40,7 +64,8 @@ void SimulationWorker::rebuild() {
     m_h0 = m_H0.norm();
     m_hDrift = 0;
     m_message = m_sim->status() == RunStatus::Running ? QString() : QString::fromStdString(m_sim->stopReason());
-    m_session = Session{m_presetName, m_resetParams, m_settings, 0, {}};
+    m_session = Session{m_presetName, m_resetParams, m_settings, 0, {}, m_script};
+    if (m_scriptController) guarded([&] { m_sim->useController(m_scriptController); });
     m_schedule.assign(m_opened.begin(), m_opened.end());
     m_endReached = false;
     m_pausedAtEnd = false;
@@ -70,6 +95,10 @@ void SimulationWorker::stop() {
 
 void SimulationWorker::play() {
     if (m_sim->status() != RunStatus::Running) return;
+    if (m_scriptStopped) {
+        emit parameterRejected(tr("the controller script stopped the run: Reset to run it again from the start"));
+        return;
+    }
     if (m_displayTime >= m_runLength) m_endReached = true;  // play() goes on past the end
     m_pausedAtEnd = false;
     m_running = true;
@@ -113,20 +142,40 @@ void SimulationWorker::setPreset(const QString& name) {
     m_resetParams = presetParameters(*preset);
     m_presetName = preset->name;
     m_opened.clear();
+    m_script.reset();
+    m_scriptController = {};
     m_runLength = preset->duration;
     m_runTitle = shortTitle(preset->title);
     ++m_origin;
     reset();
 }
 
-void SimulationWorker::openSession(const Session& session, const QString& title) {
+void SimulationWorker::openSession(const Session& session, const QString& title,
+                                   const Simulation::ControllerMaker& scriptController) {
+    if (session.script && !scriptController) {
+        emit parameterRejected(tr("the session was not opened: its controller script %1 was not allowed to run")
+                                   .arg(QString::fromStdString(session.script->file)));
+        return;
+    }
     m_running = false;
+    m_script = scriptController ? session.script : std::nullopt;
+    m_scriptController = m_script ? scriptController : Simulation::ControllerMaker{};
     m_resetParams = session.start;
     m_presetName = session.presetName;
     m_settings = session.settings;
     m_opened = session.timeline;
     m_runLength = session.duration > 0 ? session.duration : INFINITY;
     m_runTitle = title.isEmpty() ? tr("the session") : title;
+    ++m_origin;
+    reset();
+}
+
+void SimulationWorker::useScript(const std::optional<control::ControllerScript>& script,
+                                 const Simulation::ControllerMaker& make) {
+    m_running = false;
+    m_script = make ? script : std::nullopt;
+    m_scriptController = m_script ? make : Simulation::ControllerMaker{};
+    m_opened.clear();
     ++m_origin;
     reset();
 }
@@ -148,7 +197,7 @@ void SimulationWorker::branchAt(int generation, double t, const State& x) {
         const auto& events = m_sim->events();
         const auto kept = static_cast<std::size_t>(
             std::count_if(events.begin(), events.end(), [t](const Event& e) { return e.t <= t; }));
-        m_sim->branchFrom(t, x, state.parameters, state.integrator);
+        guarded([&] { m_sim->branchFrom(t, x, state.parameters, state.integrator); });
         m_eventsPublished = kept;  // the window has these; an event at t from the restart is new
         m_schedule.clear();        // an opened session's changes after t belong to the dropped run
         m_pendingSamples.clear();
@@ -188,8 +237,10 @@ void SimulationWorker::change(const Parameters& p, ChangeKind kind) {
                     copyParameter(m_resetParams, p, spec);
         auto assignments = liveDifferences(m_sim->parameters(), p);
         const bool running = m_sim->status() == RunStatus::Running;
-        if (m_sim->setParameters(p) && !assignments.empty() && running)  // logged even if it stops the run
-            m_session.timeline.push_back(SessionChange{m_sim->time(), kind, std::move(assignments), {}});
+        guarded([&] {
+            if (m_sim->setParameters(p) && !assignments.empty() && running)  // logged even if it stops the run
+                m_session.timeline.push_back(SessionChange{m_sim->time(), kind, std::move(assignments), {}});
+        });
     }
     if (m_sim->status() != RunStatus::Running) advanceDisplayTo(m_displayTime);  // says why it stopped
     publish();
@@ -226,8 +277,8 @@ void SimulationWorker::setIntegrator(const IntegratorSettings& s) {
     m_settings.integrator = s;
     {
         QMutexLocker lock(&m_stateMutex);
-        m_sim->setIntegratorSettings(s);
-        if (m_sim->status() == RunStatus::Running)
+        guarded([&] { m_sim->setIntegratorSettings(s); });
+        if (m_sim->status() == RunStatus::Running && !m_scriptStopped)
             m_session.timeline.push_back(SessionChange{m_sim->time(), ChangeKind::Integrator, {}, s});
     }
     publish();
@@ -273,6 +324,15 @@ void SimulationWorker::stepTo(double t) {
 
 void SimulationWorker::advanceDisplayTo(double t) {
     QMutexLocker lock(&m_stateMutex);
+    if (m_scriptStopped) return;
+    try {
+        advanceUnguarded(t);
+    } catch (const control::ControllerScriptError& e) {
+        scriptFailure(e);
+    }
+}
+
+void SimulationWorker::advanceUnguarded(double t) {
     const auto sink = [&](const Sample& s) {
         m_hDrift = std::max(m_hDrift, m_h0 > 0 ? (s.diagnostics.angularMomentum - m_H0).norm() / m_h0 : 0.0);
         m_pendingSamples.push_back(s);
@@ -375,6 +435,7 @@ void SimulationWorker::publish() {
     s.runLength = m_runLength;
     s.branches = m_branches;
     s.branchTime = m_branchTime;
+    if (m_script) s.scriptFile = QString::fromStdString(m_script->file);
     if (m_pausedAtEnd && !m_running && s.status == RunStatus::Running)
         s.endNote = tr("end of %1 (%2 s)").arg(m_runTitle, QString::fromStdString(formatNumber(m_runLength)));
 

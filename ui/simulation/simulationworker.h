@@ -6,6 +6,7 @@
 #include "core/files/presets.h"
 #include "core/physics/session.h"
 #include "core/physics/simulation.h"
+#include "core/control/script.h"
 
 #include <QElapsedTimer>
 #include <QMutex>
@@ -17,6 +18,7 @@
 #include <cmath>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <vector>
 
 class QTimer;
@@ -48,7 +50,13 @@ struct Snapshot {
     QString endNote;                   // while paused at runLength: "end of Case 2 (10 s)"
     int branches = 0;                  // bumps on every branch (see SimulationWorker::branchAt)
     double branchTime = 0;             // s: the latest branch's instant; views drop what came after it
+    QString scriptFile;                // the controller script driving the motor; "" for none
 };
+
+// Makes the maker of a controller script's controller (the program's embedded interpreter);
+// throws ControllerScriptError when the script does not load, IoError when the interpreter's
+// library cannot be loaded. Empty: this window runs no script.
+using ScriptController = Simulation::ControllerMaker (*)(const control::ControllerScript& script);
 
 class SimulationWorker : public QObject {
     Q_OBJECT
@@ -102,7 +110,14 @@ public slots:
     // applied as the run passes each change's time, again after every reset.
     // title names the run in the end note ("Case 2"); empty: "the session". A session of
     // duration 0 has no end of its own.
-    void openSession(const gyro::Session& session, const QString& title = {});
+    // A session with a script needs its controller's maker (the window asked the user first).
+    void openSession(const gyro::Session& session, const QString& title = {},
+                     const gyro::Simulation::ControllerMaker& scriptController = {});
+    // From now on the script drives the motor (its controller made by make), or, with none, the
+    // parameters' controller again; the run starts again from t = 0, paused, and the session
+    // records the script. A preset or a session without a script drops it.
+    void useScript(const std::optional<gyro::control::ControllerScript>& script,
+                   const gyro::Simulation::ControllerMaker& make);
     // Continue from here: the run goes on from x, the window's kept sample at the sample instant
     // t, and what came after t is dropped (its session's changes too; the branch is recorded).
     // Paused there: a change made now applies at t. Refused (the message says why) when a reset
@@ -113,16 +128,24 @@ public slots:
 
 signals:
     void parameterRejected(const QString& reason);
+    // A call of the controller script raised or took too long (at simulated time t; NaN: while
+    // it loaded): the run is stopped until a reset. text: the message with Python's traceback.
+    void scriptFailed(const QString& file, double t, const QString& text);
 
 private:
     void tick();
     void advanceDisplayTo(double t);
+    void advanceUnguarded(double t);  // m_stateMutex held
     void publish();
     void rebuild();
     // Applies p's live rows now, logged in the session as a change of the given kind.
     void change(const Parameters& p, ChangeKind kind);
     void applyScheduled(const SessionChange& c);
     void anchorClocks();
+    // Runs f, which may call the controller script; a failure of the script stops the run.
+    template <class F>
+    void guarded(F f);
+    void scriptFailure(const control::ControllerScriptError& e);
 
     mutable QMutex m_stateMutex;  // guards m_sim for the thread-safe reads
     std::unique_ptr<Simulation> m_sim;
@@ -156,6 +179,9 @@ private:
     Session m_session;                     // the run since the last reset (guarded by m_stateMutex)
     std::vector<SessionChange> m_opened;   // the timeline of an opened session, replayed after each reset
     std::deque<SessionChange> m_schedule;  // its changes still to come
+    std::optional<control::ControllerScript> m_script;  // the script driving the motor, if any
+    Simulation::ControllerMaker m_scriptController;       // its controller's maker
+    bool m_scriptStopped = false;          // the script failed: the run goes on only after a reset
 
     QMutex m_mailboxMutex;
     Snapshot m_mailbox;

@@ -145,6 +145,12 @@ std::vector<ActionSpec> makeTable() {
          .menu = M::Simulation,
          .text = QT_TRANSLATE_NOOP("gyro::ui::Actions", "Back to the Live End")},
 
+        {.id = "load-script",
+         .menu = M::Controller,
+         .text = QT_TRANSLATE_NOOP("gyro::ui::Actions", "Load Script..."),
+         .help = QT_TRANSLATE_NOOP("gyro::ui::Actions",
+                                   "drive the motor by a Python controller script (RATE and control(t, obs)); the run starts again")},
+
         {.id = "reset-view",
          .menu = M::View,
          .text = QT_TRANSLATE_NOOP("gyro::ui::Actions", "Reset View"),

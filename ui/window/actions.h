@@ -18,7 +18,7 @@ class QObject;
 
 namespace gyro::ui {
 
-enum class ActionMenu { File, Edit, Simulation, View, Camera, Help, Gesture };
+enum class ActionMenu { File, Edit, Simulation, Controller, View, Camera, Help, Gesture };
 
 struct ActionSpec {
     const char* id;    // the QAction's objectName

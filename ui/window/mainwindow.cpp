@@ -8,6 +8,7 @@
 #include "presentation.h"
 #include "recordingcontrol.h"
 #include "runfiles.h"
+#include "scriptcontrol.h"
 #include "statusline.h"
 #include "ui/plots/instruments.h"
 #include "ui/recording/recorddialog.h"
@@ -36,6 +37,7 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QKeyEvent>
+#include <QFileInfo>
 #include <QLabel>
 #include <QLocale>
 #include <QMenuBar>
@@ -83,7 +85,20 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
         m_thread->post([w = worker(), wx, wy] { w->setManualDrive(wx, wy); });
     });
     m_thread = std::make_unique<SimulationThread>(options.parameters, options.presetName, options.settings);
-    if (options.session) {
+    m_scripts = new ScriptControl(this, options.scriptController);
+    if (options.session && options.session->script) {
+        // Code: it runs once the user, shown the script, agrees; asked when the window is up.
+        const Session session = *options.session;
+        QTimer::singleShot(0, this, [this, session] {
+            Simulation::ControllerMaker maker;
+            QString error;
+            if (m_scripts->agreeToRun(session, tr("The session"), maker, &error))
+                m_thread->post([w = worker(), session, maker] { w->openSession(session, {}, maker); });
+            else
+                statusBar()->showMessage(error.isEmpty() ? tr("The session was not opened: its controller script was not run")
+                                                         : tr("The session was not opened: %1").arg(error));
+        });
+    } else if (options.session) {
         const Session session = *options.session;
         m_thread->post([w = worker(), session] { w->openSession(session); });
     } else if (options.runLength > 0) {
@@ -93,6 +108,14 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
     }
     connect(worker(), &SimulationWorker::parameterRejected, this,
             [this](const QString& why) { statusBar()->showMessage(why, 8000); });
+    if (options.script) {
+        const control::ControllerScript script = *options.script;
+        QTimer::singleShot(0, this, [this, script] {
+            QString error;
+            if (!m_scripts->load(script, &error))
+                m_files->fileError(tr("The controller script was not loaded."), error);
+        });
+    }
 
     QString reason;
     if (!options.allow3D) reason = tr("The 3D view is switched off for this run.");
@@ -222,6 +245,7 @@ void MainWindow::buildMenus() {
         {"events", [this] { eventList()->show(); eventList()->raise(); }},
         {"help", [this] { showHelp(); }},
         {"about", [this] { showAboutDialog(this); }},
+        {"load-script", [this] { m_scripts->loadFromFile(); }},
     });
     const std::map<std::string_view, bool SceneOptions::*> sceneToggles = {
         {"follow", &SceneOptions::follow},
@@ -234,6 +258,7 @@ void MainWindow::buildMenus() {
     m_presetMenu = menuBar()->addMenu(tr("&Presets"));
     rebuildPresetChoices();
     menus[ActionMenu::Simulation] = menuBar()->addMenu(tr("&Simulation"));
+    menus[ActionMenu::Controller] = menuBar()->addMenu(tr("&Controller"));
     menus[ActionMenu::View] = menuBar()->addMenu(tr("&View"));
     menus[ActionMenu::Help] = menuBar()->addMenu(tr("&Help"));
     for (const ActionSpec& spec : windowActions()) {
@@ -317,6 +342,8 @@ QWidget* MainWindow::buildControls() {
         m_controller->addItem(QCoreApplication::translate("Controllers", row.label));
     m_controller->addItem(tr("manual drive (arrow keys / WASD)"));  // after the controllers
     connect(m_controller, &QComboBox::activated, this, [this](int i) {
+        // A built-in controller in place of the script: the run starts again without it.
+        if (!m_last.scriptFile.isEmpty()) m_thread->post([w = worker()] { w->useScript(std::nullopt, {}); });
         Parameters q = m_parameters->shown();
         const int manualDrive = static_cast<int>(control::controllers().size());
         q.controller = i == manualDrive ? ControllerKind::Feedback : static_cast<ControllerKind>(i);
@@ -330,6 +357,11 @@ QWidget* MainWindow::buildControls() {
         postEdit(q);
     });
     c->addRow(tr("Controller"), m_controller);
+    m_scriptLabel = new QLabel;
+    m_scriptLabel->setObjectName("script");
+    m_scriptLabel->setWordWrap(true);
+    m_scriptLabel->hide();
+    c->addRow(m_scriptLabel);
     m_kickButton = new QPushButton(tr("Kick: apply the impulse now (K)"));
     m_kickButton->setObjectName("kick");
     connect(m_kickButton, &QPushButton::clicked, this, [this] { action("kick")->trigger(); });
@@ -389,7 +421,7 @@ void MainWindow::startSet(const Preset& set) {
     SimulationSettings settings;
     settings.integrator = m_last.integrator;
     settings.sampleInterval = m_last.sampleInterval;
-    const Session session{set.name, presetParameters(set), settings, set.duration, {}};
+    const Session session{set.name, presetParameters(set), settings, set.duration, {}, {}};
     const QString title = QString::fromStdString(set.title);
     m_thread->post([w = worker(), session, title] { w->openSession(session, title); });
 }
@@ -522,6 +554,10 @@ void MainWindow::updateStatus(const Snapshot& s, double shownTime) {
     // showing the old controller does not flip the choice back (and drop the drive keys).
     if (s.editsApplied >= m_editsPosted && m_controller->currentIndex() != controllerIndex)
         m_controller->setCurrentIndex(controllerIndex);
+    m_scriptLabel->setVisible(!s.scriptFile.isEmpty());
+    if (!s.scriptFile.isEmpty())
+        m_scriptLabel->setText(tr("The controller script %1 drives the motor (choose a controller above to stop it)")
+                                   .arg(QFileInfo(s.scriptFile).fileName()));
     QString target = tr("as fast as possible");
     for (const auto& choice : kSpeeds)
         if (choice.factor == s.targetSpeed && choice.factor > 0) target = choice.label;

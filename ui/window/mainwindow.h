@@ -38,6 +38,7 @@ class QVBoxLayout;
 namespace gyro::ui {
 
 class StatusLine;
+class ScriptControl;
 
 class Instruments;
 class IntegratorPanel;
@@ -56,7 +57,9 @@ struct WindowOptions {
     SimulationSettings settings;
     bool allow3D = true;  // false: always the fallback view (tests on the offscreen platform)
     bool useSettings = false;  // remember layout, folder and parameters in QSettings (the program; not tests)
-    std::optional<Session> session;  // open this session at start
+    std::optional<Session> session;  // open this session at start (one with a script once the user agrees)
+    std::optional<control::ControllerScript> script;  // drive the motor by this controller script at start
+    ScriptController scriptController = nullptr;      // the program's interpreter of scripts; null: none
     std::size_t exportRows = 60000;  // samples kept for export (600 s at 0.01 s); older ones are replayed
     double runLength = 0;            // s: a parameter-set file's run length (a preset's is known); 0: none
     std::string runTitle;            // its title, for the end note
@@ -98,6 +101,7 @@ public:
     bool loadParameterSet(const QString& path, QString* error) { return m_files->loadParameterSet(path, error); }
     bool saveWindowPicture(const QString& path, WriteError* error) { return m_files->saveWindowPicture(path, error); }
     RunFiles* files() const { return m_files; }
+    ScriptControl* scripts() const { return m_scripts; }  // controller scripts (scriptcontrol.h)
     // The run so far as exported rows (the newest WindowOptions::exportRows), for export and tests.
     const std::deque<CsvRow>& exportRows() const { return m_exportRows; }
 
@@ -205,6 +209,8 @@ private:
     QPushButton* m_kickButton = nullptr;
     QLabel* m_banner = nullptr;
     StatusLine* m_status = nullptr;
+    ScriptControl* m_scripts = nullptr;
+    QLabel* m_scriptLabel = nullptr;  // which script drives the motor, if one does
     IntegratorPanel* m_integrator = nullptr;
     QUndoStack* m_undo = nullptr;
     Parameters m_editBase;        // the set the next edit starts from (for undo)

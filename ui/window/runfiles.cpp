@@ -1,6 +1,7 @@
 #include "runfiles.h"
 
 #include "mainwindow.h"
+#include "scriptcontrol.h"
 #include "ui/plots/figures.h"
 #include "ui/plots/plotexport.h"
 #include "ui/plots/plotpanel.h"
@@ -159,7 +160,12 @@ bool RunFiles::openSession(const QString& path, QString* error) {
         if (error) *error = QString("%1: %2").arg(path, e.what());
         return false;  // the run in the window stays as it is
     }
-    m_window->m_thread->post([w = m_window->worker(), session] { w->openSession(session); });
+    Simulation::ControllerMaker script;
+    if (!m_window->m_scripts->agreeToRun(session, QFileInfo(path).fileName(), script, error)) {
+        if (error && error->isEmpty()) *error = tr("Its controller script was not run, so it was not opened.");
+        return false;  // the run in the window stays as it is
+    }
+    m_window->m_thread->post([w = m_window->worker(), session, script] { w->openSession(session, {}, script); });
     m_window->statusBar()->showMessage(tr("Opened %1: %2 changes, %3 s; press Play to run it")
                                  .arg(QFileInfo(path).fileName())
                                  .arg(session.timeline.size())
@@ -205,14 +211,22 @@ bool RunFiles::exportData(const QString& csvPath, bool wholeRun, QString* error)
     std::atomic<double> reached{0};
     std::atomic<bool> done{false};
     std::string failure;
+    QString noScript;
+    const Simulation::ControllerMaker script = session.script ? m_window->m_scripts->makerFor(*session.script, &noScript) : nullptr;
+    if (session.script && !script) {
+        if (error) *error = noScript;
+        return false;
+    }
     std::thread replay([&] {
         try {
             replaySession(session, [&](const Sample& s) {
                 rows.push_back(csvRow(s));
                 reached = s.t;
-            });
+            }, script);
         } catch (const InputError& e) {
             failure = e.what();
+        } catch (const control::ControllerScriptError& e) {
+            failure = e.message;
         }
         done = true;
     });
