@@ -973,6 +973,16 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
     </message>
     <message>
         <location line="+4"/>
+        <source>Load Script...</source>
+        <translation>Skript laden...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>drive the motor by a Python controller script (RATE and control(t, obs)); the run starts again</source>
+        <translation>den Motor durch ein Python-Regler-Skript treiben (RATE und control(t, obs)); der Lauf beginnt von vorn</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>Reset View</source>
         <translation>Ansicht zurücksetzen</translation>
     </message>
@@ -1313,12 +1323,12 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::FrameGrabber</name>
     <message>
-        <location filename="../ui/window/framegrabber.cpp" line="+82"/>
+        <location filename="../ui/window/framegrabber.cpp" line="+85"/>
         <source>%1: %2 frames, %3, t = %4 s</source>
         <translation>%1: %2 Bilder, %3, t = %4 s</translation>
     </message>
     <message>
-        <location line="+97"/>
+        <location line="+103"/>
         <source>the window&apos;s 3D view and plots (%1x%2) cannot hold every plot whole with the text a %3x%4 frame needs (2 % of its height): make the window larger, or choose a smaller size</source>
         <translation>die 3D-Ansicht und die Diagramme des Fensters (%1x%2) fassen nicht jedes Diagramm ganz mit der Schrift, die ein Bild von %3x%4 braucht (2 % seiner Höhe): vergrößern Sie das Fenster oder wählen Sie eine kleinere Größe</translation>
     </message>
@@ -1455,18 +1465,18 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::MainWindow</name>
     <message>
-        <location filename="../ui/window/mainwindow.cpp" line="+65"/>
-        <location line="+460"/>
+        <location filename="../ui/window/mainwindow.cpp" line="+67"/>
+        <location line="+494"/>
         <source>as fast as possible</source>
         <translation>so schnell wie möglich</translation>
     </message>
     <message>
-        <location line="-452"/>
+        <location line="-486"/>
         <source>gyrosphere: a gyro-driven spherical robot</source>
         <translation>gyrosphere: ein kreiselgetriebener Kugelroboter</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+46"/>
         <source>The 3D view is switched off for this run.</source>
         <translation>Die 3D-Ansicht ist für diesen Lauf abgeschaltet.</translation>
     </message>
@@ -1476,7 +1486,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Bedienelemente</translation>
     </message>
     <message>
-        <location line="+108"/>
+        <location line="+109"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -1496,7 +1506,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>&amp;Simulation</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
@@ -1511,18 +1521,43 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="-168"/>
+        <source>The session</source>
+        <translation>Die Sitzung</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The session was not opened: its controller script was not run</source>
+        <translation>Die Sitzung wurde nicht geöffnet: ihr Regler-Skript wurde nicht ausgeführt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The session was not opened: %1</source>
+        <translation>Die Sitzung wurde nicht geöffnet: %1</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>The controller script was not loaded.</source>
+        <translation>Das Regler-Skript wurde nicht geladen.</translation>
+    </message>
+    <message>
+        <location line="+145"/>
+        <source>&amp;Controller</source>
+        <translation>&amp;Regler</translation>
+    </message>
+    <message>
+        <location line="+36"/>
         <source>Run</source>
         <translation>Lauf</translation>
     </message>
     <message>
         <location line="+11"/>
-        <location line="+226"/>
+        <location line="+233"/>
         <source>Play</source>
         <translation>Abspielen</translation>
     </message>
     <message>
-        <location line="-225"/>
+        <location line="-232"/>
         <source>Step</source>
         <translation>Schritt</translation>
     </message>
@@ -1552,7 +1587,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Handsteuerung (Pfeiltasten / WASD)</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+12"/>
         <source>Manual drive: hold the arrow keys or W A S D to roll the sphere</source>
         <translation>Handsteuerung: Pfeiltasten oder W A S D halten, um die Kugel zu rollen</translation>
     </message>
@@ -1562,7 +1597,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Regler</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+6"/>
         <source>Kick: apply the impulse now (K)</source>
         <translation>Stoß: den Impuls jetzt geben (K)</translation>
     </message>
@@ -1592,7 +1627,12 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Angehalten: %1. Die bisherigen Daten bleiben erhalten; Zurücksetzen beginnt von vorn.</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+13"/>
+        <source>The controller script %1 drives the motor (choose a controller above to stop it)</source>
+        <translation>Das Regler-Skript %1 treibt den Motor (ein Regler oben beendet es)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>speed %1 (actual %2x)</source>
         <translation>Tempo %1 (tatsächlich %2x)</translation>
     </message>
@@ -1890,7 +1930,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::Presentation</name>
     <message>
-        <location filename="../ui/window/presentation.cpp" line="+108"/>
+        <location filename="../ui/window/presentation.cpp" line="+110"/>
         <source>Presentation</source>
         <translation>Präsentation</translation>
     </message>
@@ -1971,7 +2011,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::RunFiles</name>
     <message>
-        <location filename="../ui/window/runfiles.cpp" line="+44"/>
+        <location filename="../ui/window/runfiles.cpp" line="+45"/>
         <source>gyrosphere sessions (*.json)</source>
         <translation>gyrosphere-Sitzungen (*.json)</translation>
     </message>
@@ -1982,12 +2022,12 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
     </message>
     <message>
         <location line="+1"/>
-        <location line="+260"/>
+        <location line="+273"/>
         <source>PNG pictures (*.png)</source>
         <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
-        <location line="-260"/>
+        <location line="-273"/>
         <source>The picture was not saved.</source>
         <translation>Das Bild wurde nicht gespeichert.</translation>
     </message>
@@ -2102,12 +2142,17 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>gyrosphere</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+29"/>
+        <source>Its controller script was not run, so it was not opened.</source>
+        <translation>Ihr Regler-Skript wurde nicht ausgeführt, daher wurde sie nicht geöffnet.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Opened %1: %2 changes, %3 s; press Play to run it</source>
         <translation>%1 geöffnet: %2 Änderungen, %3 s; Abspielen startet sie</translation>
     </message>
     <message>
-        <location line="+56"/>
+        <location line="+64"/>
         <source>Replaying the run to export all of it...</source>
         <translation>Der Lauf wird für den Export ganz wiederholt...</translation>
     </message>
@@ -2202,24 +2247,107 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
     </message>
 </context>
 <context>
+    <name>gyro::ui::ScriptControl</name>
+    <message>
+        <location filename="../ui/window/scriptcontrol.cpp" line="+30"/>
+        <source>This window runs no controller scripts.</source>
+        <translation>Dieses Fenster führt keine Regler-Skripte aus.</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Load a controller script</source>
+        <translation>Ein Regler-Skript laden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Python controller scripts (*.py)</source>
+        <translation>Python-Regler-Skripte (*.py)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>The controller script was not loaded; the run in the window stays as it was.</source>
+        <translation>Das Regler-Skript wurde nicht geladen; der Lauf im Fenster bleibt, wie er war.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>The controller script %1 drives the motor; the run starts again from t = 0: press Play</source>
+        <translation>Das Regler-Skript %1 treibt den Motor; der Lauf beginnt wieder bei t = 0: Abspielen drücken</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Run the session&apos;s controller script?</source>
+        <translation>Das Regler-Skript der Sitzung ausführen?</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 carries a controller script, %2: Python code that runs with your rights when the session plays. Run it only if you trust where it came from.</source>
+        <translation>%1 enthält ein Regler-Skript, %2: Python-Code, der mit Ihren Rechten läuft, wenn die Sitzung abspielt. Führen Sie es nur aus, wenn Sie seiner Herkunft vertrauen.</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Run the Script</source>
+        <translation>Skript ausführen</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>The controller script %1 could not be loaded.</source>
+        <translation>Das Regler-Skript %1 ließ sich nicht laden.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The controller script %1 stopped the run at t = %2 s.</source>
+        <translation>Das Regler-Skript %1 hat den Lauf bei t = %2 s angehalten.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>gyrosphere</source>
+        <translation>gyrosphere</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Press Reset to run it again from the start, or load another script.</source>
+        <translation>Zurücksetzen lässt es wieder von vorn laufen; oder laden Sie ein anderes Skript.</translation>
+    </message>
+</context>
+<context>
     <name>gyro::ui::SimulationWorker</name>
     <message>
-        <location filename="../ui/simulation/simulationworker.cpp" line="+129"/>
+        <location filename="../ui/simulation/simulationworker.cpp" line="+47"/>
+        <source>the controller script %1 could not be loaded: %2</source>
+        <translation>das Regler-Skript %1 ließ sich nicht laden: %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the controller script %1 stopped the run at t = %2 s: %3</source>
+        <translation>das Regler-Skript %1 hat den Lauf bei t = %2 s angehalten: %3</translation>
+    </message>
+    <message>
+        <location line="+51"/>
+        <source>the controller script stopped the run: Reset to run it again from the start</source>
+        <translation>das Regler-Skript hat den Lauf angehalten: Zurücksetzen lässt es wieder von vorn laufen</translation>
+    </message>
+    <message>
+        <location line="+57"/>
+        <source>the session was not opened: its controller script %1 was not allowed to run</source>
+        <translation>die Sitzung wurde nicht geöffnet: ihr Regler-Skript %1 durfte nicht laufen</translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>the session</source>
         <translation>die Sitzung</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+17"/>
         <source>Continue from here was refused: the run was reset or replaced before it arrived</source>
         <translation>„Von hier aus fortsetzen“ wurde abgelehnt: der Lauf wurde vorher zurückgesetzt oder ersetzt</translation>
     </message>
     <message>
-        <location line="+79"/>
+        <location line="+81"/>
         <source>a change of the opened session at t = %1 s was refused: %2</source>
         <translation>eine Änderung der geöffneten Sitzung bei t = %1 s wurde abgelehnt: %2</translation>
     </message>
     <message>
-        <location line="+164"/>
+        <location line="+174"/>
         <source>end of %1 (%2 s)</source>
         <translation>Ende von %1 (%2 s)</translation>
     </message>
