@@ -41,7 +41,7 @@ bool playScript(MainWindow& w, const char* source) {
     w.show();
     if (!QTest::qWaitForWindowExposed(&w)) return false;
     QString error;
-    if (!w.scripts()->load(law(source), &error)) {
+    if (!w.scripts()->drive(law(source), &error)) {
         qWarning("%s", qPrintable(error));
         return false;
     }

@@ -112,7 +112,7 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
         const control::ControllerScript script = *options.script;
         QTimer::singleShot(0, this, [this, script] {
             QString error;
-            if (!m_scripts->load(script, &error))
+            if (!m_scripts->drive(script, &error))
                 m_files->fileError(tr("The controller script was not loaded."), error);
         });
     }

@@ -48,14 +48,14 @@ void ScriptControl::loadFromFile() {
     folder = QFileInfo(path).absolutePath();
     QString error;
     try {
-        if (load(readControllerScript(path.toStdString()), &error)) return;
+        if (drive(readControllerScript(path.toStdString()), &error)) return;
     } catch (const std::runtime_error& e) {  // InputError, or IoError when reading failed
         error = QString::fromUtf8(e.what());
     }
     m_window->files()->fileError(tr("The controller script was not loaded; the run in the window stays as it was."), error);
 }
 
-bool ScriptControl::load(const control::ControllerScript& script, QString* error) {
+bool ScriptControl::drive(const control::ControllerScript& script, QString* error) {
     const Simulation::ControllerMaker maker = makerFor(script, error);
     if (!maker) return false;
     m_window->simulation()->post([w = m_window->worker(), script, maker] { w->useScript(script, maker); });

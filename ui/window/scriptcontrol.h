@@ -27,8 +27,8 @@ public:
 
     // Asks for a .py file and runs it: the run starts again from t = 0 with the script driving the motor.
     void loadFromFile();
-    // Runs the script (the user chose it); false with the reason in error when it does not load.
-    bool load(const control::ControllerScript& script, QString* error);
+    // Drives the motor by the script (the user chose it); false with the reason in error when it does not load.
+    bool drive(const control::ControllerScript& script, QString* error);
     // The maker of a session's script's controller once the user agreed to run it (the script is
     // shown); empty when the session has none. False when the user declined or it does not load
     // (error says why; empty when declined).
