@@ -43,6 +43,9 @@ target_precompile_headers(gyrosphere_python PRIVATE <pybind11/pybind11.h> <pybin
   <Eigen/Core> <Eigen/Geometry>)
 # The static command-line library is linked into a shared module.
 set_target_properties(gyrosphere_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
+gyro_expose_headers(gyrosphere_python)
+# The interpreter that runs controller scripts in the program (--controller-script).
+add_subdirectory(script)
 
 # Where the interpreter takes packages from under the install prefix: Debian's dist-packages
 # (lib/python3/dist-packages, what the .deb holds), else its own platlib.

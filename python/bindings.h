@@ -127,9 +127,6 @@ py::list dictsOf(const Rows& rows, Fill fill) {
     return out;
 }
 
-// Three torques (N m) from a Python value: a tuple or list of three numbers, or anything NumPy
-// makes three floats of. False, with no Python error left, for anything else.
-bool readTorque(PyObject* value, control::Vec3& out);
 
 // A sampled controller whose torque is set from outside (a constant, an environment's action):
 // sampled at every multiple of `period`, it holds what `torque` says then.

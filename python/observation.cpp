@@ -1,9 +1,12 @@
 #include "observation.h"
 
+#include "core/physics/parameters.h"
+
 #include <pybind11/eval.h>
 
 #include <cmath>
 #include <cstring>
+#include <string>
 
 namespace gyro::python {
 
@@ -68,7 +71,24 @@ void writeObservation(const control::Observation& o, double* out) {
     out[29] = o.gyroSpinRate;
 }
 
-ObservationObject::ObservationObject() : m_obs(py::handle(g_observationClass)()), m_buffer(kObservationValues), m_time(py::float_(0.0)) {
+namespace {
+
+// GIL held: gyrosphere.Observation, made on first use (the module's import, or the first script
+// controller of an embedded interpreter).
+PyObject* observationClass() {
+    if (!g_observationClass) {
+        py::dict scope;
+        scope["__builtins__"] = py::module_::import("builtins");
+        scope["__name__"] = "gyrosphere";
+        py::exec(kObservationClass, scope);
+        g_observationClass = py::object(scope["Observation"]).release().ptr();
+    }
+    return g_observationClass;
+}
+
+}  // namespace
+
+ObservationObject::ObservationObject() : m_obs(py::handle(observationClass())()), m_buffer(kObservationValues), m_time(py::float_(0.0)) {
     std::fill(m_buffer.mutable_data(), m_buffer.mutable_data() + kObservationValues, 0.0);
     const py::dict obs = py::reinterpret_borrow<py::dict>(m_obs);
     obs["t"] = m_time;
@@ -100,13 +120,43 @@ PyObject* ObservationObject::update(const control::Observation& o) {
     return m_obs.ptr();
 }
 
-void bindObservation(py::module_& m) {
-    py::dict scope;
-    scope["__builtins__"] = py::module_::import("builtins");
-    scope["__name__"] = "gyrosphere";
-    py::exec(kObservationClass, scope);
-    g_observationClass = py::object(scope["Observation"]).release().ptr();
-    m.attr("Observation") = py::handle(g_observationClass);
+void bindObservation(py::module_& m) { m.attr("Observation") = py::handle(observationClass()); }
+
+bool readTorque(PyObject* value, control::Vec3& out) {
+    if (PyTuple_Check(value) || PyList_Check(value)) {
+        if (PySequence_Fast_GET_SIZE(value) != 3) return false;
+        PyObject** items = PySequence_Fast_ITEMS(value);
+        for (int i = 0; i < 3; ++i) {
+            out[i] = PyFloat_AsDouble(items[i]);
+            if (out[i] == -1.0 && PyErr_Occurred()) {
+                PyErr_Clear();
+                return false;
+            }
+        }
+        return true;
+    }
+    const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
+    if (!a || a.size() != 3) {
+        PyErr_Clear();
+        return false;
+    }
+    out = control::Vec3(a.data()[0], a.data()[1], a.data()[2]);
+    return true;
+}
+
+control::Vec3 returnedTorque(PyObject* out, double t) {
+    control::Vec3 v;
+    if (!readTorque(out, v)) {
+        PyErr_SetString(PyExc_TypeError, ("the controller returned " + py::repr(out).cast<std::string>() + " at t = " +
+                                          formatNumber(t) + " s; it returns three motor torques (N m, case frame)").c_str());
+        throw py::error_already_set();
+    }
+    if (!v.allFinite()) {
+        PyErr_SetString(PyExc_ValueError, ("the controller returned a torque that is not finite at t = " + formatNumber(t) +
+                                           " s: " + py::repr(out).cast<std::string>()).c_str());
+        throw py::error_already_set();
+    }
+    return v;
 }
 
 }  // namespace gyro::python

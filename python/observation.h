@@ -1,6 +1,8 @@
 // What a controller senses (core/control/controller.h's Observation) as Python sees it: one table
 // of its fields, written into a flat buffer, and gyrosphere.Observation, a dict whose keys are
-// also its attributes, made once and updated in place at every call of a controller.
+// also its attributes, made once and updated in place at every call of a controller; and the
+// torque it gives back, checked. Shared by the module's set_controller and the embedded
+// interpreter of controller scripts (python/script), so that both call a law the same way.
 #pragma once
 
 #include "core/control/controller.h"
@@ -51,5 +53,13 @@ private:
 };
 
 void bindObservation(py::module_& m);
+
+// Three torques (N m) from a Python value: a tuple or list of three numbers, or anything NumPy
+// makes three floats of. False, with no Python error left, for anything else.
+bool readTorque(PyObject* value, control::Vec3& out);
+
+// The three torques a controller returned at t (N m, case frame); sets a Python TypeError or
+// ValueError and throws py::error_already_set when it returned anything else or a non-finite one.
+control::Vec3 returnedTorque(PyObject* out, double t);
 
 }  // namespace gyro::python

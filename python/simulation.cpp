@@ -220,19 +220,7 @@ Vec3 PythonController::sample(const control::Observation& o) {
         const py::object out = py::reinterpret_steal<py::object>(
             PyObject_Vectorcall(m_owner.controller().ptr(), args + 1, 2 | PY_VECTORCALL_ARGUMENTS_OFFSET, nullptr));
         if (!out) throw py::error_already_set();
-        Vec3 v;
-        if (!readTorque(out.ptr(), v)) {
-            PyErr_SetString(PyExc_TypeError, ("the controller returned " + py::repr(out).cast<std::string>() +
-                                              " at t = " + formatNumber(o.t) +
-                                              " s; it returns three motor torques (N m, case frame)").c_str());
-            throw py::error_already_set();
-        }
-        if (!v.allFinite()) {
-            PyErr_SetString(PyExc_ValueError, ("the controller returned a torque that is not finite at t = " +
-                                               formatNumber(o.t) + " s: " + py::repr(out).cast<std::string>()).c_str());
-            throw py::error_already_set();
-        }
-        m_held = v;
+        m_held = returnedTorque(out.ptr(), o.t);
         return m_held;
     } catch (py::error_already_set& e) {
         m_owner.raisedInRun(std::move(e));
@@ -241,28 +229,6 @@ Vec3 PythonController::sample(const control::Observation& o) {
 }
 
 }  // namespace
-
-bool readTorque(PyObject* value, control::Vec3& out) {
-    if (PyTuple_Check(value) || PyList_Check(value)) {
-        if (PySequence_Fast_GET_SIZE(value) != 3) return false;
-        PyObject** items = PySequence_Fast_ITEMS(value);
-        for (int i = 0; i < 3; ++i) {
-            out[i] = PyFloat_AsDouble(items[i]);
-            if (out[i] == -1.0 && PyErr_Occurred()) {
-                PyErr_Clear();
-                return false;
-            }
-        }
-        return true;
-    }
-    const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
-    if (!a || a.size() != 3) {
-        PyErr_Clear();
-        return false;
-    }
-    out = control::Vec3(a.data()[0], a.data()[1], a.data()[2]);
-    return true;
-}
 
 void bindSimulation(py::module_& m) {
     const SimulationSettings defaults;
