@@ -24,14 +24,9 @@ enum class ControllerKind { None = 0, Impulse = 1, Feedback = 2, Goal = 3 };
 using control::PathKind;
 
 // Points on the floor, m, inertial (x, y; z = 0): a row of the List kind, written "x,y;x,y;...",
-// at most kMaxListPoints of them. The window's editors read every row as one number a component;
-// a list reads there as its number of points (the panel builds no editor for a list: its group,
-// "path", is not one the panel shows).
+// at most kMaxListPoints of them.
 struct PointList {
     std::vector<Vec3> points;
-    PointList() = default;
-    explicit PointList(int) {}
-    explicit operator double() const { return static_cast<double>(points.size()); }
     bool operator==(const PointList& other) const { return points == other.points; }
 };
 constexpr std::size_t kMaxListPoints = 64;

@@ -11,6 +11,7 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QScrollArea>
@@ -43,7 +44,7 @@ QString tooltipFor(const ParamSpec& spec) {
     if (*spec.unit) tip += " " + ParameterPanel::tr("in %1").arg(unitText(spec.unit));
     tip += QString("<br>%1").arg(parameterDescription(spec).toHtmlEscaped());
     tip += "<br>" + ParameterPanel::tr("allowed: %1").arg(QString::fromStdString(allowedText(spec)).toHtmlEscaped());
-    if (spec.kind != ParamKind::Switch && (spec.sliderMin > spec.min || spec.sliderMax < spec.max))
+    if (spec.kind != ParamKind::Switch && spec.kind != ParamKind::List && (spec.sliderMin > spec.min || spec.sliderMax < spec.max))
         tip += "<br>" + ParameterPanel::tr("The slider spans %1 to %2; type any allowed value into the box.")
                             .arg(QString::fromStdString(formatNumber(spec.sliderMin)),
                                  QString::fromStdString(formatNumber(spec.sliderMax)));
@@ -55,26 +56,49 @@ QString tooltipFor(const ParamSpec& spec) {
     return tip;
 }
 
-// A time whose largest value (1e6 s, beyond any run) means the moment never comes, as Free
-// play's t_d: the box says "never" there, not 1000000.00, and takes "never" typed in.
-class TimeBox final : public QDoubleSpinBox {
+// A value whose largest means "none": a time beyond any run (1e6 s, Free play's t_d) that never
+// comes, the torque limit at its largest (no limit). The box says a word there ("never",
+// "unlimited"), not 1000000.00, and takes the word typed in.
+QString never() { return QCoreApplication::translate("gyro::ui::ParameterPanel", "never"); }
+QString unlimited() { return QCoreApplication::translate("gyro::ui::ParameterPanel", "unlimited"); }
+
+class WordAtMaximumBox final : public QDoubleSpinBox {
 public:
-    static QString never() { return QCoreApplication::translate("gyro::ui::ParameterPanel", "never"); }
+    explicit WordAtMaximumBox(QString (*word)()) : m_word(word) {}
     QString textFromValue(double value) const override {
-        return value >= maximum() ? never() : QDoubleSpinBox::textFromValue(value);
+        return value >= maximum() ? m_word() : QDoubleSpinBox::textFromValue(value);
     }
     double valueFromText(const QString& text) const override {
-        return text.trimmed() == never() ? maximum() : QDoubleSpinBox::valueFromText(text);
+        return text.trimmed() == m_word() ? maximum() : QDoubleSpinBox::valueFromText(text);
     }
     QValidator::State validate(QString& text, int& pos) const override {
-        const QString typed = text.trimmed();
-        if (!typed.isEmpty() && never().startsWith(typed, Qt::CaseInsensitive))
-            return typed.compare(never(), Qt::CaseInsensitive) == 0 ? QValidator::Acceptable : QValidator::Intermediate;
+        const QString typed = text.trimmed(), word = m_word();
+        if (!typed.isEmpty() && word.startsWith(typed, Qt::CaseInsensitive))
+            return typed.compare(word, Qt::CaseInsensitive) == 0 ? QValidator::Acceptable : QValidator::Intermediate;
         return QDoubleSpinBox::validate(text, pos);
     }
+
+private:
+    QString (*m_word)();
 };
 
 bool neverAtMaximum(const ParamSpec& spec) { return std::string(spec.unit) == "s" && spec.max >= 1e6; }
+
+// tau_max: its slider is logarithmic over [sliderMin, sliderMax], and its last step is "unlimited".
+bool unlimitedAtMaximum(const ParamSpec& spec) { return spec.max == kNoTorqueLimit && std::string(spec.unit) == "N m"; }
+
+// The slider's position, 0 to kSliderSteps, for a value, and back.
+double sliderFraction(const ParamSpec& spec, double v) {
+    if (!unlimitedAtMaximum(spec)) return std::clamp((v - spec.sliderMin) / (spec.sliderMax - spec.sliderMin), 0.0, 1.0);
+    if (v > spec.sliderMax) return 1.0;
+    const double span = std::log(spec.sliderMax / spec.sliderMin);
+    return std::clamp(std::log(std::max(v, spec.sliderMin) / spec.sliderMin) / span, 0.0, 1.0) * (kSliderSteps - 1) / kSliderSteps;
+}
+double sliderValue(const ParamSpec& spec, int position) {
+    if (!unlimitedAtMaximum(spec)) return spec.sliderMin + (spec.sliderMax - spec.sliderMin) * position / kSliderSteps;
+    if (position >= kSliderSteps) return spec.max;
+    return spec.sliderMin * std::pow(spec.sliderMax / spec.sliderMin, static_cast<double>(position) / (kSliderSteps - 1));
+}
 
 int decimalsFor(double span) { return std::clamp(static_cast<int>(std::ceil(-std::log10(span / 1000.0))), 2, 7); }
 
@@ -85,6 +109,7 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
     buildGroup("controller", tr("Controller"), this);
+    buildGroup("path", tr("Path of the goal controller"), this);
     buildGroup("mass centres", tr("Mass-centre offsets"), this);
     buildGroup("friction", tr("Friction"), this);
     buildGroup("bodies", tr("Bodies and start (advanced: applies on reset)"), this);
@@ -120,7 +145,12 @@ void ParameterPanel::buildGroup(const char* group, const QString& title, QWidget
             QString label = components == 3 ? QString("&nbsp;&nbsp;&nbsp;%1 %2").arg(*spec.notation ? spec.notation : spec.name, QString("xyz"[c]))
                                             : wordsAndSymbol(spec) + unit;
             QWidget* field;
-            if (spec.kind == ParamKind::Switch) {
+            if (spec.kind == ParamKind::List) {
+                e.line = new QLineEdit;
+                e.line->setObjectName(QString("param-%1").arg(spec.name));
+                e.line->setPlaceholderText("x,y; x,y; ...");
+                field = e.line;
+            } else if (spec.kind == ParamKind::Switch) {
                 e.check = new QCheckBox(parameterWords(spec));
                 e.check->setObjectName(QString("param-%1").arg(spec.name));
                 field = e.check;
@@ -130,7 +160,9 @@ void ParameterPanel::buildGroup(const char* group, const QString& title, QWidget
                 row->setContentsMargins(0, 0, 0, 0);
                 e.slider = new QSlider(Qt::Horizontal);
                 e.slider->setRange(0, kSliderSteps);
-                e.spin = neverAtMaximum(spec) ? new TimeBox : new QDoubleSpinBox;
+                e.spin = neverAtMaximum(spec)       ? new WordAtMaximumBox(never)
+                         : unlimitedAtMaximum(spec) ? new WordAtMaximumBox(unlimited)
+                                                    : new QDoubleSpinBox;
                 e.spin->setRange(spec.min, spec.max);
                 e.spin->setDecimals(decimalsFor(spec.sliderMax - spec.sliderMin));
                 e.spin->setSingleStep((spec.sliderMax - spec.sliderMin) / 100.0);
@@ -155,13 +187,15 @@ void ParameterPanel::buildGroup(const char* group, const QString& title, QWidget
             m_editors.push_back(e);
             const Editor& stored = m_editors.back();
             const std::size_t index = m_editors.size() - 1;
-            if (stored.check) {
+            if (stored.line) {
+                connect(stored.line, &QLineEdit::editingFinished, this, [this, index] { listEdited(m_editors[index]); });
+            } else if (stored.check) {
                 connect(stored.check, &QCheckBox::toggled, this,
                         [this, index](bool on) { edited(m_editors[index], on ? 1.0 : 0.0); });
             } else {
                 connect(stored.slider, &QSlider::valueChanged, this, [this, index](int v) {
                     const Editor& ed = m_editors[index];
-                    edited(ed, ed.spec->sliderMin + (ed.spec->sliderMax - ed.spec->sliderMin) * v / kSliderSteps);
+                    edited(ed, sliderValue(*ed.spec, v));
                 });
                 connect(stored.spin, &QDoubleSpinBox::valueChanged, this,
                         [this, index](double v) { edited(m_editors[index], v); });
@@ -185,6 +219,7 @@ double ParameterPanel::valueOf(const Parameters& p, const Editor& e) const {
             if constexpr (std::is_same_v<F, double>) return v;
             else if constexpr (std::is_same_v<F, Vec3>) return v[e.component];
             else if constexpr (std::is_same_v<F, bool>) return v ? 1.0 : 0.0;
+            else if constexpr (std::is_same_v<F, PointList>) return NAN;  // a list's editor reads its text (listEdited)
             else return static_cast<double>(v);
         },
         e.spec->field);
@@ -198,12 +233,19 @@ void ParameterPanel::setValue(Parameters& p, const Editor& e, double value) cons
             if constexpr (std::is_same_v<F, double>) v = value;
             else if constexpr (std::is_same_v<F, Vec3>) v[e.component] = value;
             else if constexpr (std::is_same_v<F, bool>) v = value != 0.0;
+            else if constexpr (std::is_same_v<F, PointList>) return;  // a list is set from its text (listEdited)
             else v = static_cast<F>(static_cast<int>(value));
         },
         e.spec->field);
 }
 
 void ParameterPanel::refreshEditor(const Editor& e) {
+    if (e.line) {
+        QSignalBlocker b(e.line);
+        const QString text = QString::fromStdString(formatParameter(m_current, *e.spec)).replace(";", "; ");
+        if (e.line->text() != text) e.line->setText(text);
+        return;
+    }
     const double v = valueOf(m_current, e);
     if (e.check) {
         QSignalBlocker b(e.check);
@@ -212,8 +254,7 @@ void ParameterPanel::refreshEditor(const Editor& e) {
     }
     QSignalBlocker b1(e.slider), b2(e.spin);
     e.spin->setValue(v);
-    const double f = (v - e.spec->sliderMin) / (e.spec->sliderMax - e.spec->sliderMin);
-    e.slider->setValue(static_cast<int>(std::lround(std::clamp(f, 0.0, 1.0) * kSliderSteps)));
+    e.slider->setValue(static_cast<int>(std::lround(sliderFraction(*e.spec, v) * kSliderSteps)));
 }
 
 void ParameterPanel::edited(const Editor& e, double value) {
@@ -231,19 +272,8 @@ void ParameterPanel::edited(const Editor& e, double value) {
         const auto shown = [&](double v) {
             return e.spin ? e.spin->textFromValue(v) : QString::fromStdString(formatNumber(v));
         };
-        e.error->setText(tr("%1 = %2 was not applied (%3). %1 stays %4.")
-                             .arg(row, shown(value), QString::fromStdString(err.what()), shown(valueOf(m_current, e))));
-        e.error->show();
-        refreshEditor(e);  // back to the value in force
-        // The message sits under its group, often below the panel's visible part: scrolled to,
-        // once the layout has placed it.
-        QTimer::singleShot(0, e.error, [label = e.error] {
-            for (QWidget* w = label->parentWidget(); w; w = w->parentWidget())
-                if (auto* scroll = qobject_cast<QScrollArea*>(w)) {
-                    scroll->ensureWidgetVisible(label, 0, 8);
-                    break;
-                }
-        });
+        showRefusal(e, tr("%1 = %2 was not applied (%3). %1 stays %4.")
+                           .arg(row, shown(value), QString::fromStdString(err.what()), shown(valueOf(m_current, e))));
         return;
     }
     hideMessages();
@@ -252,6 +282,42 @@ void ParameterPanel::edited(const Editor& e, double value) {
     refreshEditor(e);
     emit parametersEdited(candidate);
     emit changeMade(change);
+}
+
+void ParameterPanel::showRefusal(const Editor& e, const QString& text) {
+    e.error->setText(text);
+    e.error->show();
+    refreshEditor(e);  // back to the value in force
+    // The message sits under its group, often below the panel's visible part: scrolled to,
+    // once the layout has placed it.
+    QTimer::singleShot(0, e.error, [label = e.error] {
+        for (QWidget* w = label->parentWidget(); w; w = w->parentWidget())
+            if (auto* scroll = qobject_cast<QScrollArea*>(w)) {
+                scroll->ensureWidgetVisible(label, 0, 8);
+                break;
+            }
+    });
+}
+
+void ParameterPanel::listEdited(const Editor& e) {
+    if (m_updating) return;
+    Parameters candidate = m_current;
+    const QString text = e.line->text().simplified().remove(' ');
+    const QString before = QString::fromStdString(formatParameter(m_current, *e.spec));
+    if (text == before) return;
+    try {
+        setParameter(candidate, e.spec->name, text.toStdString());  // the one reader of the rows' text
+        validate(candidate);
+    } catch (const InputError& err) {
+        showRefusal(e, tr("%1 = %2 was not applied (%3). %1 stays %4.")
+                           .arg(e.spec->name, text, QString::fromStdString(err.what()), before));
+        return;
+    }
+    hideMessages();
+    m_current = candidate;
+    refreshEditor(e);
+    emit parametersEdited(candidate);
+    emit changeMade(tr("%1 = %2 (was %3)").arg(e.spec->name, text, before));
 }
 
 QString ParameterPanel::rowName(const Editor& e) const {

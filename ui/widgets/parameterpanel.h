@@ -16,6 +16,7 @@ class QSlider;
 class QDoubleSpinBox;
 class QCheckBox;
 class QComboBox;
+class QLineEdit;
 
 namespace gyro::ui {
 
@@ -44,10 +45,12 @@ private:
         QDoubleSpinBox* spin = nullptr;
         QCheckBox* check = nullptr;
         QComboBox* combo = nullptr;
+        QLineEdit* line = nullptr;  // a list's text, "x,y; x,y"
         QLabel* error = nullptr;  // the group's message line
     };
     void buildGroup(const char* group, const QString& title, QWidget* into);
     void edited(const Editor& e, double value);
+    void listEdited(const Editor& e);
     void refreshEditor(const Editor& e);
     double valueOf(const Parameters& p, const Editor& e) const;
     QString rowName(const Editor& e) const;  // "mu", "w_d y"
@@ -55,6 +58,7 @@ private:
     void setValue(Parameters& p, const Editor& e, double value) const;
     void restoreGroup(const char* group);
     void hideMessages();
+    void showRefusal(const Editor& e, const QString& text);
 
     std::vector<Editor> m_editors;
     std::map<std::string, QLabel*> m_groupErrors;
