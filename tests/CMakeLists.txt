@@ -128,6 +128,8 @@ endfunction()
 gyro_add_window_test(test_gui3d)
 # The 3D view's paths on the floor, their width measured in a frame.
 gyro_add_window_test(test_scenepaths)
+# The goal tool: Ctrl+click on the floor, waypoints and their drag, undo, Reset, Clear Goal, the replay.
+gyro_add_window_test(test_goaltool)
 
 # The window in German (LANG=de_DE.UTF-8), offscreen; then every text of the sources translated,
 # and the program itself opening a German window under that locale.
@@ -225,7 +227,7 @@ set(GYRO_FAST_TESTS fuzz_corpus test_kinematics test_parameters test_case1 test_
     test_simulation test_properties test_ledger test_precession test_timeline test_control test_goal test_cli test_files test_sampleplan
     test_windowlibrary test_sweep test_gui test_statusline test_instruments test_translation test_sessionformat test_locale
     include_check include_check_refuses doc_links reference_docs model_contract_copy)
-set(GYRO_WINDOW_TESTS test_gui3d test_scenepaths translations window_small_screen window_small_screen_openbox_1024x700
+set(GYRO_WINDOW_TESTS test_gui3d test_scenepaths test_goaltool translations window_small_screen window_small_screen_openbox_1024x700
     window_small_screen_openbox_1366x768 test_scrub test_video test_exports test_exports_opengl test_failures
     test_presentation test_monkey)
 set(GYRO_SLOW_TESTS test_monkey install test_replay contract)

@@ -563,7 +563,7 @@
         <translation>Änderung von %1 Parametern</translation>
     </message>
     <message>
-        <location filename="../ui/scene/qt3dscene.cpp" line="+263"/>
+        <location filename="../ui/scene/qt3dscene.cpp" line="+286"/>
         <source>&lt;b&gt;No 3D view&lt;/b&gt;&lt;br&gt;&lt;br&gt;%1&lt;br&gt;&lt;br&gt;The simulation, the plots and every control work as usual.</source>
         <translation>&lt;b&gt;Keine 3D-Ansicht&lt;/b&gt;&lt;br&gt;&lt;br&gt;%1&lt;br&gt;&lt;br&gt;Die Simulation, die Diagramme und alle Bedienelemente arbeiten wie gewohnt.</translation>
     </message>
@@ -972,7 +972,17 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Zurück zum laufenden Ende</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
+        <source>Clear Goal</source>
+        <translation>Ziel löschen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>clear the goal and the waypoints: back to the start&apos;s controller (undoable)</source>
+        <translation>Ziel und Wegpunkte löschen: zurück zum Regler des Starts (rückgängig zu machen)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>Reset View</source>
         <translation>Ansicht zurücksetzen</translation>
     </message>
@@ -1085,6 +1095,26 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <location line="+1"/>
         <source>save it as PNG or SVG, or its data as CSV</source>
         <translation>als PNG oder SVG speichern, oder seine Daten als CSV</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Ctrl+click on the floor</source>
+        <translation>Strg+Klick auf den Boden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>3D view or top view: the goal (the goal controller takes over); with Shift, one waypoint more</source>
+        <translation>3D-Ansicht oder Draufsicht: das Ziel (der Zielregler übernimmt); mit Umschalt ein Wegpunkt mehr</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>left drag on a waypoint</source>
+        <translation>Ziehen mit links auf einem Wegpunkt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>3D view or top view: move the waypoint</source>
+        <translation>3D-Ansicht oder Draufsicht: den Wegpunkt verschieben</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -1313,12 +1343,12 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::FrameGrabber</name>
     <message>
-        <location filename="../ui/window/framegrabber.cpp" line="+82"/>
+        <location filename="../ui/window/framegrabber.cpp" line="+85"/>
         <source>%1: %2 frames, %3, t = %4 s</source>
         <translation>%1: %2 Bilder, %3, t = %4 s</translation>
     </message>
     <message>
-        <location line="+97"/>
+        <location line="+103"/>
         <source>the window&apos;s 3D view and plots (%1x%2) cannot hold every plot whole with the text a %3x%4 frame needs (2 % of its height): make the window larger, or choose a smaller size</source>
         <translation>die 3D-Ansicht und die Diagramme des Fensters (%1x%2) fassen nicht jedes Diagramm ganz mit der Schrift, die ein Bild von %3x%4 braucht (2 % seiner Höhe): vergrößern Sie das Fenster oder wählen Sie eine kleinere Größe</translation>
     </message>
@@ -1326,6 +1356,129 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <location line="+7"/>
         <source>%1x%2 is too small for the 3D view with the plots: the smallest that holds every plot whole, with its text 2 % of the frame&apos;s height, is %3x%4 (or record the 3D view alone)</source>
         <translation>%1x%2 ist zu klein für die 3D-Ansicht mit den Diagrammen: die kleinste Größe, die jedes Diagramm ganz fasst, mit Schrift von 2 % der Bildhöhe, ist %3x%4 (oder nehmen Sie die 3D-Ansicht allein auf)</translation>
+    </message>
+</context>
+<context>
+    <name>gyro::ui::GoalTool</name>
+    <message>
+        <location filename="../ui/window/goaltool.cpp" line="+22"/>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>(%1, %2) m</source>
+        <translation>(%1; %2) m</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>(%1, %2, %3) g m</source>
+        <translation>(%1; %2; %3) g m</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Goal</source>
+        <translation>Ziel</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Ctrl+click on the floor (3D view or top view): the goal; Ctrl+Shift+click: a waypoint more; drag a waypoint to move it</source>
+        <translation>Strg+Klick auf den Boden (3D-Ansicht oder Draufsicht): das Ziel; Strg+Umschalt+Klick: ein Wegpunkt mehr; einen Wegpunkt ziehen, um ihn zu verschieben</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <source>Waypoint %1 moved to %2</source>
+        <translation>Wegpunkt %1 nach %2 verschoben</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>A path has at most %1 waypoints: this one was not added</source>
+        <translation>Ein Pfad hat höchstens %1 Wegpunkte: dieser wurde nicht hinzugefügt</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Waypoint %1 at %2</source>
+        <translation>Wegpunkt %1 bei %2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Goal at %1</source>
+        <translation>Ziel bei %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>; the goal controller drives now (it was %1; Undo goes back)</source>
+        <translation>; jetzt fährt der Zielregler (vorher %1; Rückgängig stellt das wieder her)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>No goal to clear: the goal controller does not drive</source>
+        <translation>Kein Ziel zu löschen: der Zielregler fährt nicht</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Goal cleared; the controller is %1 (Undo brings the goal back)</source>
+        <translation>Ziel gelöscht; der Regler ist %1 (Rückgängig holt das Ziel zurück)</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>No goal: Ctrl+click on the floor to set one.</source>
+        <translation>Kein Ziel: Strg+Klick auf den Boden setzt eines.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>distance to the goal: %1</source>
+        <translation>Abstand zum Ziel: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>goal %1</source>
+        <translation>Ziel %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>cross-track error: %1</source>
+        <translation>Querabweichung: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>cross-track %1</source>
+        <translation>quer %1</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>(%1, %2, %3) N m</source>
+        <translation>(%1; %2; %3) N m</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>motor torque %1, limit &amp;plusmn;%2 N m%3</source>
+        <translation>Motormoment %1, Grenze &amp;plusmn;%2 N m%3</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>: &lt;b style=&apos;color:#c00&apos;&gt;CLIPS&lt;/b&gt;</source>
+        <translation>: &lt;b style=&apos;color:#c00&apos;&gt;BEGRENZT&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>motor torque %1, no limit</source>
+        <translation>Motormoment %1, keine Grenze</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&lt;b style=&apos;color:#c00&apos;&gt;torque clips&lt;/b&gt;</source>
+        <translation>&lt;b style=&apos;color:#c00&apos;&gt;Moment begrenzt&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>offset m&lt;sub&gt;2&lt;/sub&gt;R&lt;sub&gt;2&lt;/sub&gt; + m&lt;sub&gt;3&lt;/sub&gt;R&lt;sub&gt;3&lt;/sub&gt;: estimate %1, true %2</source>
+        <translation>Versatz m&lt;sub&gt;2&lt;/sub&gt;R&lt;sub&gt;2&lt;/sub&gt; + m&lt;sub&gt;3&lt;/sub&gt;R&lt;sub&gt;3&lt;/sub&gt;: Schätzung %1, wahr %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>offset m&lt;sub&gt;2&lt;/sub&gt;R&lt;sub&gt;2&lt;/sub&gt; + m&lt;sub&gt;3&lt;/sub&gt;R&lt;sub&gt;3&lt;/sub&gt;: true %1 (this controller keeps no estimate)</source>
+        <translation>Versatz m&lt;sub&gt;2&lt;/sub&gt;R&lt;sub&gt;2&lt;/sub&gt; + m&lt;sub&gt;3&lt;/sub&gt;R&lt;sub&gt;3&lt;/sub&gt;: wahr %1 (dieser Regler schätzt ihn nicht)</translation>
     </message>
 </context>
 <context>
@@ -1455,13 +1608,13 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::MainWindow</name>
     <message>
-        <location filename="../ui/window/mainwindow.cpp" line="+65"/>
-        <location line="+460"/>
+        <location filename="../ui/window/mainwindow.cpp" line="+66"/>
+        <location line="+475"/>
         <source>as fast as possible</source>
         <translation>so schnell wie möglich</translation>
     </message>
     <message>
-        <location line="-452"/>
+        <location line="-467"/>
         <source>gyrosphere: a gyro-driven spherical robot</source>
         <translation>gyrosphere: ein kreiselgetriebener Kugelroboter</translation>
     </message>
@@ -1471,12 +1624,12 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Die 3D-Ansicht ist für diesen Lauf abgeschaltet.</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+36"/>
         <source>Controls</source>
         <translation>Bedienelemente</translation>
     </message>
     <message>
-        <location line="+108"/>
+        <location line="+109"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -1517,12 +1670,12 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
     </message>
     <message>
         <location line="+11"/>
-        <location line="+226"/>
+        <location line="+230"/>
         <source>Play</source>
         <translation>Abspielen</translation>
     </message>
     <message>
-        <location line="-225"/>
+        <location line="-229"/>
         <source>Step</source>
         <translation>Schritt</translation>
     </message>
@@ -1572,7 +1725,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Handsteuerung: Pfeiltasten oder W A S D halten, um die Kugel zu rollen (Soll-Drehrate der Schale %1 rad/s)</translation>
     </message>
     <message>
-        <location line="+62"/>
+        <location line="+63"/>
         <source>Parameter sets skipped: %1</source>
         <translation>Übersprungene Parametersätze: %1</translation>
     </message>
@@ -1582,7 +1735,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Ihre Parametersätze</translation>
     </message>
     <message>
-        <location line="+100"/>
+        <location line="+103"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
@@ -1607,7 +1760,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>%1: %2 geht weiter</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+35"/>
         <source>Pinned: this run stays on the plots as pale curves and in the 3D view as a violet path</source>
         <translation>Angeheftet: dieser Lauf bleibt in den Diagrammen als blasse Kurven und in der 3D-Ansicht als violette Bahn</translation>
     </message>
@@ -1655,7 +1808,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::ParameterPanel</name>
     <message>
-        <location filename="../ui/widgets/parameterpanel.cpp" line="+43"/>
+        <location filename="../ui/widgets/parameterpanel.cpp" line="+44"/>
         <source>in %1</source>
         <translation>in %1</translation>
     </message>
@@ -1690,14 +1843,24 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Das Rollreibungsgesetz &amp;mu;&lt;sub&gt;r&lt;/sub&gt; v/|v| (v die Geschwindigkeit des Mittelpunkts) ist in Ruhe singulär; |v| wird als &amp;radic;(|v|&amp;sup2; + v&lt;sub&gt;&amp;epsilon;&lt;/sub&gt;&amp;sup2;) genommen.</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+8"/>
         <source>never</source>
         <translation>nie</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+1"/>
+        <source>unlimited</source>
+        <translation>unbegrenzt</translation>
+    </message>
+    <message>
+        <location line="+48"/>
         <source>Controller</source>
         <translation>Regler</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Path of the goal controller</source>
+        <translation>Pfad des Zielreglers</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1715,7 +1878,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Körper und Start (für Fortgeschrittene: wirkt beim Zurücksetzen)</translation>
     </message>
     <message>
-        <location line="+81"/>
+        <location line="+90"/>
         <source>Defaults</source>
         <translation>Standardwerte</translation>
     </message>
@@ -1725,17 +1888,19 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Zurück zu den Werten der aktuellen Voreinstellung für diese Gruppe</translation>
     </message>
     <message>
-        <location line="+61"/>
+        <location line="+68"/>
+        <location line="+37"/>
         <source>%1 = %2 was not applied (%3). %1 stays %4.</source>
         <translation>%1 = %2 wurde nicht übernommen (%3). %1 bleibt %4.</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="-32"/>
+        <location line="+40"/>
         <source>%1 = %2 (was %3)</source>
         <translation>%1 = %2 (war %3)</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+11"/>
         <source>on</source>
         <translation>an</translation>
     </message>
@@ -1852,17 +2017,17 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
     </message>
     <message>
         <location line="+16"/>
-        <location line="+98"/>
+        <location line="+176"/>
         <source>pinned reference</source>
         <translation>angeheftete Referenz</translation>
     </message>
     <message>
-        <location line="-80"/>
+        <location line="-158"/>
         <source>Path of the contact (top view)</source>
         <translation>Bahn des Kontaktpunkts (Draufsicht)</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>Gyro-axis tip on the floor plane</source>
         <translation>Spitze der Kreiselachse in der Bodenebene</translation>
     </message>
@@ -1877,7 +2042,22 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Achse y</translation>
     </message>
     <message>
-        <location line="+57"/>
+        <location line="+36"/>
+        <source>path to the goal</source>
+        <translation>Pfad zum Ziel</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>goal</source>
+        <translation>Ziel</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>waypoints</source>
+        <translation>Wegpunkte</translation>
+    </message>
+    <message>
+        <location line="+96"/>
         <source>reference: μ = %1</source>
         <translation>Referenz: μ = %1</translation>
     </message>
@@ -1890,7 +2070,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::Presentation</name>
     <message>
-        <location filename="../ui/window/presentation.cpp" line="+108"/>
+        <location filename="../ui/window/presentation.cpp" line="+110"/>
         <source>Presentation</source>
         <translation>Präsentation</translation>
     </message>
@@ -2171,7 +2351,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::SceneKey</name>
     <message>
-        <location filename="../ui/widgets/scenekey.cpp" line="+43"/>
+        <location filename="../ui/widgets/scenekey.cpp" line="+44"/>
         <source> gyro axis</source>
         <translation> Kreiselachse</translation>
     </message>
@@ -2197,6 +2377,11 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
     </message>
     <message>
         <location line="+1"/>
+        <source> goal and path (Ctrl+click on the floor)</source>
+        <translation> Ziel und Pfad (Strg+Klick auf den Boden)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source> the contact slips</source>
         <translation> der Kontakt gleitet</translation>
     </message>
@@ -2219,7 +2404,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>eine Änderung der geöffneten Sitzung bei t = %1 s wurde abgelehnt: %2</translation>
     </message>
     <message>
-        <location line="+164"/>
+        <location line="+165"/>
         <source>end of %1 (%2 s)</source>
         <translation>Ende von %1 (%2 s)</translation>
     </message>
@@ -2227,7 +2412,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::StatusLine</name>
     <message>
-        <location filename="../ui/window/statusline.cpp" line="+43"/>
+        <location filename="../ui/window/statusline.cpp" line="+46"/>
         <source>t = %1 s</source>
         <translation>t = %1 s</translation>
     </message>

@@ -253,6 +253,7 @@ PlotPanel::PlotPanel(QWidget* parent, std::size_t historyCapacity) : QWidget(par
     ghost.setAlpha(110);
     m_pathGhost->setPen(QPen(ghost, 2.5));
     m_pathGhost->setVisible(false);
+    buildGoalDrawing();  // under the contact's path
     m_pathCurve = new QCPCurve(m_path->xAxis, m_path->yAxis);
     m_pathCurve->setPen(QPen(kBlue, 1.5));
     m_axisTrace = new QCustomPlot;
@@ -277,6 +278,83 @@ PlotPanel::PlotPanel(QWidget* parent, std::size_t historyCapacity) : QWidget(par
             menu.exec(plot->mapToGlobal(at));
         });
     }
+}
+
+void PlotPanel::buildGoalDrawing() {
+    const QColor goal = sceneColours().goal;
+    m_goalPath = new QCPCurve(m_path->xAxis, m_path->yAxis);
+    m_goalPath->setPen(QPen(goal, 2.5));
+    m_goalPoint = m_path->addGraph();
+    m_goalPoint->setLineStyle(QCPGraph::lsNone);
+    m_goalPoint->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCrossCircle, QPen(goal, 2.5), Qt::NoBrush, 16));
+    m_waypointMarks = m_path->addGraph();
+    m_waypointMarks->setLineStyle(QCPGraph::lsNone);
+    m_waypointMarks->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(goal, 2), QBrush(Qt::white), 9));
+    for (QCPAbstractPlottable* p : {static_cast<QCPAbstractPlottable*>(m_goalPath), static_cast<QCPAbstractPlottable*>(m_goalPoint),
+                                    static_cast<QCPAbstractPlottable*>(m_waypointMarks)})
+        p->removeFromLegend();
+    m_goalPath->setName(tr("path to the goal"));
+    m_goalPoint->setName(tr("goal"));
+    m_waypointMarks->setName(tr("waypoints"));
+    connect(m_path, &QCustomPlot::mousePress, this, [this](QMouseEvent* e) { topViewMouse(e, FloorPointer::Phase::Press); });
+    connect(m_path, &QCustomPlot::mouseMove, this, [this](QMouseEvent* e) { topViewMouse(e, FloorPointer::Phase::Move); });
+    connect(m_path, &QCustomPlot::mouseRelease, this, [this](QMouseEvent* e) { topViewMouse(e, FloorPointer::Phase::Release); });
+}
+
+void PlotPanel::setGoalDrawing(const GoalDrawing& d) {
+    if (d == m_goalDrawing) return;
+    m_goalDrawing = d;
+    drawGoal();
+    m_path->replot();
+}
+
+void PlotPanel::drawGoal() {
+    const GoalDrawing& d = m_goalDrawing;
+    QVector<QCPCurveData> path;
+    QVector<double> wx, wy;
+    if (d.shown) {
+        for (const Vec3& p : d.path) path.append(QCPCurveData(path.size(), p.x(), p.y()));
+        for (const Vec3& p : d.waypoints) wx << p.x(), wy << p.y();
+    }
+    m_goalPath->data()->set(path, true);
+    m_waypointMarks->setData(wx, wy, true);
+    if (d.shown && d.goalMarked) m_goalPoint->setData({d.goal.x()}, {d.goal.y()}, true);
+    else m_goalPoint->data()->clear();
+}
+
+void PlotPanel::topViewMouse(QMouseEvent* event, FloorPointer::Phase phase) {
+    FloorPointer pointer;
+    pointer.phase = phase;
+    pointer.modifiers = event->modifiers();
+    pointer.x = m_path->xAxis->pixelToCoord(event->position().x());
+    pointer.y = m_path->yAxis->pixelToCoord(event->position().y());
+    if (phase == FloorPointer::Phase::Press) {
+        if (event->button() != Qt::LeftButton) return;
+        if (event->modifiers() & Qt::ControlModifier) {
+            m_path->setInteraction(QCP::iRangeDrag, false);  // a press for the goal, not a drag of the axes
+            emit floorPointer(pointer);
+            return;
+        }
+        if (!m_goalDrawing.shown) return;
+        for (std::size_t i = 0; i < m_goalDrawing.waypoints.size(); ++i) {
+            const Vec3& w = m_goalDrawing.waypoints[i];
+            const double dx = m_path->xAxis->coordToPixel(w.x()) - event->position().x();
+            const double dy = m_path->yAxis->coordToPixel(w.y()) - event->position().y();
+            if (std::hypot(dx, dy) <= 10) {
+                m_dragged = static_cast<int>(i);
+                m_path->setInteraction(QCP::iRangeDrag, false);
+                pointer.waypoint = m_dragged;
+                emit floorPointer(pointer);
+                return;
+            }
+        }
+        return;
+    }
+    if (phase == FloorPointer::Phase::Release && event->button() == Qt::LeftButton) m_path->setInteraction(QCP::iRangeDrag, true);
+    if (m_dragged < 0) return;
+    pointer.waypoint = m_dragged;
+    if (phase == FloorPointer::Phase::Release) m_dragged = -1;
+    emit floorPointer(pointer);
 }
 
 void PlotPanel::reflow(int columns) {
@@ -555,6 +633,16 @@ void PlotPanel::draw(double from, double now, const std::vector<bool>& due) {
         if (n > 0 && (n - 1) % stride != 0) data.append(QCPCurveData(static_cast<double>(data.size()), xs[n - 1], ys[n - 1]));
         curve->data()->set(data, true);
         if (!std::isfinite(x0)) return;
+        if (plot == m_path && m_goalDrawing.shown) {  // the goal and its path in sight too
+            std::vector<Vec3> marks = m_goalDrawing.path;
+            marks.push_back(m_goalDrawing.goal);
+            for (const Vec3& p : marks)
+                x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x()), y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
+        }
+        if (plot == m_path && m_dragged >= 0) {  // the axes hold still under a waypoint being dragged
+            plot->replot();
+            return;
+        }
         const double span = std::max({x1 - x0, y1 - y0, equal ? 0.2 : 0.02}) * 0.55;
         const double cxm = 0.5 * (x0 + x1), cym = 0.5 * (y0 + y1);
         plot->xAxis->setRange(cxm - span, cxm + span);

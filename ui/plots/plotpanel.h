@@ -5,6 +5,7 @@
 
 #include "core/physics/simulation.h"
 #include "plotexport.h"
+#include "ui/widgets/goaldrawing.h"
 
 #include <QWidget>
 
@@ -14,6 +15,8 @@
 
 class QCustomPlot;
 class QCPCurve;
+class QCPGraph;
+class QMouseEvent;
 class QCheckBox;
 class QDoubleSpinBox;
 class QGridLayout;
@@ -120,6 +123,9 @@ public:
     // Saves plot `index` (of plots()) as PNG or SVG at its size on screen; false, with the
     // reason in error, if it cannot be written.
     bool exportPlot(std::size_t index, const QString& path, bool svg, QString* error = nullptr);
+    // The goal controller's goal, path and waypoints on the top view (not shown: none).
+    void setGoalDrawing(const GoalDrawing& d);
+    QCustomPlot* topView() const { return m_path; }
 
 protected:
     void resizeEvent(QResizeEvent* event) override;
@@ -127,6 +133,8 @@ protected:
 signals:
     // The user asked for a plot's data or picture (its context menu).
     void exportRequested(QCustomPlot* plot, gyro::ui::PlotExportKind kind);
+    // The goal tool on the top view: a Ctrl (Ctrl+Shift) press, or a waypoint's drag.
+    void floorPointer(const gyro::ui::FloorPointer& pointer);
 
 private:
     std::vector<QCustomPlot*> m_plots;
@@ -146,6 +154,14 @@ private:
     QCPCurve* m_axisGhost = nullptr;
     std::vector<std::size_t> m_firstColumn;  // first history column of each time plot
     std::size_t m_pathColumn = 0, m_axisColumn = 0;
+    QCPCurve* m_goalPath = nullptr;
+    QCPGraph* m_goalPoint = nullptr;
+    QCPGraph* m_waypointMarks = nullptr;
+    GoalDrawing m_goalDrawing;
+    int m_dragged = -1;  // the waypoint a left drag on the top view moves
+    void buildGoalDrawing();
+    void drawGoal();
+    void topViewMouse(QMouseEvent* event, FloorPointer::Phase phase);
     void draw(double from, double now, const std::vector<bool>& due);
     void showReference();  // the ghosts from m_reference (hidden when it is empty)
     void reflow(int columns);

@@ -26,6 +26,7 @@
 #include <Qt3DRender/QRenderSettings>
 
 #include <QGenericMatrix>
+#include <QMouseEvent>
 #include <QGuiApplication>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
@@ -204,6 +205,28 @@ private:
     bool m_changed = false, m_visible = true;
 };
 
+// Hands the view's mouse to the goal tool before the camera sees it (installed after the camera's
+// filter, it is asked first).
+class FloorInput final : public QObject {
+public:
+    explicit FloorInput(Qt3DSceneView* view) : m_view(view) {}
+    bool eventFilter(QObject*, QEvent* event) override { return m_view->takeFloorMouse(event); }
+
+private:
+    Qt3DSceneView* m_view;
+};
+
+namespace {
+
+// m: the goal's ring, a waypoint's, on the floor.
+constexpr double kGoalRing = 0.06, kWaypointRing = 0.03;
+// px: a press this close to a waypoint's centre on the view drags it.
+constexpr double kGrabPixels = 14;
+
+void drawRing(FloorRibbon& ribbon, const Vec3& centre, double radius, float z);
+
+}  // namespace
+
 // A shaft and a cone from an origin along a vector, in the z-up world.
 class Arrow {
 public:
@@ -313,6 +336,8 @@ Qt3DSceneView::Qt3DSceneView() {
     // wander under the floor or out of reach.
     m_camera = std::make_unique<CameraController>(camera, m_radius);
     m_window->installEventFilter(m_camera.get());
+    m_floorInput = std::make_unique<FloorInput>(this);
+    m_window->installEventFilter(m_floorInput.get());
     m_window->setRootEntity(m_root);
     layOutPaths();
     QObject::connect(m_window, &QWindow::heightChanged, m_container, [this] { layOutPaths(); });
@@ -372,6 +397,8 @@ void Qt3DSceneView::buildScene(double radius) {
 
     m_trail = std::make_unique<FloorRibbon>(m_world, sceneColours().trail, kPathCapacity);
     m_reference = std::make_unique<FloorRibbon>(m_world, sceneColours().reference, kPathCapacity);
+    m_goalPath = std::make_unique<FloorRibbon>(m_world, sceneColours().goal, 1024);
+    m_goalMark = std::make_unique<FloorRibbon>(m_world, sceneColours().goal, 64);
 
     // The shell: translucent sphere with three great circles fixed in it, so rolling shows.
     auto* shellEntity = new Qt3DCore::QEntity(m_world);
@@ -494,6 +521,124 @@ void Qt3DSceneView::layOutPaths() {
     const auto width = static_cast<float>(pathWidth());
     m_trail->setWidth(width);
     m_reference->setWidth(width);
+    // The goal's path under the trail and wider than it; the rings over both.
+    m_goalPath->setWidth(1.5f * width);
+    m_goalMark->setWidth(2.0f * width);
+    for (auto& mark : m_waypointMarks) mark->setWidth(1.5f * width);
+}
+
+namespace {
+
+void drawRing(FloorRibbon& ribbon, const Vec3& centre, double radius, float z) {
+    ribbon.clear();
+    constexpr int chords = 40;
+    for (int i = 0; i <= chords + 1; ++i) {  // one chord past the start: the ring closes without a notch
+        const double a = 2 * M_PI * i / chords;
+        ribbon.append(QVector3D(static_cast<float>(centre.x() + radius * std::cos(a)),
+                                static_cast<float>(centre.y() + radius * std::sin(a)), z));
+    }
+    ribbon.flush();
+}
+
+}  // namespace
+
+void Qt3DSceneView::setGoalDrawing(const GoalDrawing& d) {
+    if (d == m_goalDrawing) return;
+    m_goalDrawing = d;
+    m_goalPath->clear();
+    if (d.shown)
+        for (const Vec3& p : d.path) m_goalPath->append(QVector3D(static_cast<float>(p.x()), static_cast<float>(p.y()), 0.0012f));
+    m_goalPath->flush();
+    if (d.shown && d.goalMarked) drawRing(*m_goalMark, d.goal, kGoalRing, 0.003f);
+    else {
+        m_goalMark->clear();
+        m_goalMark->flush();
+    }
+    const std::size_t marks = d.shown ? d.waypoints.size() : 0;
+    while (m_waypointMarks.size() < marks) {
+        m_waypointMarks.push_back(std::make_unique<FloorRibbon>(m_world, sceneColours().goal, 48));
+        m_waypointMarks.back()->setWidth(static_cast<float>(1.5 * pathWidth()));
+    }
+    for (std::size_t i = 0; i < m_waypointMarks.size(); ++i) {
+        if (i < marks) drawRing(*m_waypointMarks[i], d.waypoints[i], kWaypointRing, 0.003f);
+        else {
+            m_waypointMarks[i]->clear();
+            m_waypointMarks[i]->flush();
+        }
+    }
+}
+
+std::optional<Vec3> Qt3DSceneView::floorPointAt(const QPointF& pixel) const {
+    const Qt3DRender::QCamera* camera = m_window->camera();
+    const QRect viewport(0, 0, m_window->width(), m_window->height());
+    // Window coordinates count from the bottom row up.
+    const auto unproject = [&](float depth) {
+        return QVector3D(static_cast<float>(pixel.x()), static_cast<float>(viewport.height() - pixel.y()), depth)
+            .unproject(camera->viewMatrix(), camera->projectionMatrix(), viewport);
+    };
+    const QVector3D nearPoint = unproject(0), farPoint = unproject(1);
+    const QVector3D along = farPoint - nearPoint;
+    if (std::abs(along.y()) < 1e-9f) return std::nullopt;
+    const float f = -nearPoint.y() / along.y();  // the Qt3D world's floor is y = 0
+    if (f <= 0) return std::nullopt;
+    const QVector3D hit = nearPoint + f * along;
+    return Vec3(hit.x(), -hit.z(), 0);  // y-up back into z-up
+}
+
+QPointF Qt3DSceneView::pixelOf(const Vec3& floorPoint) const {
+    const Qt3DRender::QCamera* camera = m_window->camera();
+    const QRect viewport(0, 0, m_window->width(), m_window->height());
+    const QVector3D w = QVector3D(static_cast<float>(floorPoint.x()), 0, static_cast<float>(-floorPoint.y()))
+                            .project(camera->viewMatrix(), camera->projectionMatrix(), viewport);
+    return {w.x(), viewport.height() - w.y()};
+}
+
+bool Qt3DSceneView::takeFloorMouse(QEvent* event) {
+    const auto type = event->type();
+    if (!m_floorHandler ||
+        (type != QEvent::MouseButtonPress && type != QEvent::MouseMove && type != QEvent::MouseButtonRelease))
+        return false;
+    auto* mouse = static_cast<QMouseEvent*>(event);
+    const std::optional<Vec3> at = floorPointAt(mouse->position());
+    FloorPointer pointer;
+    pointer.modifiers = mouse->modifiers();
+    if (at) pointer.x = at->x(), pointer.y = at->y();
+    if (type == QEvent::MouseButtonPress && mouse->button() == Qt::LeftButton) {
+        if (mouse->modifiers() & Qt::ControlModifier) {
+            if (at) m_floorHandler(pointer);
+            return true;  // not an orbit either way
+        }
+        // A waypoint under the pointer: dragged, not orbited about.
+        if (m_goalDrawing.shown)
+            for (std::size_t i = 0; i < m_goalDrawing.waypoints.size(); ++i) {
+                const QPointF d = pixelOf(m_goalDrawing.waypoints[i]) - mouse->position();
+                if (std::hypot(d.x(), d.y()) <= kGrabPixels && at) {
+                    m_dragged = static_cast<int>(i);
+                    pointer.waypoint = m_dragged;
+                    m_floorHandler(pointer);
+                    return true;
+                }
+            }
+        return false;
+    }
+    if (m_dragged < 0) return false;
+    pointer.waypoint = m_dragged;
+    if (type == QEvent::MouseMove) {
+        pointer.phase = FloorPointer::Phase::Move;
+        if (at) m_floorHandler(pointer);
+        return true;
+    }
+    if (type == QEvent::MouseButtonRelease && mouse->button() == Qt::LeftButton) {
+        pointer.phase = FloorPointer::Phase::Release;
+        if (!at) {  // released beyond the horizon: where the last move left it
+            pointer.x = m_goalDrawing.waypoints[static_cast<std::size_t>(m_dragged)].x();
+            pointer.y = m_goalDrawing.waypoints[static_cast<std::size_t>(m_dragged)].y();
+        }
+        m_dragged = -1;
+        m_floorHandler(pointer);
+        return true;
+    }
+    return false;
 }
 
 double Qt3DSceneView::cameraAzimuthDegrees() const { return m_camera->azimuthDegrees(); }

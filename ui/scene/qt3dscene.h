@@ -9,6 +9,7 @@
 #include <QVector3D>
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace Qt3DCore {
@@ -64,6 +65,16 @@ public:
     // against another scene under the same policy.
     void setContinuousRendering(bool on);
 
+    void setGoalDrawing(const GoalDrawing& d) override;
+    void setFloorHandler(std::function<void(const FloorPointer&)> handler) override { m_floorHandler = std::move(handler); }
+    // The floor point (m, inertial) under a point of the view (its logical pixels), if the line
+    // of sight through it meets the floor in front of the camera.
+    std::optional<Vec3> floorPointAt(const QPointF& pixel) const;
+    // Where a floor point (m, inertial) is on the view, in its logical pixels.
+    QPointF pixelOf(const Vec3& floorPoint) const;
+    // The view's left-button presses, drags and releases for the goal tool; true where taken.
+    bool takeFloorMouse(QEvent* event);
+
 private:
     void buildScene(double radius);
     void layOutPaths();  // the paths' width for the view's height and the line scale
@@ -86,6 +97,12 @@ private:
     std::unique_ptr<FloorRibbon> m_trail;
     std::unique_ptr<FloorRibbon> m_reference;  // a pinned run's path, violet
     std::unique_ptr<CameraController> m_camera;
+    std::unique_ptr<FloorRibbon> m_goalPath, m_goalMark;        // the goal's path and its ring
+    std::vector<std::unique_ptr<FloorRibbon>> m_waypointMarks;  // a small ring at each waypoint
+    GoalDrawing m_goalDrawing;
+    std::function<void(const FloorPointer&)> m_floorHandler;
+    std::unique_ptr<QObject> m_floorInput;  // the window's event filter for takeFloorMouse
+    int m_dragged = -1;                     // the waypoint a left drag moves
     SceneOptions m_options;
     int m_generation = -1;
     double m_radius = 0;

@@ -4,6 +4,7 @@
 
 #include "cameracontroller.h"
 #include "ui/simulation/simulationworker.h"
+#include "ui/widgets/goaldrawing.h"
 
 #include <QImage>
 #include <QLabel>
@@ -40,6 +41,10 @@ public:
     // The width of the drawn paths (the contact's, a pinned run's) as the plots' pens are
     // scaled: 1 in the normal window, more presenting and with Ctrl +.
     virtual void setLineScale(double) {}
+    // The goal controller's goal, path and waypoints on the floor (not shown: nothing drawn).
+    virtual void setGoalDrawing(const GoalDrawing&) {}
+    // The goal tool's presses and waypoint drags on the floor go to handler (see FloorPointer).
+    virtual void setFloorHandler(std::function<void(const FloorPointer&)>) {}
 };
 
 // Shown where no OpenGL context can be made (the offscreen platform): says so; never crashes.

@@ -345,6 +345,7 @@ void SimulationWorker::publish() {
         s.parameters = m_sim->parameters();
         s.integrator = m_sim->settings().integrator;  // an opened session may have changed it
         s.status = m_sim->status();
+        s.offsetEstimate = m_sim->controller().offsetMomentEstimate();
         const auto& events = m_sim->events();
         if (m_eventsPublished > events.size()) m_eventsPublished = 0;
         s.newEvents.assign(events.begin() + static_cast<std::ptrdiff_t>(m_eventsPublished), events.end());

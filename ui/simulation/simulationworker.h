@@ -17,6 +17,7 @@
 #include <cmath>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <vector>
 
 class QTimer;
@@ -48,6 +49,9 @@ struct Snapshot {
     QString endNote;                   // while paused at runLength: "end of Case 2 (10 s)"
     int branches = 0;                  // bumps on every branch (see SimulationWorker::branchAt)
     double branchTime = 0;             // s: the latest branch's instant; views drop what came after it
+    // kg m, case frame: the running controller's estimate of the offset mass moment m2 R2 + m3 R3
+    // (the goal controller's); none for a controller that keeps none.
+    std::optional<Vec3> offsetEstimate;
 };
 
 class SimulationWorker : public QObject {

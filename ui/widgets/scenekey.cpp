@@ -10,6 +10,7 @@ const SceneColours& sceneColours() {
         QColor(20, 90, 200),   // blue
         QColor(165, 95, 200),  // violet: only the pinned path has it
         QColor(220, 20, 20),   // red
+        QColor(205, 0, 130),   // magenta: apart from the red slip ring and the violet pinned path
     };
     return colours;
 }
@@ -36,7 +37,7 @@ SceneKey::SceneKey(QWidget* parent) : QLabel(parent) {
     showItems(false, false, false);
 }
 
-void SceneKey::showItems(bool shellRate, bool momentum, bool reference) {
+void SceneKey::showItems(bool shellRate, bool momentum, bool reference, bool goal) {
     const SceneColours& c = sceneColours();
     const QString arrow = QStringLiteral("\u2501\u25B6"), line = QStringLiteral("\u2501\u2501");
     QStringList items;
@@ -45,6 +46,7 @@ void SceneKey::showItems(bool shellRate, bool momentum, bool reference) {
     if (momentum) items << mark(c.momentum, arrow) + unbroken(tr(" angular momentum H about the contact (beside the sphere)"));
     items << mark(c.trail, line) + unbroken(tr(" path of the contact"));
     if (reference) items << mark(c.reference, line) + unbroken(tr(" pinned run's path"));
+    if (goal) items << mark(c.goal, QStringLiteral("\u2295")) + unbroken(tr(" goal and path (Ctrl+click on the floor)"));
     items << mark(c.slip, QStringLiteral("\u25EF")) + unbroken(tr(" the contact slips"));
     setText(items.join(QStringLiteral("&nbsp;&nbsp; ")));
 }

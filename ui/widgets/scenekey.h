@@ -14,6 +14,7 @@ struct SceneColours {
     QColor trail;      // the path of the contact point
     QColor reference;  // a pinned run's path
     QColor slip;       // the ring at the contact while it slips
+    QColor goal;       // the goal controller's goal, its path and waypoints
 };
 const SceneColours& sceneColours();
 
@@ -23,7 +24,7 @@ class SceneKey final : public QLabel {
 
 public:
     explicit SceneKey(QWidget* parent = nullptr);
-    void showItems(bool shellRate, bool momentum, bool reference);
+    void showItems(bool shellRate, bool momentum, bool reference, bool goal = false);
 };
 
 }  // namespace gyro::ui

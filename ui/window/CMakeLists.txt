@@ -3,5 +3,5 @@
 # the run's files, the status line, the integrator panel, undo, manual drive, recording, presentation mode, and the
 # frames it grabs for a video.
 gyro_add_ui_part(window actions.cpp editcommand.cpp framegrabber.cpp helppage.cpp integratorpanel.cpp
-  mainwindow.cpp mainwindow_timeline.cpp manualdrive.cpp presentation.cpp recordingcontrol.cpp runfiles.cpp statusline.cpp
+  goaltool.cpp mainwindow.cpp mainwindow_timeline.cpp manualdrive.cpp presentation.cpp recordingcontrol.cpp runfiles.cpp statusline.cpp
   USES simulation widgets scene timeline plots recording)

@@ -2,6 +2,7 @@
 
 #include "actions.h"
 #include "editcommand.h"
+#include "goaltool.h"
 #include "helppage.h"
 #include "integratorpanel.h"
 #include "manualdrive.h"
@@ -98,6 +99,16 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
     if (!options.allow3D) reason = tr("The 3D view is switched off for this run.");
     m_scene = options.allow3D ? makeSceneView() : std::make_unique<FallbackSceneView>(reason);
     m_plots = new PlotPanel;
+    m_goal = new GoalTool(m_scene.get(), m_plots,
+                          // An edit builds on the last one sent, which the panel may not show yet.
+                          {.shown = [this] { return m_haveEditBase ? m_editBase : m_parameters->shown(); },
+                           .edit = [this](const Parameters& p) { postEdit(p); },
+                           .say = [this](const QString& text) { statusBar()->showMessage(text, 8000); },
+                           .presetStart = [this] {
+                               const Preset* preset = m_files->presetNamed(m_last.presetName);
+                               return preset ? presetParameters(*preset) : Parameters::defaults();
+                           }},
+                          this);
 
     m_banner = new QLabel;
     m_banner->setObjectName("banner");
@@ -219,6 +230,7 @@ void MainWindow::buildMenus() {
         {"clear-trail", [this] { m_scene->clearTrail(); }},
         {"pin-reference", [this] { pinReference(); }},
         {"clear-reference", [this] { clearReference(); }},
+        {"clear-goal", [this] { m_goal->clearGoal(); }},
         {"events", [this] { eventList()->show(); eventList()->raise(); }},
         {"help", [this] { showHelp(); }},
         {"about", [this] { showAboutDialog(this); }},
@@ -339,6 +351,7 @@ QWidget* MainWindow::buildControls() {
     driveHint->setWordWrap(true);
     c->addRow(driveHint);
     layout->addWidget(control);
+    layout->addWidget(m_goal->panel());
 
     m_parameters = new ParameterPanel;
     connect(m_parameters, &ParameterPanel::parametersEdited, this, &MainWindow::postEdit);
@@ -487,6 +500,9 @@ void MainWindow::frame() {
     if (m_framesHandled % 2 == 1 || m_drawEveryFrame)  // the instruments at 30 Hz, over the window the time plots show
         m_instruments->refresh(m_exportRows, m_plots->shownUntil() - m_plots->windowSeconds(), m_plots->shownUntil());
     if (s.editsApplied >= m_editsPosted) m_parameters->showParameters(shownParameters(s));
+    const bool goalWasShown = m_goal->drawing().shown;
+    m_goal->showFrame(s, m_timeline->shown() ? *m_timeline->shown() : s.sample);
+    if (m_goal->drawing().shown != goalWasShown) showSceneKey();
     updateStatus(s, shownTime);
     m_last = std::move(s);
     ++m_framesHandled;
@@ -531,6 +547,7 @@ void MainWindow::updateStatus(const Snapshot& s, double shownTime) {
     const double from = m_plots->shownUntil() - m_plots->windowSeconds();
     m_status->show(s, shownTime, speed, m_timeline->shown() ? *m_timeline->shown() : s.sample, m_plots->measuredNutationPeriod(3.0),
                    m_instruments->precessionText(from, s.parameters));
+    m_status->showGoal(m_goal->statusText());
     m_integrator->showRates(s.stepsPerSecond, s.evaluationsPerSecond);
 }
 
@@ -553,7 +570,8 @@ QString MainWindow::helpHtml() const { return HelpPage::html(menuBar(), actions(
 void MainWindow::showHelp() { HelpPage::show(this, helpHtml()); }
 
 void MainWindow::showSceneKey() {
-    m_sceneKey->showItems(m_sceneOptions.showShellRate, m_sceneOptions.showMomentum, m_plots->hasReference());
+    m_sceneKey->showItems(m_sceneOptions.showShellRate, m_sceneOptions.showMomentum, m_plots->hasReference(),
+                          m_goal->drawing().shown);
 }
 
 void MainWindow::pinReference() {

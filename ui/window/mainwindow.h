@@ -38,6 +38,7 @@ class QVBoxLayout;
 namespace gyro::ui {
 
 class StatusLine;
+class GoalTool;
 
 class Instruments;
 class IntegratorPanel;
@@ -109,6 +110,7 @@ public:
     // Every snapshot to the 3D view and every plot redrawn each frame (a recording's pictures).
     void setDrawEveryFrame(bool on) { m_drawEveryFrame = on; }
     Presentation* presentation() const { return m_presentation; }
+    GoalTool* goalTool() const { return m_goal; }
 
     // Compare runs: the current run's curves and path stay as ghosts.
     void pinReference();
@@ -228,6 +230,7 @@ private:
     RecordingControl* m_recorder = nullptr;
     bool m_drawEveryFrame = false;
     Presentation* m_presentation = nullptr;
+    GoalTool* m_goal = nullptr;
     std::map<std::string, QAction*> m_actions;  // the table's actions by id
     bool m_fitPending = false;  // fitToScreen when first shown: a start without a remembered geometry
 };

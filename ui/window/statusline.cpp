@@ -30,8 +30,11 @@ QWidget* twoLines(QWidget* upper, QWidget* lower) {
 
 StatusLine::StatusLine(QStatusBar* bar)
     : QObject(bar), m_bar(bar), m_time(new QLabel), m_speed(new QLabel), m_contact(new QLabel), m_nutation(new QLabel),
-      m_precession(new QLabel), m_drift(new QLabel) {
+      m_precession(new QLabel), m_drift(new QLabel), m_goal(new QLabel) {
     m_precession->setObjectName("statusPrecession");
+    m_goal->setObjectName("statusGoal");
+    m_goal->hide();
+    bar->addPermanentWidget(m_goal);
     // Two lines: nutation over precession (side by side they would not fit 1024 px), the contact
     // over the change of H (beside them, Case 3's precession line would not fit 1600 px).
     for (QWidget* l : std::initializer_list<QWidget*>{m_time, m_speed, twoLines(m_contact, m_drift), twoLines(m_nutation, m_precession)})
@@ -56,6 +59,11 @@ void StatusLine::show(const Snapshot& s, double shownTime, const QString& speed,
 void StatusLine::showLive(bool live) {
     m_time->setVisible(live);
     m_contact->setVisible(live);
+}
+
+void StatusLine::showGoal(const QString& text) {
+    if (text != m_goal->text()) m_goal->setText(text);
+    m_goal->setVisible(!text.isEmpty());
 }
 
 void StatusLine::showRunNote(const QString& text) {

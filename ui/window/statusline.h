@@ -29,6 +29,8 @@ public:
               const QString& precession);
     // While a scrubbed sample's read-out is shown, the live end's time and contact are hidden.
     void showLive(bool live);
+    // The goal tool's words (distance, cross-track error, clipping); empty hides them.
+    void showGoal(const QString& text);
 
     void showRunNote(const QString& text);
     void clearRunNote();
@@ -44,6 +46,7 @@ private:
     QLabel* m_nutation;
     QLabel* m_precession;
     QLabel* m_drift;
+    QLabel* m_goal;
     QString m_runNote;  // the message showRunNote shows, while it shows
 };
 
