@@ -52,6 +52,9 @@ struct Snapshot {
     int branches = 0;                  // bumps on every branch (see SimulationWorker::branchAt)
     double branchTime = 0;             // s: the latest branch's instant; views drop what came after it
     QString scriptFile;                // the controller script driving the motor; "" for none
+    // kg m, case frame: the running controller's estimate of the offset mass moment m2 R2 + m3 R3
+    // (the goal controller's); none for a controller that keeps none.
+    std::optional<Vec3> offsetEstimate;
 };
 
 // Makes the maker of a controller script's controller (the program's embedded interpreter);

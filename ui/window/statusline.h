@@ -31,6 +31,8 @@ public:
               const QString& precession);
     // While a scrubbed sample's read-out is shown, the live end's time and contact are hidden.
     void showLive(bool live);
+    // The goal tool's words (distance, cross-track error, clipping); empty hides them.
+    void showGoal(const QString& text);
 
     void showRunNote(const QString& text);
     void clearRunNote();
@@ -46,6 +48,7 @@ private:
     QLabel* m_nutation;
     ElidedLabel* m_precession;  // its reasons run long (in German): cut with an ellipsis, whole in its tooltip
     QLabel* m_drift;
+    QLabel* m_goal;
     QString m_runNote;  // the message showRunNote shows, while it shows
 };
 
