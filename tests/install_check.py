@@ -150,7 +150,7 @@ def check_python_presets(root, label):
     if not python or not where or not glob.glob(os.path.join(BUILD, "python", "gyrosphere.cpython-*.so")):
         return
     script = ("import gyrosphere\ntry:\n    print(gyrosphere.preset('lab')['theta_dot0'])\n"
-              "except ValueError as e:\n    print('refused:', e)")
+              "except KeyError as e:\n    print('refused:', e)")
     for folder, found in ((os.path.join(root, where.group(1)), True), (os.path.join(BUILD, "python"), False)):
         out = run([python.group(1), "-c", script], env=dict(os.environ, PYTHONPATH=folder), cwd=root)
         said = out.stdout.strip()

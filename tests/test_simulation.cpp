@@ -213,7 +213,7 @@ void TestSimulation::samplesInsideAStepEndingAtABoundaryKeepTheirSet() {
     Simulation sim(p, SimulationSettings{});
     std::vector<Sample> shown;
     const auto sink = [&](const Sample& s) { shown.push_back(s); };
-    Session session{"case1", p, SimulationSettings{}, 0, {}};
+    Session session{"case1", p, SimulationSettings{}, 0, {}, {}};
     double t = 0;
     for (; t < 4.0; t += 1.0 / 30.0) {
         sim.advanceTo(t, sink, false);

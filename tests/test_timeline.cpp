@@ -29,7 +29,7 @@ struct PacedRun {
     std::vector<Sample> kept;
     double shown = 0;  // s
 
-    explicit PacedRun(const Parameters& p) : session{"case1", p, SimulationSettings{}, 0, {}} {
+    explicit PacedRun(const Parameters& p) : session{"case1", p, SimulationSettings{}, 0, {}, {}} {
         sim = std::make_unique<Simulation>(p, session.settings);
     }
     void runTo(double t) {
@@ -237,7 +237,7 @@ void TestTimeline::branchBeforeALiftOffContinuesTheRun() {
 }
 
 void TestTimeline::branchInTheFileIsChecked() {
-    Session s{"case1", presetWith("case1"), SimulationSettings{}, 1.0, {}};
+    Session s{"case1", presetWith("case1"), SimulationSettings{}, 1.0, {}, {}};
     SessionChange b;
     b.t = 0.333;
     b.kind = ChangeKind::Branch;

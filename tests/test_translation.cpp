@@ -106,7 +106,7 @@ void TestTranslation::menusAreGerman() {
     ui::MainWindow w(test::presetOptions("case1"));
     QStringList titles;
     for (QAction* a : w.menuBar()->actions()) titles << a->text();
-    QCOMPARE(titles, (QStringList{"&Datei", "&Bearbeiten", "&Voreinstellungen", "&Simulation", "&Ansicht", "&Hilfe"}));
+    QCOMPARE(titles, (QStringList{"&Datei", "&Bearbeiten", "&Voreinstellungen", "&Simulation", "&Regler", "&Ansicht", "&Hilfe"}));
     const auto texts = shownTexts(w);
     for (const char* item : {"Sitzung öffnen...", "Daten exportieren: ganzer Lauf...", "Rückgängig", "Ansicht zurücksetzen",
                              "Diesen Lauf als Referenz anheften", "Über gyrosphere"})

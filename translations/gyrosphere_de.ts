@@ -1092,7 +1092,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Zurück zum laufenden Ende</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+11"/>
         <source>Load Script...</source>
         <translation>Skript laden...</translation>
     </message>
@@ -1102,8 +1102,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>den Motor durch ein Python-Regler-Skript treiben (RATE und control(t, obs)); der Lauf beginnt von vorn</translation>
     </message>
     <message>
-        <location line="+5"/>
-        <location line="+3"/>
+        <location line="-9"/>
         <source>Clear Goal</source>
         <translation>Ziel löschen</translation>
     </message>
@@ -1113,7 +1112,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Ziel und Wegpunkte löschen: zurück zum Regler des Starts (rückgängig zu machen)</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+13"/>
         <source>Reset View</source>
         <translation>Ansicht zurücksetzen</translation>
     </message>
@@ -1474,12 +1473,12 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::FrameGrabber</name>
     <message>
-        <location filename="../ui/window/framegrabber.cpp" line="+85"/>
+        <location filename="../ui/window/framegrabber.cpp" line="+100"/>
         <source>%1: %2 frames, %3, t = %4 s</source>
         <translation>%1: %2 Bilder, %3, t = %4 s</translation>
     </message>
     <message>
-        <location line="+103"/>
+        <location line="+133"/>
         <source>the window&apos;s 3D view and plots (%1x%2) cannot hold every plot whole with the text a %3x%4 frame needs (2 % of its height): make the window larger, or choose a smaller size</source>
         <translation>die 3D-Ansicht und die Diagramme des Fensters (%1x%2) fassen nicht jedes Diagramm ganz mit der Schrift, die ein Bild von %3x%4 braucht (2 % seiner Höhe): vergrößern Sie das Fenster oder wählen Sie eine kleinere Größe</translation>
     </message>
@@ -1739,23 +1738,19 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::MainWindow</name>
     <message>
-        <location filename="../ui/window/mainwindow.cpp" line="+301"/>
-        <location line="+230"/>
+        <location filename="../ui/window/mainwindow.cpp" line="+338"/>
+        <location line="+241"/>
         <source>Continue</source>
         <translation>Weiter</translation>
     </message>
     <message>
-        <location line="-448"/>
-        <location line="+464"/>
-        <location filename="../ui/window/mainwindow.cpp" line="+67"/>
-        <location line="+494"/>
-        <location filename="../ui/window/mainwindow.cpp" line="+66"/>
-        <location line="+475"/>
+        <location line="-493"/>
+        <location line="+513"/>
         <source>as fast as possible</source>
         <translation>so schnell wie möglich</translation>
     </message>
     <message>
-        <location line="-467"/>
+        <location line="-505"/>
         <source>gyrosphere: a gyro-driven spherical robot</source>
         <translation>gyrosphere: ein kreiselgetriebener Kugelroboter</translation>
     </message>
@@ -1770,7 +1765,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Bedienelemente</translation>
     </message>
     <message>
-        <location line="+109"/>
+        <location line="+110"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -1805,7 +1800,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location line="-168"/>
+        <location line="-179"/>
         <source>The session</source>
         <translation>Die Sitzung</translation>
     </message>
@@ -1825,7 +1820,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Das Regler-Skript wurde nicht geladen.</translation>
     </message>
     <message>
-        <location line="+145"/>
+        <location line="+156"/>
         <source>&amp;Controller</source>
         <translation>&amp;Regler</translation>
     </message>
@@ -1836,12 +1831,12 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
     </message>
     <message>
         <location line="+11"/>
-        <location line="+230"/>
+        <location line="+241"/>
         <source>Play</source>
         <translation>Abspielen</translation>
     </message>
     <message>
-        <location line="-229"/>
+        <location line="-237"/>
         <source>Step</source>
         <translation>Schritt</translation>
     </message>
@@ -1901,7 +1896,8 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Ihre Parametersätze</translation>
     </message>
     <message>
-        <location line="+103"/>
+        <location line="-137"/>
+        <location line="+241"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
@@ -2049,7 +2045,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Körper und Start (für Fortgeschrittene: wirkt beim Zurücksetzen)</translation>
     </message>
     <message>
-        <location line="+90"/>
+        <location line="+94"/>
         <source>Defaults</source>
         <translation>Standardwerte</translation>
     </message>
@@ -2241,7 +2237,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::Presentation</name>
     <message>
-        <location filename="../ui/window/presentation.cpp" line="+110"/>
+        <location filename="../ui/window/presentation.cpp" line="+133"/>
         <source>Presentation</source>
         <translation>Präsentation</translation>
     </message>
@@ -2628,8 +2624,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::SimulationWorker</name>
     <message>
-        <location filename="../ui/simulation/simulationworker.cpp" line="+139"/>
-        <location filename="../ui/simulation/simulationworker.cpp" line="+47"/>
+        <location filename="../ui/simulation/simulationworker.cpp" line="+57"/>
         <source>the controller script %1 could not be loaded: %2</source>
         <translation>das Regler-Skript %1 ließ sich nicht laden: %2</translation>
     </message>
@@ -2664,7 +2659,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>eine Änderung der geöffneten Sitzung bei t = %1 s wurde abgelehnt: %2</translation>
     </message>
     <message>
-        <location line="+165"/>
+        <location line="+179"/>
         <source>end of %1 (%2 s)</source>
         <translation>Ende von %1 (%2 s)</translation>
     </message>
@@ -2672,7 +2667,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::StatusLine</name>
     <message>
-        <location filename="../ui/window/statusline.cpp" line="+46"/>
+        <location filename="../ui/window/statusline.cpp" line="+48"/>
         <source>t = %1 s</source>
         <translation>t = %1 s</translation>
     </message>
