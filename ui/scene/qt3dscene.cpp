@@ -353,54 +353,62 @@ Qt3DSceneView::~Qt3DSceneView() {
 void Qt3DSceneView::buildScene(double radius) {
     m_radius = radius;
     const float r = static_cast<float>(radius);
-
-    // Floor: the background colour itself (a floor quad would cost a full-screen pass of
-    // fragments on software GL) under a grid of 0.25 m with a darker line every metre, fading
-    // into the background towards its edge at 4 m so that it reads as a floor, not a box. The
-    // grid moves with the sphere in whole metres, so its lines stay where they are on the floor.
-    {
-        const float half = 4.0f, step = 0.25f;
-        const int lines = static_cast<int>(std::lround(2 * half / step));
-        std::vector<float> positions, colours;
-        auto colourAt = [&](float x, float y, bool major) {
-            const float d = std::sqrt(x * x + y * y);
-            const float fade = std::clamp((d - 1.5f) / (half - 1.5f), 0.0f, 1.0f);
-            const QColor& line = major ? kMajorGridColour : kGridColour;
-            for (auto [l, b] : {std::pair{line.redF(), kFloorColour.redF()}, std::pair{line.greenF(), kFloorColour.greenF()},
-                                std::pair{line.blueF(), kFloorColour.blueF()}})
-                colours.push_back(static_cast<float>(l + (b - l) * fade));
-        };
-        auto segment = [&](float x0, float y0, float x1, float y1, bool major) {
-            positions.insert(positions.end(), {x0, y0, 0.0005f, x1, y1, 0.0005f});
-            colourAt(x0, y0, major);
-            colourAt(x1, y1, major);
-        };
-        for (int i = 0; i <= lines; ++i) {
-            const float a = -half + step * static_cast<float>(i);
-            const bool major = i % 4 == 0;
-            for (int j = 0; j < lines; ++j) {
-                const float b0 = -half + step * static_cast<float>(j), b1 = b0 + step;
-                segment(a, b0, a, b1, major);
-                segment(b0, a, b1, a, major);
-            }
-        }
-        auto* entity = new Qt3DCore::QEntity(m_world);
-        m_floor = new Qt3DCore::QTransform(entity);
-        entity->addComponent(m_floor);
-        auto* geometry = new Qt3DCore::QGeometry(entity);
-        const auto count = static_cast<uint>(positions.size() / 3);
-        addVec3Attribute(geometry, Qt3DCore::QAttribute::defaultPositionAttributeName(), bufferOf(geometry, positions), count);
-        addVec3Attribute(geometry, Qt3DCore::QAttribute::defaultColorAttributeName(), bufferOf(geometry, colours), count);
-        addGeometryEntity(entity, geometry, Qt3DRender::QGeometryRenderer::Lines);
-        entity->addComponent(vertexColourMaterial(entity));
-    }
-
+    // The order is the drawing order (the forward renderer draws in the order of the tree).
+    buildFloor();
     m_trail = std::make_unique<FloorRibbon>(m_world, sceneColours().trail, kPathCapacity);
     m_reference = std::make_unique<FloorRibbon>(m_world, sceneColours().reference, kPathCapacity);
     m_goalPath = std::make_unique<FloorRibbon>(m_world, sceneColours().goal, 1024);
     m_goalMark = std::make_unique<FloorRibbon>(m_world, sceneColours().goal, 64);
+    Qt3DExtras::QSphereMesh* sphere = buildShell(r);
+    buildRotor(r);
+    buildArrowsAndSlipCue(r);
+    buildTranslucentParts(r, sphere);
+}
 
-    // The shell: translucent sphere with three great circles fixed in it, so rolling shows.
+// Floor: the background colour itself (a floor quad would cost a full-screen pass of
+// fragments on software GL) under a grid of 0.25 m with a darker line every metre, fading
+// into the background towards its edge at 4 m so that it reads as a floor, not a box. The
+// grid moves with the sphere in whole metres, so its lines stay where they are on the floor.
+void Qt3DSceneView::buildFloor() {
+    const float half = 4.0f, step = 0.25f;
+    const int lines = static_cast<int>(std::lround(2 * half / step));
+    std::vector<float> positions, colours;
+    auto colourAt = [&](float x, float y, bool major) {
+        const float d = std::sqrt(x * x + y * y);
+        const float fade = std::clamp((d - 1.5f) / (half - 1.5f), 0.0f, 1.0f);
+        const QColor& line = major ? kMajorGridColour : kGridColour;
+        for (auto [l, b] : {std::pair{line.redF(), kFloorColour.redF()}, std::pair{line.greenF(), kFloorColour.greenF()},
+                            std::pair{line.blueF(), kFloorColour.blueF()}})
+            colours.push_back(static_cast<float>(l + (b - l) * fade));
+    };
+    auto segment = [&](float x0, float y0, float x1, float y1, bool major) {
+        positions.insert(positions.end(), {x0, y0, 0.0005f, x1, y1, 0.0005f});
+        colourAt(x0, y0, major);
+        colourAt(x1, y1, major);
+    };
+    for (int i = 0; i <= lines; ++i) {
+        const float a = -half + step * static_cast<float>(i);
+        const bool major = i % 4 == 0;
+        for (int j = 0; j < lines; ++j) {
+            const float b0 = -half + step * static_cast<float>(j), b1 = b0 + step;
+            segment(a, b0, a, b1, major);
+            segment(b0, a, b1, a, major);
+        }
+    }
+    auto* entity = new Qt3DCore::QEntity(m_world);
+    m_floor = new Qt3DCore::QTransform(entity);
+    entity->addComponent(m_floor);
+    auto* geometry = new Qt3DCore::QGeometry(entity);
+    const auto count = static_cast<uint>(positions.size() / 3);
+    addVec3Attribute(geometry, Qt3DCore::QAttribute::defaultPositionAttributeName(), bufferOf(geometry, positions), count);
+    addVec3Attribute(geometry, Qt3DCore::QAttribute::defaultColorAttributeName(), bufferOf(geometry, colours), count);
+    addGeometryEntity(entity, geometry, Qt3DRender::QGeometryRenderer::Lines);
+    entity->addComponent(vertexColourMaterial(entity));
+}
+
+// The shell: translucent sphere with three great circles fixed in it, so rolling shows. Returns
+// the sphere's mesh, drawn last of all (buildTranslucentParts).
+Qt3DExtras::QSphereMesh* Qt3DSceneView::buildShell(float r) {
     auto* shellEntity = new Qt3DCore::QEntity(m_world);
     m_shell = new Qt3DCore::QTransform(shellEntity);
     shellEntity->addComponent(m_shell);
@@ -427,8 +435,11 @@ void Qt3DSceneView::buildScene(double radius) {
     Qt3DCore::QTransform* dotAt = nullptr;
     part(shellEntity, dot, shadedMaterial(shellEntity, QColor(250, 200, 0)), &dotAt);
     dotAt->setTranslation(QVector3D(0.7071f * r, 0, 0.7071f * r));
+    return sphere;
+}
 
-    // Gyro case: a squat box; rotor: a disk with a rim marker; both centred in the shell.
+// Gyro case: a squat box; rotor: a disk with a rim marker; both centred in the shell.
+void Qt3DSceneView::buildRotor(float r) {
     auto* rotorEntity = new Qt3DCore::QEntity(m_world);
     m_rotor = new Qt3DCore::QTransform(rotorEntity);
     rotorEntity->addComponent(m_rotor);
@@ -446,7 +457,10 @@ void Qt3DSceneView::buildScene(double radius) {
     Qt3DCore::QTransform* markerAt = nullptr;
     part(rotorEntity, marker, shadedMaterial(rotorEntity, QColor(40, 40, 40)), &markerAt);
     markerAt->setTranslation(QVector3D(r * 0.3f, 0, 0));
+}
 
+// The gyro axis, the shell's rate and the angular momentum as arrows; the slip cue.
+void Qt3DSceneView::buildArrowsAndSlipCue(float r) {
     m_axisArrow = std::make_unique<Arrow>(m_world, sceneColours().gyroAxis, r * 0.03f);
     m_rateArrow = std::make_unique<Arrow>(m_world, sceneColours().shellRate, r * 0.03f);
     m_momentumArrow = std::make_unique<Arrow>(m_world, sceneColours().momentum, r * 0.025f);
@@ -465,9 +479,11 @@ void Qt3DSceneView::buildScene(double radius) {
     m_slipCueEntity->addComponent(shadedMaterial(m_slipCueEntity, sceneColours().slip));
     m_slipCueEntity->addComponent(m_slipCue);
     m_slipCueEntity->setEnabled(false);
+}
 
-    // The translucent parts last, the outermost last of all (the forward renderer draws in the
-    // order of the tree): they blend over what is already drawn and leave the depth alone.
+// The translucent parts last, the outermost last of all (the forward renderer draws in the order
+// of the tree): they blend over what is already drawn and leave the depth alone.
+void Qt3DSceneView::buildTranslucentParts(float r, Qt3DExtras::QSphereMesh* sphere) {
     auto* caseEntity = new Qt3DCore::QEntity(m_world);
     m_case = new Qt3DCore::QTransform(caseEntity);
     caseEntity->addComponent(m_case);

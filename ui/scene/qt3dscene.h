@@ -25,6 +25,7 @@ class QParameter;
 }  // namespace Qt3DRender
 namespace Qt3DExtras {
 class Qt3DWindow;
+class QSphereMesh;
 }  // namespace Qt3DExtras
 
 namespace gyro::ui {
@@ -77,6 +78,11 @@ public:
 
 private:
     void buildScene(double radius);
+    void buildFloor();
+    Qt3DExtras::QSphereMesh* buildShell(float r);
+    void buildRotor(float r);
+    void buildArrowsAndSlipCue(float r);
+    void buildTranslucentParts(float r, Qt3DExtras::QSphereMesh* sphere);
     void layOutPaths();  // the paths' width for the view's height and the line scale
 
     Qt3DExtras::Qt3DWindow* m_window = nullptr;
