@@ -281,7 +281,7 @@
     <message>
         <location line="+1"/>
         <source>goal position gain</source>
-        <translation>Verstärkung des Lagefehlers</translation>
+        <translation>Lageverstärkung</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -291,7 +291,7 @@
     <message>
         <location line="+1"/>
         <source>goal integral gain</source>
-        <translation>Verstärkung des Lagefehlerintegrals</translation>
+        <translation>Integralverstärkung</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -301,7 +301,7 @@
     <message>
         <location line="+2"/>
         <source>precession damping gain</source>
-        <translation>Verstärkung der Präzessionsdämpfung</translation>
+        <translation>Präzessionsdämpfung</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -316,7 +316,7 @@
     <message>
         <location line="-9"/>
         <source>goal nutation damping gain</source>
-        <translation>Verstärkung der Nutationsdämpfung des Zielreglers</translation>
+        <translation>Nutationsdämpfung des Zielreglers</translation>
     </message>
     <message>
         <location line="-44"/>
@@ -346,7 +346,7 @@
     <message>
         <location line="+2"/>
         <source>motor torque limit, per case-frame component</source>
-        <translation>Grenze des Motordrehmoments, je Komponente im Gehäusesystem</translation>
+        <translation>Motormomentgrenze je Gehäuseachse</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -1738,24 +1738,24 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::MainWindow</name>
     <message>
-        <location filename="../ui/window/mainwindow.cpp" line="+338"/>
-        <location line="+241"/>
+        <location filename="../ui/window/mainwindow.cpp" line="+289"/>
+        <location line="+237"/>
         <source>Continue</source>
         <translation>Weiter</translation>
     </message>
     <message>
-        <location line="-493"/>
-        <location line="+513"/>
+        <location line="-456"/>
+        <location line="+473"/>
         <source>as fast as possible</source>
         <translation>so schnell wie möglich</translation>
     </message>
     <message>
-        <location line="-505"/>
+        <location line="-465"/>
         <source>gyrosphere: a gyro-driven spherical robot</source>
         <translation>gyrosphere: ein kreiselgetriebener Kugelroboter</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+29"/>
         <source>The 3D view is switched off for this run.</source>
         <translation>Die 3D-Ansicht ist für diesen Lauf abgeschaltet.</translation>
     </message>
@@ -1765,7 +1765,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Bedienelemente</translation>
     </message>
     <message>
-        <location line="+110"/>
+        <location line="+94"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -1800,27 +1800,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location line="-179"/>
-        <source>The session</source>
-        <translation>Die Sitzung</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>The session was not opened: its controller script was not run</source>
-        <translation>Die Sitzung wurde nicht geöffnet: ihr Regler-Skript wurde nicht ausgeführt</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The session was not opened: %1</source>
-        <translation>Die Sitzung wurde nicht geöffnet: %1</translation>
-    </message>
-    <message>
-        <location line="+17"/>
-        <source>The controller script was not loaded.</source>
-        <translation>Das Regler-Skript wurde nicht geladen.</translation>
-    </message>
-    <message>
-        <location line="+156"/>
+        <location line="-2"/>
         <source>&amp;Controller</source>
         <translation>&amp;Regler</translation>
     </message>
@@ -1831,12 +1811,12 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
     </message>
     <message>
         <location line="+11"/>
-        <location line="+241"/>
+        <location line="+237"/>
         <source>Play</source>
         <translation>Abspielen</translation>
     </message>
     <message>
-        <location line="-237"/>
+        <location line="-233"/>
         <source>Step</source>
         <translation>Schritt</translation>
     </message>
@@ -1876,7 +1856,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Regler</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+2"/>
         <source>Kick: apply the impulse now (K)</source>
         <translation>Stoß: den Impuls jetzt geben (K)</translation>
     </message>
@@ -1896,8 +1876,8 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Ihre Parametersätze</translation>
     </message>
     <message>
-        <location line="-137"/>
-        <location line="+241"/>
+        <location line="-133"/>
+        <location line="+237"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
@@ -1907,12 +1887,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Angehalten: %1. Die bisherigen Daten bleiben erhalten; Zurücksetzen beginnt von vorn.</translation>
     </message>
     <message>
-        <location line="+13"/>
-        <source>The controller script %1 drives the motor (choose a controller above to stop it)</source>
-        <translation>Das Regler-Skript %1 treibt den Motor (ein Regler oben beendet es)</translation>
-    </message>
-    <message>
-        <location line="+5"/>
+        <location line="+15"/>
         <source>speed %1 (actual %2x)</source>
         <translation>Tempo %1 (tatsächlich %2x)</translation>
     </message>
@@ -2318,7 +2293,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::RunFiles</name>
     <message>
-        <location filename="../ui/window/runfiles.cpp" line="+45"/>
+        <location filename="../ui/window/runfiles.cpp" line="+47"/>
         <source>gyrosphere sessions (*.json)</source>
         <translation>gyrosphere-Sitzungen (*.json)</translation>
     </message>
@@ -2561,7 +2536,32 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::ScriptControl</name>
     <message>
-        <location filename="../ui/window/scriptcontrol.cpp" line="+30"/>
+        <location filename="../ui/window/scriptcontrol.cpp" line="+38"/>
+        <source>The session</source>
+        <translation>Die Sitzung</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The session was not opened: its controller script was not run</source>
+        <translation>Die Sitzung wurde nicht geöffnet: ihr Regler-Skript wurde nicht ausgeführt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The session was not opened: %1</source>
+        <translation>Die Sitzung wurde nicht geöffnet: %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The controller script was not loaded.</source>
+        <translation>Das Regler-Skript wurde nicht geladen.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The controller script %1 drives the motor (choose a controller above to stop it)</source>
+        <translation>Das Regler-Skript %1 treibt den Motor (ein Regler oben beendet es)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>This window runs no controller scripts.</source>
         <translation>Dieses Fenster führt keine Regler-Skripte aus.</translation>
     </message>

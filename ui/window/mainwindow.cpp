@@ -18,9 +18,11 @@
 #include "ui/widgets/aboutdialog.h"
 #include "ui/widgets/parameterpanel.h"
 #include "ui/widgets/scenekey.h"
+#include "ui/widgets/screenfit.h"
 #include "ui/widgets/translation.h"
 #include "ui/widgets/settingsfile.h"
 #include "ui/widgets/wheelguard.h"
+#include "ui/widgets/widesttextbutton.h"
 
 #include "core/control/controllers.h"
 #include "core/files/sessionfile.h"
@@ -59,24 +61,6 @@ namespace gyro::ui {
 
 namespace {
 
-// A button whose words change (Play, Pause, Continue) asks from the start for the
-// room of its widest: its row, and so the controls panel, keep their width at any font (a
-// longer text at the run's end brought the panel a horizontal scroll bar).
-class WidestTextButton final : public QPushButton {
-public:
-    WidestTextButton(const QString& text, QStringList others) : QPushButton(text), m_others(std::move(others)) {}
-    QSize sizeHint() const override {
-        QSize hint = QPushButton::sizeHint();
-        const int around = hint.width() - fontMetrics().horizontalAdvance(text());  // margins and frame
-        for (const QString& other : m_others) hint.setWidth(std::max(hint.width(), around + fontMetrics().horizontalAdvance(other)));
-        return hint;
-    }
-    QSize minimumSizeHint() const override { return sizeHint(); }
-
-private:
-    QStringList m_others;
-};
-
 struct SpeedChoice {
     const char* label;
     double factor;  // 0: as fast as possible
@@ -106,17 +90,7 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
     m_thread = std::make_unique<SimulationThread>(options.parameters, options.presetName, options.settings);
     m_scripts = new ScriptControl(this, options.scriptController);
     if (options.session && options.session->script) {
-        // Code: it runs once the user, shown the script, agrees; asked when the window is up.
-        const Session session = *options.session;
-        QTimer::singleShot(0, this, [this, session] {
-            Simulation::ControllerMaker maker;
-            QString error;
-            if (m_scripts->agreeToRun(session, tr("The session"), maker, &error))
-                m_thread->post([w = worker(), session, maker] { w->openSession(session, {}, maker); });
-            else
-                statusBar()->showMessage(error.isEmpty() ? tr("The session was not opened: its controller script was not run")
-                                                         : tr("The session was not opened: %1").arg(error));
-        });
+        m_scripts->openSessionOnceAgreed(*options.session);
     } else if (options.session) {
         const Session session = *options.session;
         m_thread->post([w = worker(), session] { w->openSession(session); });
@@ -127,14 +101,7 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
     }
     connect(worker(), &SimulationWorker::parameterRejected, this,
             [this](const QString& why) { statusBar()->showMessage(why, 8000); });
-    if (options.script) {
-        const control::ControllerScript script = *options.script;
-        QTimer::singleShot(0, this, [this, script] {
-            QString error;
-            if (!m_scripts->drive(script, &error))
-                m_files->fileError(tr("The controller script was not loaded."), error);
-        });
-    }
+    if (options.script) m_scripts->driveOnceShown(*options.script);
 
     QString reason;
     if (!options.allow3D) reason = tr("The 3D view is switched off for this run.");
@@ -215,22 +182,6 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
     }
 }
 
-void MainWindow::fitToScreen() {
-    // The size above is the inside of the window; a window manager adds its frame and places
-    // the frame where it likes. Once the frame is known (the window is shown), the window with
-    // its frame is brought onto the screen's available area, shrunk where it must be.
-    const QScreen* shownOn = screen();
-    if (shownOn == nullptr || isMaximized() || isFullScreen()) return;
-    const QRect available = shownOn->availableGeometry(), frame = frameGeometry();
-    if (available.contains(frame)) return;
-    const QSize margins = frame.size() - size();
-    const QSize inside = size().boundedTo(available.size() - margins);
-    resize(inside);
-    const QSize outside = inside + margins;
-    move(std::clamp(frame.x(), available.left(), available.right() + 1 - outside.width()),
-         std::clamp(frame.y(), available.top(), available.bottom() + 1 - outside.height()));  // a frame's position
-}
-
 MainWindow::~MainWindow() {
     qApp->removeEventFilter(this);
     m_frameTimer->stop();
@@ -239,7 +190,7 @@ MainWindow::~MainWindow() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {
-    saveSettings();
+    m_files->saveWindowSettings();
     m_frameTimer->stop();
     m_thread.reset();
     e->accept();
@@ -390,11 +341,7 @@ QWidget* MainWindow::buildControls() {
         postEdit(q);
     });
     c->addRow(tr("Controller"), m_controller);
-    m_scriptLabel = new QLabel;
-    m_scriptLabel->setObjectName("script");
-    m_scriptLabel->setWordWrap(true);
-    m_scriptLabel->hide();
-    c->addRow(m_scriptLabel);
+    c->addRow(m_scripts->label());
     m_kickButton = new QPushButton(tr("Kick: apply the impulse now (K)"));
     m_kickButton->setObjectName("kick");
     connect(m_kickButton, &QPushButton::clicked, this, [this] { action("kick")->trigger(); });
@@ -592,10 +539,7 @@ void MainWindow::updateStatus(const Snapshot& s, double shownTime) {
     // showing the old controller does not flip the choice back (and drop the drive keys).
     if (s.editsApplied >= m_editsPosted && m_controller->currentIndex() != controllerIndex)
         m_controller->setCurrentIndex(controllerIndex);
-    m_scriptLabel->setVisible(!s.scriptFile.isEmpty());
-    if (!s.scriptFile.isEmpty())
-        m_scriptLabel->setText(tr("The controller script %1 drives the motor (choose a controller above to stop it)")
-                                   .arg(QFileInfo(s.scriptFile).fileName()));
+    m_scripts->showFrame(s);
     QString target = tr("as fast as possible");
     for (const auto& choice : kSpeeds)
         if (choice.factor == s.targetSpeed && choice.factor > 0) target = choice.label;
@@ -612,7 +556,7 @@ void MainWindow::updateStatus(const Snapshot& s, double shownTime) {
 bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
     if (m_fitPending && event->type() == QEvent::Expose && watched == windowHandle() && windowHandle()->isExposed()) {
         m_fitPending = false;  // the first time the window is on the screen: its frame is known now
-        QTimer::singleShot(0, this, &MainWindow::fitToScreen);
+        QTimer::singleShot(0, this, [this] { fitOnScreen(this); });
     }
     if ((event->type() == QEvent::KeyPress || event->type() == QEvent::KeyRelease) && isActiveWindow()) {
         auto* key = static_cast<QKeyEvent*>(event);
@@ -643,20 +587,6 @@ void MainWindow::clearReference() {
     m_plots->clearReference();
     m_scene->setReferencePath({});
     showSceneKey();
-}
-
-void MainWindow::saveSettings() {
-    if (!m_useSettings) return;
-    QSettings settings;
-    settings.setValue("window/geometry", saveGeometry());
-    settings.setValue("window/state", saveState());
-    settings.setValue("window/stateLanguage", QLocale().name());
-    settings.setValue("window/userPlots", m_instruments->userPlotChoices());
-    settings.setValue("files/lastFolder", m_files->lastFolder());
-    Preset meta{m_last.presetName, m_last.presetName, "", 10.0, {}};
-    if (const Preset* p = m_files->presetNamed(m_last.presetName)) meta = *p;
-    meta.assignments.clear();
-    settings.setValue("last/parameters", QString::fromUtf8(parameterSetToJson(meta, shownParameters(m_last))));
 }
 
 }  // namespace gyro::ui

@@ -158,7 +158,6 @@ protected:
 
 private:
     void buildMenus();
-    void fitToScreen();  // the window with its frame onto the screen's available area
     QWidget* buildControls();
     void frame();
     // shownTime: the live time this frame shows, the same on the status line, the timeline's
@@ -171,10 +170,10 @@ private:
     void postEdit(const Parameters& p);
     static Parameters shownParameters(const Snapshot& s);
     friend class RunFiles;
+    friend class ScriptControl;
     void postEditWithoutUndo(const Parameters& p);
     void rebuildPresetChoices();
     void startSet(const Preset& set);
-    void saveSettings();
     void buildTimeline(QVBoxLayout* under3D);
     void takeTimeline(const Snapshot& s);  // per frame, before the plots: a branch, new samples, events
     void showScrubbed();                   // the scrubbed sample on the view, the cursor and the status
@@ -212,7 +211,6 @@ private:
     QLabel* m_banner = nullptr;
     StatusLine* m_status = nullptr;
     ScriptControl* m_scripts = nullptr;
-    QLabel* m_scriptLabel = nullptr;  // which script drives the motor, if one does
     IntegratorPanel* m_integrator = nullptr;
     QUndoStack* m_undo = nullptr;
     Parameters m_editBase;        // the set the next edit starts from (for undo)
@@ -238,7 +236,7 @@ private:
     Presentation* m_presentation = nullptr;
     GoalTool* m_goal = nullptr;
     std::map<std::string, QAction*> m_actions;  // the table's actions by id
-    bool m_fitPending = false;  // fitToScreen when first shown: a start without a remembered geometry
+    bool m_fitPending = false;  // fitOnScreen when first shown: a start without a remembered geometry
 };
 
 }  // namespace gyro::ui

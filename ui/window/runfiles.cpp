@@ -3,6 +3,7 @@
 #include "mainwindow.h"
 #include "scriptcontrol.h"
 #include "ui/plots/figures.h"
+#include "ui/plots/instruments.h"
 #include "ui/plots/plotexport.h"
 #include "ui/plots/plotpanel.h"
 #include "ui/widgets/parameterpanel.h"
@@ -20,6 +21,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLocale>
 #include <QMessageBox>
 #include <QPixmap>
 #include <QProgressDialog>
@@ -347,6 +349,22 @@ QStringList RunFiles::readUserSets() {
         }
     }
     return skipped;
+}
+
+// The window's geometry and panels (with the language they were laid out in), the user's plots,
+// the last folder and the parameters shown, for the next start.
+void RunFiles::saveWindowSettings() {
+    if (!m_window->m_useSettings) return;
+    QSettings settings;
+    settings.setValue("window/geometry", m_window->saveGeometry());
+    settings.setValue("window/state", m_window->saveState());
+    settings.setValue("window/stateLanguage", QLocale().name());
+    settings.setValue("window/userPlots", m_window->m_instruments->userPlotChoices());
+    settings.setValue("files/lastFolder", lastFolder());
+    Preset meta{m_window->m_last.presetName, m_window->m_last.presetName, "", 10.0, {}};
+    if (const Preset* p = presetNamed(m_window->m_last.presetName)) meta = *p;
+    meta.assignments.clear();
+    settings.setValue("last/parameters", QString::fromUtf8(parameterSetToJson(meta, m_window->shownParameters(m_window->m_last))));
 }
 
 }  // namespace gyro::ui

@@ -57,6 +57,8 @@ public:
     // In the status line: what, with %1 the file's name and %2 its folder ("Session saved: a.json in /tmp").
     void confirm(const QString& what, const QString& path);
 
+    void saveWindowSettings();  // in QSettings, when the window uses them
+
     // A shipped preset or one of the user's sets by name; nullptr when there is none.
     const Preset* presetNamed(const std::string& name) const;
     const std::vector<Preset>& userSets() const { return m_userSets; }

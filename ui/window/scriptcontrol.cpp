@@ -15,14 +15,46 @@
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QStatusBar>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include <cmath>
 
 namespace gyro::ui {
 
-ScriptControl::ScriptControl(MainWindow* window, ScriptController maker) : QObject(window), m_window(window), m_maker(maker) {
+ScriptControl::ScriptControl(MainWindow* window, ScriptController maker)
+    : QObject(window), m_window(window), m_maker(maker), m_label(new QLabel) {
     connect(window->worker(), &SimulationWorker::scriptFailed, this, &ScriptControl::showFailure);
+    m_label->setObjectName("script");
+    m_label->setWordWrap(true);
+    m_label->hide();
+}
+
+void ScriptControl::openSessionOnceAgreed(const Session& session) {
+    // Code: it runs once the user, shown the script, agrees; asked when the window is up.
+    QTimer::singleShot(0, this, [this, session] {
+        Simulation::ControllerMaker maker;
+        QString error;
+        if (agreeToRun(session, tr("The session"), maker, &error))
+            m_window->m_thread->post([w = m_window->worker(), session, maker] { w->openSession(session, {}, maker); });
+        else
+            m_window->statusBar()->showMessage(error.isEmpty() ? tr("The session was not opened: its controller script was not run")
+                                                               : tr("The session was not opened: %1").arg(error));
+    });
+}
+
+void ScriptControl::driveOnceShown(const control::ControllerScript& script) {
+    QTimer::singleShot(0, this, [this, script] {
+        QString error;
+        if (!drive(script, &error)) m_window->m_files->fileError(tr("The controller script was not loaded."), error);
+    });
+}
+
+void ScriptControl::showFrame(const Snapshot& s) {
+    m_label->setVisible(!s.scriptFile.isEmpty());
+    if (!s.scriptFile.isEmpty())
+        m_label->setText(tr("The controller script %1 drives the motor (choose a controller above to stop it)")
+                             .arg(QFileInfo(s.scriptFile).fileName()));
 }
 
 Simulation::ControllerMaker ScriptControl::makerFor(const control::ControllerScript& script, QString* error) const {

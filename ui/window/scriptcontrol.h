@@ -12,6 +12,7 @@
 
 #include <optional>
 
+class QLabel;
 class QMessageBox;
 
 namespace gyro::ui {
@@ -36,6 +37,14 @@ public:
     // The maker of a script's controller without asking (a replay of the window's own run).
     Simulation::ControllerMaker makerFor(const control::ControllerScript& script, QString* error) const;
 
+    // What the window was started with, once it is up: a session whose script runs once the user,
+    // shown it, agrees; or a script (--controller-script) that drives the motor.
+    void openSessionOnceAgreed(const Session& session);
+    void driveOnceShown(const control::ControllerScript& script);
+    // The controls panel's line that names the script driving the motor (hidden when none does).
+    QLabel* label() const { return m_label; }
+    void showFrame(const Snapshot& s);
+
     // The dialog of the last failure, while it is open (for tests).
     QMessageBox* failureDialog() const { return m_failure; }
 
@@ -45,6 +54,7 @@ private:
     MainWindow* m_window;
     ScriptController m_maker;
     QMessageBox* m_failure = nullptr;
+    QLabel* m_label;
 };
 
 }  // namespace gyro::ui
