@@ -57,17 +57,16 @@ gyro_build() {
     cmake --build "$GYRO_BUILD" -j "$(nproc)" >&2
 }
 
-# The core, file and command-line tests again, built with AddressSanitizer and UBSan (scripts/test).
+# The core, file and command-line tests again, built with AddressSanitizer and UBSan (scripts/test):
+# the target sanitizer_tests builds them, the label sanitizer runs them (tests/CMakeLists.txt).
 GYRO_ASAN_BUILD="${GYRO_ASAN_BUILD:-$GYRO_ROOT/build-asan}"
-GYRO_ASAN_TESTS=(test_kinematics test_parameters test_case1 test_contact test_pendulum test_steppers test_simulation
-                 test_files test_cli fuzz_corpus)
 gyro_asan_build() {
     if [ ! -f "$GYRO_ASAN_BUILD/CMakeCache.txt" ]; then
         # The command-line tests load the window's library (--figures) from the Release build.
         cmake -S "$GYRO_ROOT" -B "$GYRO_ASAN_BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGYRO_ASAN=ON \
               -DGYRO_WINDOW_LIBRARY_FROM="$(cd "$GYRO_BUILD" && pwd)" >&2
     fi
-    nice -n 19 cmake --build "$GYRO_ASAN_BUILD" -j "$(nproc)" --target "${GYRO_ASAN_TESTS[@]}" >&2
+    nice -n 19 cmake --build "$GYRO_ASAN_BUILD" -j "$(nproc)" --target sanitizer_tests >&2
 }
 
 gyro_install

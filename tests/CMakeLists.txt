@@ -274,7 +274,41 @@ set(GYRO_WINDOW_TESTS test_gui3d test_scenepaths test_goaltool translations wind
     window_small_screen_openbox_1366x768 test_scrub test_video test_exports test_exports_opengl test_failures
     test_presentation test_monkey test_scriptwindow)
 set(GYRO_SLOW_TESTS test_monkey install test_replay contract)
-foreach(label fast window slow)
+# `sanitizer`: what scripts/test runs in build-asan (GYRO_ASAN), built by the target
+# sanitizer_tests. There test_cli runs in two parts (tests/qtest_part.py), so that its functions
+# share the two cores with the other tests, and three of its functions are left to the Release
+# run: each runs the program for tens of thousands of steps (a sweep of twelve 20,000-step runs
+# interrupted and resumed; 30,000 changes 1e-9 s apart; seven runs until the guard against
+# unbounded runs stops them), which under the sanitizers takes 40-80 times as long as in Release
+# (a row of unboundedRunsStop 0.1 s against 4 s). What they try is tried under the sanitizers on
+# short runs too: the guard by test_simulation, a resumed sweep and a stop by a signal by
+# sweepRefusesAnotherSweepsFolder and signalRemovesPartialFiles.
+if(GYRO_ASAN)
+  set(GYRO_CLI_RELEASE_ONLY interruptedSweepResumes changesTooCloseTogetherAreNamed unboundedRunsStop)
+  list(JOIN GYRO_CLI_RELEASE_ONLY "," leave)
+  foreach(part 1 2)
+    add_test(NAME test_cli_${part}of2 COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/qtest_part.py
+      $<TARGET_FILE:test_cli> ${part} 2 --leave ${leave})
+    set_tests_properties(test_cli_${part}of2 PROPERTIES ENVIRONMENT "${GYRO_TEST_ENVIRONMENT}" TIMEOUT ${GYRO_TEST_TIMEOUT})
+  endforeach()
+  set(GYRO_SANITIZER_TESTS test_kinematics test_parameters test_case1 test_contact test_pendulum test_steppers
+      test_simulation test_files test_cli_1of2 test_cli_2of2 fuzz_corpus)
+  add_custom_target(sanitizer_tests)
+  add_dependencies(sanitizer_tests test_kinematics test_parameters test_case1 test_contact test_pendulum test_steppers
+                   test_simulation test_files test_cli fuzz_corpus)
+endif()
+# CTest starts the costliest tests first (seconds, as measured on 2 cores), so that a long test
+# does not start last; a build that has run its tests orders them by its own measurements.
+set(GYRO_TEST_COSTS test_monkey 60 test_video 46 test_gui3d 35 test_failures 24 test_exports 22 test_replay 20
+    install 17 test_presentation 14 test_gui 8 test_scrub 6 test_scenepaths 6
+    test_cli_1of2 13 test_cli_2of2 12 test_steppers 11 test_contact 10 test_simulation 9)
+while(GYRO_TEST_COSTS)
+  list(POP_FRONT GYRO_TEST_COSTS test cost)
+  if(TEST ${test})
+    set_tests_properties(${test} PROPERTIES COST ${cost})
+  endif()
+endwhile()
+foreach(label fast window slow sanitizer)
   string(TOUPPER ${label} upper)
   foreach(test IN LISTS GYRO_${upper}_TESTS)
     if(TEST ${test})
