@@ -34,7 +34,7 @@ endif()
 pybind11_add_module(gyrosphere_python NO_EXTRAS module.cpp parameters.cpp result.cpp simulation.cpp sessions.cpp sweep.cpp
                     observation.cpp env.cpp)
 target_link_libraries(gyrosphere_python PRIVATE gyrosphere_app)
-set_target_properties(gyrosphere_python PROPERTIES OUTPUT_NAME gyrosphere LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python
+set_target_properties(gyrosphere_python PROPERTIES UNITY_BUILD ON OUTPUT_NAME gyrosphere LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python
                       AUTOMOC OFF)
 # Python's headers name a member `slots`, one of Qt's keywords.
 target_compile_definitions(gyrosphere_python PRIVATE QT_NO_KEYWORDS)

@@ -19,7 +19,7 @@ target_precompile_headers(gyrosphere_ui_pch PRIVATE <QtWidgets> <qcustomplot.h> 
 function(gyro_add_ui_part name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "USES")
   add_library(gyrosphere_ui_${name} OBJECT ${arg_UNPARSED_ARGUMENTS})
-  set_target_properties(gyrosphere_ui_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)  # in the window's library
+  set_target_properties(gyrosphere_ui_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON UNITY_BUILD ON)  # in the window's library
   target_link_libraries(gyrosphere_ui_${name} PUBLIC gyrosphere_ui_qt)
   foreach(part IN LISTS arg_USES)
     target_link_libraries(gyrosphere_ui_${name} PUBLIC gyrosphere_ui_${part})

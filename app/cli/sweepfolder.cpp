@@ -88,11 +88,6 @@ std::string csvDefect(const std::string& path, const std::string& file, double i
     return file + " ends at t = " + formatNumber(last) + " s, not at the run's end time " + formatNumber(end) + " s";
 }
 
-QJsonObject withoutProgram(QJsonObject o) {
-    o.remove("program");
-    return o;
-}
-
 }  // namespace
 
 std::optional<long> sweepFileIndex(const std::string& name) {

@@ -166,15 +166,10 @@ SweepPlan gridPlan(std::string presetName, const Parameters& base, const Simulat
     return plan;
 }
 
-namespace {
-
-// A session's object without the version of the program that wrote it.
 QJsonObject withoutProgram(QJsonObject o) {
     o.remove("program");
     return o;
 }
-
-}  // namespace
 
 std::string runName(std::size_t index) {
     char name[32];

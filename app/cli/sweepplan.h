@@ -8,6 +8,7 @@
 #include "core/physics/simulation.h"
 
 #include <QByteArray>
+#include <QJsonObject>
 
 #include <cstdint>
 #include <string>
@@ -76,6 +77,9 @@ const ParamSpec& parameterNamed(const std::string& where, const std::string& nam
 SampleSpec parseSample(const std::string& text);
 
 std::string runName(std::size_t index);  // "run-001" for index 0
+// A session's object without the version of the program that wrote it: what two sessions of one
+// run share whichever program wrote them.
+QJsonObject withoutProgram(QJsonObject o);
 
 // The session that replays run `index` (the run's session file holds the same run).
 QByteArray runSessionJson(const SweepPlan& plan, std::size_t index);

@@ -25,6 +25,7 @@ using Vec4 = Eigen::Vector4d;
 using Mat3 = Eigen::Matrix3d;
 
 constexpr double kNever = INFINITY;
+inline const Vec3 kUp = Vec3::UnitZ();  // a3^(0): the floor's normal, up
 
 // What a controller senses. Rates are inertial components; attitudes Euler parameters
 // [s0, s1, s2, s3], scalar first.

@@ -8,8 +8,6 @@ namespace gyro::control {
 
 namespace {
 
-const Vec3 kUp = Vec3::UnitZ();  // a3^(0)
-
 GoalSettings pointSettings(const Vec3& goal, double shellRadius, const GoalGains& gains, double samplePeriod) {
     GoalSettings s;
     s.path.goal = goal;

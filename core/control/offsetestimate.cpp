@@ -7,8 +7,6 @@ namespace gyro::control {
 
 namespace {
 
-const Vec3 kUp = Vec3::UnitZ();  // a3^(0)
-
 Mat3 skew(const Vec3& a) {
     Mat3 s;
     s << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;

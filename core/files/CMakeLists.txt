@@ -5,5 +5,5 @@ target_link_libraries(gyrosphere_files PUBLIC gyrosphere_core Qt6::Core)
 target_compile_definitions(gyrosphere_files PUBLIC GYROSPHERE_VERSION="${PROJECT_VERSION}")
 qt_add_resources(gyrosphere_files "presets" PREFIX "/presets" BASE ${CMAKE_SOURCE_DIR}/resources/presets
   FILES ${GYRO_PRESET_FILES})
-set_target_properties(gyrosphere_files PROPERTIES OUTPUT_NAME gyrosphere-files)
+set_target_properties(gyrosphere_files PROPERTIES UNITY_BUILD ON OUTPUT_NAME gyrosphere-files)
 gyro_expose_headers(gyrosphere_files)

@@ -40,6 +40,8 @@ QByteArray pngBytes(const QImage& image) {
     return bytes;
 }
 
+QString tr(const char* text) { return QCoreApplication::translate("gyro::ui", text); }
+
 namespace {
 
 QByteArray plotPicture(QCustomPlot* plot, int width, int height, bool svg) {
@@ -65,8 +67,6 @@ QByteArray plotPicture(QCustomPlot* plot, int width, int height, bool svg) {
     return bytes;
 }
 
-// lupdate files a tr() of a free function under its namespace, gyro::ui: so does this.
-QString tr(const char* text) { return QCoreApplication::translate("gyro::ui", text); }
 
 // The reference a goal run is measured against: the baseline holds its goal point, the goal
 // controller follows its path (a point too, for path = point).

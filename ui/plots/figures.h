@@ -19,6 +19,10 @@ class QString;
 
 namespace gyro::ui {
 
+// The figures' words in the current language: lupdate files a tr() of a free function under its
+// namespace, gyro::ui, and so does this.
+QString tr(const char* text);
+
 // Makes the folder if needed and checks that files can be written there.
 bool prepareFigureFolder(const std::string& dir, std::string& error);
 

@@ -22,9 +22,6 @@ namespace gyro::ui {
 
 namespace {
 
-// lupdate files a tr() of a free function under its namespace, gyro::ui: so does this.
-QString tr(const char* text) { return QCoreApplication::translate("gyro::ui", text); }
-
 // Half the width of the scale a figure shows about a quantity with one value over the sweep:
 // 5 % of the value, or one of its unit about zero (no slip, no drift).
 double constantBand(double value) { return value != 0 ? 0.05 * std::abs(value) : 1.0; }
