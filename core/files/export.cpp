@@ -1,5 +1,6 @@
 #include "export.h"
 
+#include <charconv>
 #include <cstdio>
 #include <ostream>
 #include <sstream>
@@ -100,12 +101,18 @@ CsvRow csvRow(const Sample& s) {
 }
 
 void writeCsvRow(std::ostream& out, const CsvRow& row) {
+    // Each number as printf's "%.15g" in the C locale writes it (std::to_chars with a precision is
+    // specified so), several times faster: a sweep's runs spent a quarter of their time here.
     char buf[1600];
-    int n = std::snprintf(buf, sizeof buf, "%.15g", row[0]);
-    // Adding +0.0 turns -0 into 0.
-    for (std::size_t i = 1; i < row.size(); ++i) n += std::snprintf(buf + n, sizeof buf - n, ",%.15g", row[i] + 0.0);
-    buf[n++] = '\n';
-    out.write(buf, n);
+    char* p = buf;
+    char* const end = buf + sizeof buf - 1;
+    for (std::size_t i = 0; i < row.size(); ++i) {
+        if (i > 0) *p++ = ',';
+        // Adding +0.0 turns -0 into 0 (the time, first, is written as it is).
+        p = std::to_chars(p, end, i > 0 ? row[i] + 0.0 : row[i], std::chars_format::general, 15).ptr;
+    }
+    *p++ = '\n';
+    out.write(buf, p - buf);
 }
 
 std::vector<std::string> csvCells(const std::string& line) {

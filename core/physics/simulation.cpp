@@ -220,7 +220,7 @@ void Simulation::restart(State x, double t) {
     m_stepper->start(x, t);
     m_firstStepOfSegment = true;
     m_eventPreviousValid = false;
-    eventValues(x, m_eventStart);
+    eventValues(x, m_eventStart, &m_startDerivative);
     // A set that needs a pull from the floor at once (an offset mass centre, a strong motor
     // torque) lifts off here: the lift-off event only sees lambda_Phi cross zero inside a step.
     if (m_eventStart[1] >= 0 && m_status == RunStatus::Running)
@@ -238,12 +238,17 @@ double Simulation::slipSpeedFloor(const State& x) const {
     return 1e-8 + 1e3 * (s.atol + s.rtol * vec3At(x, idx::v).norm());
 }
 
-void Simulation::eventValues(const State& x, double (&g)[kEventCount]) const {
+void Simulation::eventValues(const State& x, double (&g)[kEventCount], StartDerivative* keep) const {
     // Convention: an event happens where its value goes from negative to >= 0. One contact
     // solution serves all three.
     ContactSolution c;
     State dxdt;
-    Model::derivative(x, dxdt, m_context, &c);
+    if (keep != nullptr) {
+        stateDerivative(x, dxdt, m_context, m_settings.energyLedger, &c);  // the model's part is Model::derivative's
+        *keep = StartDerivative{true, x, dxdt};
+    } else {
+        Model::derivative(x, dxdt, m_context, &c);
+    }
     const Vec3 psi = Model::contactSlipVelocity(x, m_params);
     switch (m_context.mode) {
     case ContactMode::Stick: g[kContactSwitch] = c.frictionForce.norm() - m_params.mu * c.normalForce; break;
@@ -267,7 +272,7 @@ double Simulation::nextBoundary(double t, double tEnd) const {
 Sample Simulation::sampleAt(double t) {
     State x;
     const double lo = m_stepper->previousTime(), hi = m_stepper->time();
-    const Rhs rhs{&m_context, &m_evaluations, m_settings.energyLedger};
+    const Rhs rhs{&m_context, &m_evaluations, m_settings.energyLedger, &m_startDerivative};
     m_stepper->stateAt(rhs, std::clamp(t, lo, hi), x);
     return makeSample(t, x, m_context);
 }
@@ -334,7 +339,7 @@ bool Simulation::handleEvents(const SampleSink& sink) {
 
 Simulation::EventCrossing Simulation::firstCrossing(const double (&g1)[kEventCount]) {
     const double t0 = m_stepper->previousTime(), t1 = m_stepper->time();
-    const Rhs rhs{&m_context, &m_evaluations, m_settings.energyLedger};
+    const Rhs rhs{&m_context, &m_evaluations, m_settings.energyLedger, &m_startDerivative};
     double g[kEventCount];
     EventCrossing first{INFINITY, -1};
     State x;
@@ -401,7 +406,7 @@ void Simulation::keepEventValues(double (&g1)[kEventCount]) {
 }
 
 bool Simulation::switchAt(EventCrossing event, const SampleSink& sink) {
-    const Rhs rhs{&m_context, &m_evaluations, m_settings.energyLedger};
+    const Rhs rhs{&m_context, &m_evaluations, m_settings.energyLedger, &m_startDerivative};
     double tEvent = event.t;
     int which = event.which;
     State x;
@@ -543,7 +548,7 @@ RunStatus Simulation::advance(double tEnd, const SampleSink& sink, Stop mode, do
         return m_status;
     }
     emitSamples(std::min(time(), tEnd), sink);
-    const Rhs rhs{&m_context, &m_evaluations, m_settings.energyLedger};
+    const Rhs rhs{&m_context, &m_evaluations, m_settings.energyLedger, &m_startDerivative};
     const double limit = mode == Stop::Exactly ? tEnd : INFINITY;
     while (time() < tEnd - timeSlack(tEnd)) {
         const double boundary = nextBoundary(time(), limit);

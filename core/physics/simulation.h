@@ -144,7 +144,8 @@ private:
         kSlipFloor = 2,      // slip: |Psi| falls to the slip speed's floor
     };
     static constexpr int kEventCount = 3;
-    void eventValues(const State& x, double (&g)[kEventCount]) const;
+    // keep: also the whole derivative at x, for the stepper's first evaluation of a segment.
+    void eventValues(const State& x, double (&g)[kEventCount], StartDerivative* keep = nullptr) const;
     // After a step: finds the first event in it and switches there (true), or keeps the event
     // functions' values for the next step (false).
     bool handleEvents(const SampleSink& sink);
@@ -171,6 +172,7 @@ private:
     long long m_nextControlSample = 0;  // a sampled controller's next sample instant, in periods
     std::unique_ptr<StepperDriver> m_stepper;
     long m_evaluations = 0;
+    StartDerivative m_startDerivative;  // of the current segment, until its first step takes it
     long m_nextSample = 0;
     std::deque<Sample> m_pendingSamples;  // taken before an external restart, not yet emitted
     bool m_firstStepOfSegment = true;

@@ -6,6 +6,7 @@
 #include "ledger.h"
 #include "model.h"
 
+#include <cstring>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -26,14 +27,29 @@ const std::vector<std::pair<StepperKind, const char*>>& stepperNames();
 const char* stepperName(StepperKind kind);
 bool parseStepper(const std::string& name, StepperKind& out);
 
+// The derivative at a segment's start, computed with its event functions when the segment starts
+// (Simulation::restart): the stepper's first evaluation there is the same one, taken from here
+// once, to the bit. A segment of a sampled controller is often one step long, of seven.
+struct StartDerivative {
+    bool valid = false;
+    State x{};
+    State dxdt{};
+};
+
 // The right-hand side as odeint sees it: the model in one segment's context, counted, with the
 // energy ledger's quadratures (core/physics/ledger.h; zero rates when integrateLedger is false).
 struct Rhs {
     const SegmentContext* context;
     long* evaluations;
     bool integrateLedger = true;
+    StartDerivative* start = nullptr;  // the segment's start, kept for its first evaluation
     void operator()(const State& x, State& dxdt, double /*t*/) const {
         ++*evaluations;
+        if (start != nullptr && start->valid && std::memcmp(x.data(), start->x.data(), sizeof(State)) == 0) {
+            dxdt = start->dxdt;
+            start->valid = false;
+            return;
+        }
         stateDerivative(x, dxdt, *context, integrateLedger);
     }
 };
