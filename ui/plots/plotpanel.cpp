@@ -420,6 +420,22 @@ void PlotPanel::pinReference(const QString& runName) {
     showReference();
 }
 
+void PlotPanel::pinSamples(const std::vector<Sample>& samples, const std::vector<std::pair<double, Parameters>>& sets,
+                           const QString& name) {
+    History reference(std::max<std::size_t>(m_history.capacity(), samples.size()));
+    auto from = samples.begin();
+    for (std::size_t k = 0; k < sets.size() && from != samples.end(); ++k) {
+        // The samples up to the next set's time are this set's.
+        const double until = k + 1 < sets.size() ? sets[k + 1].first : INFINITY;
+        const auto to = std::find_if(from, samples.end(), [until](const Sample& s) { return s.t >= until; });
+        record(reference, std::vector<Sample>(from, to), sets[k].second);
+        from = to;
+    }
+    m_reference = std::move(reference);
+    m_referenceName = m_reference.size() > 0 ? name : QString();
+    showReference();
+}
+
 // The ghosts follow m_reference: shown with its data, or hidden when it is empty.
 void PlotPanel::showReference() {
     const bool on = m_reference.size() > 0;
@@ -537,6 +553,10 @@ void PlotPanel::clear() {
 
 void PlotPanel::append(const std::vector<Sample>& samples, const Parameters& params) {
     if (!samples.empty()) m_lastParameters = params;
+    record(m_history, samples, params);
+}
+
+void PlotPanel::record(History& history, const std::vector<Sample>& samples, const Parameters& params) {
     std::vector<double> values;
     for (const Sample& s : samples) {
         values.clear();
@@ -544,7 +564,7 @@ void PlotPanel::append(const std::vector<Sample>& samples, const Parameters& par
             for (const auto& series : spec.series) values.push_back(series.value(s, params));
         values.push_back(s.diagnostics.spinAxis.x());
         values.push_back(s.diagnostics.spinAxis.y());
-        m_history.append(s.t, values);
+        history.append(s.t, values);
     }
 }
 

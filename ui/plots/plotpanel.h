@@ -118,6 +118,10 @@ public:
     // the same simulated times) while a new run is drawn over them. The legends name it by
     // runName (a preset's title) and its friction, "reference: Case 2, μ = 0.02".
     void pinReference(const QString& runName = QString());
+    // Pins another run's samples as the reference, named `name` in the legends: `sets` holds the
+    // parameters in force from each time on (s, in time order; the first from the run's start).
+    void pinSamples(const std::vector<Sample>& samples, const std::vector<std::pair<double, Parameters>>& sets,
+                    const QString& name);
     void clearReference();
     QString referenceName() const { return m_referenceName; }  // empty without a reference
     bool hasReference() const { return m_reference.size() > 0; }
@@ -162,6 +166,8 @@ private:
     QCPGraph* m_waypointMarks = nullptr;
     GoalDrawing m_goalDrawing;
     int m_dragged = -1;  // the waypoint a left drag on the top view moves
+    // The plotted values of each sample into history.
+    static void record(History& history, const std::vector<Sample>& samples, const Parameters& params);
     void buildGoalDrawing();
     void drawGoal();
     void topViewMouse(QMouseEvent* event, FloorPointer::Phase phase);

@@ -157,6 +157,13 @@ std::vector<ActionSpec> makeTable() {
          .text = QT_TRANSLATE_NOOP("gyro::ui::Actions", "Load Script..."),
          .help = QT_TRANSLATE_NOOP("gyro::ui::Actions",
                                    "drive the motor by a Python controller script (RATE and control(t, obs)); the run starts again")},
+        {.id = "compare-baseline",
+         .menu = M::Controller,
+         .text = QT_TRANSLATE_NOOP("gyro::ui::Actions", "Compare with the Paper's Controller"),
+         .help = QT_TRANSLATE_NOOP("gyro::ui::Actions",
+                                   "with the goal controller driving to a point: the same run (its start and every change) "
+                                   "with the paper's controller 2 inside a position loop, pinned as the reference"),
+         .separatorBefore = true},
 
         {.id = "reset-view",
          .menu = M::View,

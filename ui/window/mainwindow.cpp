@@ -1,6 +1,7 @@
 #include "mainwindow.h"
 
 #include "actions.h"
+#include "comparison.h"
 #include "editcommand.h"
 #include "goaltool.h"
 #include "helppage.h"
@@ -117,6 +118,10 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
                                return preset ? presetParameters(*preset) : Parameters::defaults();
                            }},
                           this);
+    m_comparison = new BaselineComparison(m_plots,
+                                          {.pinned = [this] { showReferencePath(); },
+                                           .say = [this](const QString& text) { statusBar()->showMessage(text, 10000); }},
+                                          this);
 
     m_banner = new QLabel;
     m_banner->setObjectName("banner");
@@ -206,7 +211,11 @@ void MainWindow::buildMenus() {
         {"play-pause", [this] { togglePlayFromTimeline(); }},
         {"continue-past-end", [this] { play(); }},
         {"step", [this] { stepForward(); }},
-        {"reset", [this] { m_thread->post([w = worker()] { w->reset(); }); }},
+        {"reset",
+         [this] {
+             m_comparison->cancel();  // it was of the run before
+             m_thread->post([w = worker()] { w->reset(); });
+         }},
         {"kick", [this] { kickNow(); }},
         {"back-one-sample", [this] { scrubBy(-1); }},
         {"back-one-second", [this] { scrubBy(-std::max(1L, std::lround(1.0 / m_last.sampleInterval))); }},
@@ -223,6 +232,7 @@ void MainWindow::buildMenus() {
         {"pin-reference", [this] { pinReference(); }},
         {"clear-reference", [this] { clearReference(); }},
         {"clear-goal", [this] { m_goal->clearGoal(); }},
+        {"compare-baseline", [this] { m_comparison->start(worker()->sessionRecord(), m_last.runLength, m_last.t); }},
         {"events", [this] { eventList()->show(); eventList()->raise(); }},
         {"help", [this] { showHelp(); }},
         {"about", [this] { showAboutDialog(this); }},
@@ -457,6 +467,7 @@ void MainWindow::frame() {
         m_branches = s.branches;
         m_eventsChanged = true;
         if (s.origin != m_origin) m_undo->clear();  // a reset keeps the undo history; another run does not
+        m_comparison->cancel();  // a comparison still computing was of the run before
         m_origin = s.origin;
         m_haveEditBase = false;
         m_status->clearRunNote();  // a reset, another preset, set or session: a note of the run before
@@ -540,6 +551,7 @@ void MainWindow::updateStatus(const Snapshot& s, double shownTime) {
     if (s.editsApplied >= m_editsPosted && m_controller->currentIndex() != controllerIndex)
         m_controller->setCurrentIndex(controllerIndex);
     m_scripts->showFrame(s);
+    action("compare-baseline")->setEnabled(BaselineComparison::applies(s.parameters, !s.scriptFile.isEmpty()));
     QString target = tr("as fast as possible");
     for (const auto& choice : kSpeeds)
         if (choice.factor == s.targetSpeed && choice.factor > 0) target = choice.label;
@@ -576,17 +588,22 @@ void MainWindow::showSceneKey() {
                           m_goal->drawing().shown);
 }
 
-void MainWindow::pinReference() {
-    m_plots->pinReference(m_preset->currentText());
+void MainWindow::showReferencePath() {
     m_scene->setReferencePath(m_plots->referencePath());
     showSceneKey();
+}
+
+void MainWindow::pinReference() {
+    m_comparison->cancel();  // this run is the reference now
+    m_plots->pinReference(m_preset->currentText());
+    showReferencePath();
     statusBar()->showMessage(tr("Pinned: this run stays on the plots as pale curves and in the 3D view as a violet path"), 8000);
 }
 
 void MainWindow::clearReference() {
+    m_comparison->cancel();  // nothing computing is pinned afterwards
     m_plots->clearReference();
-    m_scene->setReferencePath({});
-    showSceneKey();
+    showReferencePath();
 }
 
 }  // namespace gyro::ui

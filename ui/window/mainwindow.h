@@ -39,6 +39,7 @@ namespace gyro::ui {
 
 class StatusLine;
 class GoalTool;
+class BaselineComparison;
 class ScriptControl;
 
 class Instruments;
@@ -115,6 +116,8 @@ public:
     void setDrawEveryFrame(bool on) { m_drawEveryFrame = on; }
     Presentation* presentation() const { return m_presentation; }
     GoalTool* goalTool() const { return m_goal; }
+    // Controller > Compare with the Paper's Controller (comparison.h).
+    BaselineComparison* comparison() const { return m_comparison; }
 
     // Compare runs: the current run's curves and path stay as ghosts.
     void pinReference();
@@ -167,6 +170,7 @@ private:
     void showHelp();
     bool atRunEnd() const { return !m_last.running && !m_last.endNote.isEmpty(); }
     void showSceneKey();  // the key under the 3D view for what it shows now
+    void showReferencePath();  // the pinned reference's path in the 3D view, and the key
     void postEdit(const Parameters& p);
     static Parameters shownParameters(const Snapshot& s);
     friend class RunFiles;
@@ -235,6 +239,7 @@ private:
     bool m_drawEveryFrame = false;
     Presentation* m_presentation = nullptr;
     GoalTool* m_goal = nullptr;
+    BaselineComparison* m_comparison = nullptr;
     std::map<std::string, QAction*> m_actions;  // the table's actions by id
     bool m_fitPending = false;  // fitOnScreen when first shown: a start without a remembered geometry
 };

@@ -3,6 +3,7 @@
 // run's events on the plots and in View > Events. The window's other parts are in mainwindow.cpp.
 #include "mainwindow.h"
 
+#include "comparison.h"
 #include "statusline.h"
 #include "ui/widgets/elidedlabel.h"
 #include "ui/timeline/eventlist.h"
@@ -157,9 +158,9 @@ void MainWindow::takeTimeline(const Snapshot& s) {
         m_branches = s.branches;
         const double tb = s.branchTime;
         // The abandoned future becomes the reference, as Pin keeps a run; then it leaves the run.
+        m_comparison->cancel();
         m_plots->pinReference();
-        m_scene->setReferencePath(m_plots->referencePath());
-        showSceneKey();
+        showReferencePath();
         m_plots->dropAfter(tb);
         while (!m_exportRows.empty() && m_exportRows.back()[0] > tb) m_exportRows.pop_back();
         m_timeline->dropAfter(tb);
