@@ -2,9 +2,13 @@
 // floor of the 3D view sets the goal (the goal controller takes over, undoably), Ctrl+Shift+click
 // on the top view appends waypoints, a waypoint is dragged on both views, Reset keeps the goal, a
 // preset change and Clear Goal clear it, the drawn goal is on the screen's pixels, and a goal set
-// while running is in the session, which the headless replay repeats to the bit.
+// while running is in the session, which the headless replay repeats to the bit. The comparison
+// with the paper's controller pins the command line's baseline run, named in the legends, and
+// nothing when the run is reset or another preset starts while it computes; the Goal panel's
+// chooser draws a circle, is undone, and a circle chosen while running replays to the bit.
 #include "core/files/export.h"
 #include "ui/scene/qt3dscene.h"
+#include "ui/window/comparison.h"
 #include "ui/window/goaltool.h"
 #include "ui/window/mainwindow.h"
 #include "ui/widgets/scenekey.h"
@@ -13,7 +17,10 @@
 #include <Qt3DExtras/Qt3DWindow>
 #include <qcustomplot.h>
 
+#include <QComboBox>
 #include <QScreen>
+#include <QScrollArea>
+#include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
 
@@ -31,9 +38,8 @@ bool showAndRender(MainWindow& w) {
 
 Parameters live(MainWindow& w) { return w.worker()->currentParameters(); }
 
-// Pixels of the goal's colour on the screen (the X server's) within `radius` px of `at` in the 3D view.
-int goalPixelsOnScreen(MainWindow& w, QPointF at, int radius) {
-    QWidget* view = w.scene()->widget();
+// Pixels of the goal's colour on the screen (the X server's) within `radius` px of `at` in view.
+int goalPixelsOnScreen(QWidget* view, QPointF at, int radius) {
     const QPoint global = view->mapToGlobal(at.toPoint());
     const QImage screen = QGuiApplication::primaryScreen()
                               ->grabWindow(0, global.x() - radius, global.y() - radius, 2 * radius, 2 * radius)
@@ -50,6 +56,25 @@ int goalPixelsOnScreen(MainWindow& w, QPointF at, int radius) {
     return n;
 }
 
+// Values of the window's exported rows that differ from the headless replay of its session.
+std::size_t differingFromReplay(MainWindow& w) {
+    std::vector<CsvRow> replayed;
+    replaySession(w.worker()->sessionRecord(), [&](const Sample& s) { replayed.push_back(csvRow(s)); });
+    const auto& exported = w.exportRows();
+    if (exported.size() != replayed.size()) return std::max(exported.size(), replayed.size()) * csvColumns().size();
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < exported.size(); ++i)
+        for (std::size_t k = 0; k < exported[i].size(); ++k) differing += exported[i][k] != replayed[i][k];
+    qInfo("%zu rows; values differing from the replay: %zu", exported.size(), differing);
+    return differing;
+}
+
+bool shownWithPlots(MainWindow& w) {
+    w.resize(1600, 980);
+    w.show();
+    return QTest::qWaitForWindowExposed(&w);
+}
+
 QPoint plotPixel(QCustomPlot* plot, double x, double y) {
     return QPoint(static_cast<int>(std::lround(plot->xAxis->coordToPixel(x))),
                   static_cast<int>(std::lround(plot->yAxis->coordToPixel(y))));
@@ -64,6 +89,9 @@ private slots:
     void goalByCtrlClickInThe3DViewUndoAndScreenPixels();
     void waypointsOnTheTopViewDragResetPresetAndClear();
     void goalSetWhileRunningReplaysToTheBit();
+    void comparisonPinsTheCommandLinesBaselineRun();
+    void comparisonDroppedByResetAndPresetChange();
+    void circleChosenDrawnUndoneAndReplayedToTheBit();
 };
 
 void TestGoalTool::goalByCtrlClickInThe3DViewUndoAndScreenPixels() {
@@ -78,7 +106,7 @@ void TestGoalTool::goalByCtrlClickInThe3DViewUndoAndScreenPixels() {
     QVERIFY2(QRectF(0, 0, scene->window()->width(), scene->window()->height()).contains(at),
              qPrintable(QString("(0.3, 0.2) m at (%1, %2) px of %3 x %4").arg(at.x()).arg(at.y())
                             .arg(scene->window()->width()).arg(scene->window()->height())));
-    const int before = goalPixelsOnScreen(w, at, 40);
+    const int before = goalPixelsOnScreen(w.scene()->widget(), at, 40);
     QTest::mouseClick(scene->window(), Qt::LeftButton, Qt::ControlModifier, at.toPoint());
     QTRY_COMPARE(live(w).controller, ControllerKind::Goal);
     const Parameters p = live(w);
@@ -87,15 +115,15 @@ void TestGoalTool::goalByCtrlClickInThe3DViewUndoAndScreenPixels() {
     QVERIFY2((p.goal - target).norm() < 0.01, qPrintable(QString("goal %1, %2").arg(p.goal.x()).arg(p.goal.y())));
     QCOMPARE(p.goal.z(), 0.0);
     // Drawn: the goal's ring on the screen, where there was none of its colour.
-    QTRY_VERIFY_WITH_TIMEOUT(goalPixelsOnScreen(w, at, 40) > 60, 5000);
-    qInfo("goal-coloured pixels around the goal on the screen: %d before, %d after", before, goalPixelsOnScreen(w, at, 40));
+    QTRY_VERIFY_WITH_TIMEOUT(goalPixelsOnScreen(w.scene()->widget(), at, 40) > 60, 5000);
+    qInfo("goal-coloured pixels around the goal on the screen: %d before, %d after", before, goalPixelsOnScreen(w.scene()->widget(), at, 40));
     QVERIFY(before < 5);
     QVERIFY(w.statusBar()->currentMessage().contains("goal controller"));
     // Undo goes back to controller 2 and the old goal; redo sets it again.
     w.undoStack()->undo();
     QTRY_COMPARE(live(w).controller, ControllerKind::Feedback);
     QCOMPARE(live(w).goal, Vec3::Zero().eval());
-    QTRY_VERIFY_WITH_TIMEOUT(goalPixelsOnScreen(w, at, 40) < 5, 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(goalPixelsOnScreen(w.scene()->widget(), at, 40) < 5, 5000);
     w.undoStack()->redo();
     QTRY_COMPARE(live(w).controller, ControllerKind::Goal);
     QCOMPARE(live(w).goal, p.goal);
@@ -187,17 +215,120 @@ void TestGoalTool::goalSetWhileRunningReplaysToTheBit() {
     QVERIFY(std::any_of(recorded.timeline.begin(), recorded.timeline.end(), [](const SessionChange& c) {
         return std::any_of(c.assignments.begin(), c.assignments.end(), [](const auto& a) { return a.first == "goal"; });
     }));
-    std::vector<CsvRow> replayed;
-    replaySession(recorded, [&](const Sample& s) { replayed.push_back(csvRow(s)); });
-    const auto& exported = w.exportRows();
-    QCOMPARE(exported.size(), replayed.size());
-    std::size_t differing = 0;
-    for (std::size_t i = 0; i < exported.size(); ++i)
-        for (std::size_t k = 0; k < exported[i].size(); ++k) differing += exported[i][k] != replayed[i][k];
-    qInfo("%zu rows, goal set at t = %.3f s; values differing from the replay: %zu", exported.size(), setAt, differing);
-    QCOMPARE(differing, std::size_t(0));
+    qInfo("goal set at t = %.3f s", setAt);
+    QCOMPARE(differingFromReplay(w), std::size_t(0));
     // The centre heads for the goal: nearer to it than at the change.
     QVERIFY(w.goalTool()->statusText().contains("mm"));
+}
+
+void TestGoalTool::comparisonPinsTheCommandLinesBaselineRun() {
+    MainWindow w(test::presetOptions("case3-goal"));  // the goal controller to (1, 0.5) m, 60 s
+    QVERIFY(shownWithPlots(w));
+    QAction* compare = w.action("compare-baseline");
+    QTRY_VERIFY(compare->isEnabled());
+    QElapsedTimer clock;
+    clock.start();
+    compare->trigger();
+    QVERIFY(w.comparison()->computing());
+    QTRY_VERIFY_WITH_TIMEOUT(w.plots()->hasReference(), 15000);
+    qInfo("computed and pinned in %lld ms", static_cast<long long>(clock.elapsed()));
+    // The command line's run of the same preset with the baseline, as it prints its numbers.
+    QTemporaryDir dir;
+    const QString csv = dir.filePath("baseline.csv");
+    QProcess program;
+    program.start(GYROSPHERE_EXE, {"--headless", "--preset", "case3-goal", "--set", "controller=baseline", "--csv", csv});
+    QVERIFY(program.waitForFinished(30000));
+    QCOMPARE(program.exitCode(), 0);
+    QString header;
+    const auto rows = test::readCsv(csv, header);
+    QVERIFY(header.startsWith("t,x,y"));
+    const auto path = w.plots()->referencePath();
+    QCOMPARE(path.size(), rows.size());  // every sample to the run's end, 60 s
+    QCOMPARE(rows.back()[0], 60.0);
+    const auto printed = [](double v) { return QString::asprintf("%.15g", v + 0.0); };
+    QCOMPARE(printed(path.back().first), printed(rows.back()[1]));
+    QCOMPARE(printed(path.back().second), printed(rows.back()[2]));
+    const double miss = std::hypot(rows.back()[1] - 1, rows.back()[2] - 0.5);
+    qInfo("the baseline ends at (%.6f, %.6f) m, %.2f mm from the goal", path.back().first, path.back().second, 1000 * miss);
+    QVERIFY(miss > 0.005);  // controller 2 in the position loop does not settle within 5 mm (about 4 cm)
+    // Named in the legend of every time plot, and said on the status line.
+    const QString name = BaselineComparison::referenceName();
+    QCOMPARE(w.plots()->referenceName(), name);
+    for (std::size_t k = 0; k < PlotPanel::timePlotSpecs().size(); ++k) {
+        QCustomPlot* plot = w.plots()->plots()[k];
+        bool named = false;
+        for (int g = 0; g < plot->graphCount(); ++g)
+            named = named || (plot->graph(g)->name() == name && plot->legend->hasItemWithPlottable(plot->graph(g)));
+        QVERIFY2(named && plot->legend->visible(), qPrintable(QString("plot %1").arg(k)));
+    }
+    QVERIFY(w.statusBar()->currentMessage().contains(QString::asprintf("%.1f mm", 1000 * miss)));
+    // Not where the goal controller does not drive.
+    w.selectPreset("case2");
+    QTRY_VERIFY(!compare->isEnabled());
+}
+
+void TestGoalTool::comparisonDroppedByResetAndPresetChange() {
+    MainWindow w(test::presetOptions("case3-goal"));
+    QVERIFY(shownWithPlots(w));
+    QAction* compare = w.action("compare-baseline");
+    QTRY_VERIFY(compare->isEnabled());
+    // Each result comes back through the event loop, so each is still awaited at the reset and
+    // at the preset change, which drop it.
+    compare->trigger();
+    QVERIFY(w.comparison()->computing());
+    w.action("reset")->trigger();
+    QVERIFY(!w.comparison()->computing());
+    QTRY_VERIFY(compare->isEnabled());  // the goal is kept on Reset
+    compare->trigger();
+    QVERIFY(w.comparison()->computing());
+    w.selectPreset("case3");
+    QVERIFY(!w.comparison()->computing());
+    QTest::qWait(1000);  // longer than a computation takes (about 0.1 s)
+    QVERIFY(!w.plots()->hasReference());
+    QVERIFY(w.plots()->referencePath().empty());
+    QVERIFY(w.plots()->referenceName().isEmpty());
+}
+
+void TestGoalTool::circleChosenDrawnUndoneAndReplayedToTheBit() {
+    MainWindow w(test::presetOptions("case3-goal"));
+    QVERIFY(shownWithPlots(w));
+    QComboBox* chooser = w.goalTool()->pathChooser();
+    QTRY_COMPARE(chooser->currentIndex(), static_cast<int>(PathKind::Point));
+    w.setSpeedIndex(7);  // 8x
+    w.play();
+    QVERIFY(test::waitForTime(w, 0.3));
+    // Two steps down the chooser, from the goal held to the circle, by the keyboard.
+    chooser->setFocus();
+    QTest::keyClick(chooser, Qt::Key_Down);
+    QTest::keyClick(chooser, Qt::Key_Down);
+    QTRY_COMPARE(live(w).path, PathKind::Circle);
+    QCOMPARE(live(w).controller, ControllerKind::Goal);
+    const double setAt = w.worker()->currentTime();
+    QVERIFY(test::waitForTime(w, setAt + 1.0));
+    QVERIFY(test::pauseAndSettle(w));
+    // Drawn: the circle of path_radius round the goal.
+    const Parameters p = live(w);
+    QTRY_VERIFY(w.goalTool()->drawing().path.size() > 100);
+    double worst = 0;
+    for (const Vec3& q : w.goalTool()->drawing().path) worst = std::max(worst, std::abs((q - p.goal).norm() - p.path_radius));
+    QVERIFY2(worst < 1e-9, qPrintable(QString("%1 m off the circle").arg(worst)));
+    // On the screen's pixels of the top view: the circle's east, north and west points.
+    QCustomPlot* top = w.plots()->topView();
+    w.plots()->findChild<QScrollArea*>()->ensureWidgetVisible(top);  // below the time plots
+    w.plots()->refreshWhole(w.lastSnapshot().t);
+    QTest::qWait(200);
+    for (const Vec3& at : {Vec3(1.5, 0.5, 0), Vec3(1, 1, 0), Vec3(0.5, 0.5, 0)}) {
+        const int n = goalPixelsOnScreen(top, plotPixel(top, at.x(), at.y()), 5);
+        QVERIFY2(n >= 3, qPrintable(QString("%1 goal-coloured pixels at (%2, %3) m").arg(n).arg(at.x()).arg(at.y())));
+    }
+    // In the session, replayed to the bit.
+    qInfo("circle chosen at t = %.3f s", setAt);
+    QCOMPARE(differingFromReplay(w), std::size_t(0));
+    // Undone: the goal held again, on the chooser and in the drawing.
+    w.undoStack()->undo();
+    QTRY_COMPARE(live(w).path, PathKind::Point);
+    QTRY_COMPARE(chooser->currentIndex(), static_cast<int>(PathKind::Point));
+    QTRY_VERIFY(w.goalTool()->drawing().path.empty());
 }
 
 QTEST_MAIN(TestGoalTool)

@@ -1112,7 +1112,17 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Ziel und Wegpunkte löschen: zurück zum Regler des Starts (rückgängig zu machen)</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+12"/>
+        <source>Compare with the Paper&apos;s Controller</source>
+        <translation>Mit dem Regler der Arbeit vergleichen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>with the goal controller driving to a point: the same run (its start and every change) with the paper&apos;s controller 2 inside a position loop, pinned as the reference</source>
+        <translation>wenn der Zielregler zu einem Punkt fährt: derselbe Lauf (sein Start und jede Änderung) mit Regler 2 der Arbeit in einem Lageregelkreis, als Referenz angeheftet</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>Reset View</source>
         <translation>Ansicht zurücksetzen</translation>
     </message>
@@ -1275,6 +1285,29 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <location line="+1"/>
         <source>3D view: zoom, from a close-up to a few metres away</source>
         <translation>3D-Ansicht: zoomen, von einer Nahaufnahme bis einige Meter entfernt</translation>
+    </message>
+</context>
+<context>
+    <name>gyro::ui::BaselineComparison</name>
+    <message>
+        <location filename="../ui/window/comparison.cpp" line="+55"/>
+        <source>reference: paper&apos;s controller 2 + position loop</source>
+        <translation>Referenz: Regler 2 der Arbeit + Lageregelkreis</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Computing the same run with the paper&apos;s controller 2 and the position loop (%1 s)...</source>
+        <translation>Derselbe Lauf wird mit Regler 2 der Arbeit und dem Lageregelkreis berechnet (%1 s)...</translation>
+    </message>
+    <message>
+        <location line="+42"/>
+        <source>The comparison was not computed: %1</source>
+        <translation>Der Vergleich wurde nicht berechnet: %1</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Pinned: the paper&apos;s controller 2 with the position loop, the same run to %1 s, ends %2 mm from the goal (pale curves, violet path)</source>
+        <translation>Angeheftet: Regler 2 der Arbeit mit dem Lageregelkreis, derselbe Lauf bis %1 s, endet %2 mm vom Ziel entfernt (blasse Kurven, violette Bahn)</translation>
     </message>
 </context>
 <context>
@@ -1491,7 +1524,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::GoalTool</name>
     <message>
-        <location filename="../ui/window/goaltool.cpp" line="+22"/>
+        <location filename="../ui/window/goaltool.cpp" line="+25"/>
         <source>%1 mm</source>
         <translation>%1 mm</translation>
     </message>
@@ -1499,6 +1532,26 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <location line="+1"/>
         <source>(%1, %2) m</source>
         <translation>(%1; %2) m</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>hold the goal</source>
+        <translation>das Ziel halten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>along the waypoints</source>
+        <translation>entlang der Wegpunkte</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>circle round the goal</source>
+        <translation>Kreis um das Ziel</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>figure eight through the goal</source>
+        <translation>Acht durch das Ziel</translation>
     </message>
     <message>
         <location line="+6"/>
@@ -1516,7 +1569,17 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Strg+Klick auf den Boden (3D-Ansicht oder Draufsicht): das Ziel; Strg+Umschalt+Klick: ein Wegpunkt mehr; einen Wegpunkt ziehen, um ihn zu verschieben</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+4"/>
+        <source>Path</source>
+        <translation>Pfad</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>What the goal controller&apos;s reference does: holds the goal, runs along the waypoints, or goes round a circle or a figure eight at path_speed, of radius path_radius (both under Controller); choosing one sets the goal controller driving (undoable)</source>
+        <translation>Was die Führungsgröße des Zielreglers tut: sie hält das Ziel, läuft entlang der Wegpunkte oder umrundet einen Kreis oder eine Acht mit path_speed und dem Radius path_radius (beide unter Regler); eine Wahl lässt den Zielregler fahren (rückgängig zu machen)</translation>
+    </message>
+    <message>
+        <location line="+40"/>
         <source>Waypoint %1 moved to %2</source>
         <translation>Wegpunkt %1 nach %2 verschoben</translation>
     </message>
@@ -1537,11 +1600,12 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
     </message>
     <message>
         <location line="+3"/>
+        <location line="+30"/>
         <source>; the goal controller drives now (it was %1; Undo goes back)</source>
         <translation>; jetzt fährt der Zielregler (vorher %1; Rückgängig stellt das wieder her)</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="-22"/>
         <source>No goal to clear: the goal controller does not drive</source>
         <translation>Kein Ziel zu löschen: der Zielregler fährt nicht</translation>
     </message>
@@ -1551,7 +1615,22 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Ziel gelöscht; der Regler ist %1 (Rückgängig holt das Ziel zurück)</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+10"/>
+        <source>Path: %1</source>
+        <translation>Pfad: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> (waypoints: %1, at %2 m/s)</source>
+        <translation> (Wegpunkte: %1, mit %2 m/s)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> (radius %1 m, at %2 m/s)</source>
+        <translation> (Radius %1 m, mit %2 m/s)</translation>
+    </message>
+    <message>
+        <location line="+22"/>
         <source>No goal: Ctrl+click on the floor to set one.</source>
         <translation>Kein Ziel: Strg+Klick auf den Boden setzt eines.</translation>
     </message>
@@ -1738,19 +1817,19 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::MainWindow</name>
     <message>
-        <location filename="../ui/window/mainwindow.cpp" line="+289"/>
-        <location line="+237"/>
+        <location filename="../ui/window/mainwindow.cpp" line="+299"/>
+        <location line="+238"/>
         <source>Continue</source>
         <translation>Weiter</translation>
     </message>
     <message>
-        <location line="-456"/>
-        <location line="+473"/>
+        <location line="-466"/>
+        <location line="+484"/>
         <source>as fast as possible</source>
         <translation>so schnell wie möglich</translation>
     </message>
     <message>
-        <location line="-465"/>
+        <location line="-476"/>
         <source>gyrosphere: a gyro-driven spherical robot</source>
         <translation>gyrosphere: ein kreiselgetriebener Kugelroboter</translation>
     </message>
@@ -1760,12 +1839,12 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Die 3D-Ansicht ist für diesen Lauf abgeschaltet.</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+40"/>
         <source>Controls</source>
         <translation>Bedienelemente</translation>
     </message>
     <message>
-        <location line="+94"/>
+        <location line="+99"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -1811,12 +1890,12 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
     </message>
     <message>
         <location line="+11"/>
-        <location line="+237"/>
+        <location line="+238"/>
         <source>Play</source>
         <translation>Abspielen</translation>
     </message>
     <message>
-        <location line="-233"/>
+        <location line="-234"/>
         <source>Step</source>
         <translation>Schritt</translation>
     </message>
@@ -1877,7 +1956,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
     </message>
     <message>
         <location line="-133"/>
-        <location line="+237"/>
+        <location line="+238"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
@@ -1887,7 +1966,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Angehalten: %1. Die bisherigen Daten bleiben erhalten; Zurücksetzen beginnt von vorn.</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+16"/>
         <source>speed %1 (actual %2x)</source>
         <translation>Tempo %1 (tatsächlich %2x)</translation>
     </message>
@@ -1902,12 +1981,12 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>%1: %2 geht weiter</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+40"/>
         <source>Pinned: this run stays on the plots as pale curves and in the 3D view as a violet path</source>
         <translation>Angeheftet: dieser Lauf bleibt in den Diagrammen als blasse Kurven und in der 3D-Ansicht als violette Bahn</translation>
     </message>
     <message>
-        <location filename="../ui/window/mainwindow_timeline.cpp" line="+56"/>
+        <location filename="../ui/window/mainwindow_timeline.cpp" line="+57"/>
         <source>Nothing kept yet to go back to</source>
         <translation>Noch nichts gespeichert, zu dem man zurückgehen könnte</translation>
     </message>
@@ -2159,12 +2238,12 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
     </message>
     <message>
         <location line="+16"/>
-        <location line="+176"/>
+        <location line="+192"/>
         <source>pinned reference</source>
         <translation>angeheftete Referenz</translation>
     </message>
     <message>
-        <location line="-158"/>
+        <location line="-174"/>
         <source>Path of the contact (top view)</source>
         <translation>Bahn des Kontaktpunkts (Draufsicht)</translation>
     </message>

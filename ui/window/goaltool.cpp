@@ -6,8 +6,11 @@
 #include "core/control/controllers.h"
 #include "core/physics/model.h"
 
+#include <QAbstractItemView>
+#include <QComboBox>
 #include <QCoreApplication>
 #include <QGroupBox>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QLocale>
 #include <QVBoxLayout>
@@ -21,6 +24,11 @@ namespace {
 QString number(double v, int decimals) { return QLocale().toString(v, 'f', decimals); }
 QString millimetres(double metres) { return GoalTool::tr("%1 mm").arg(number(1000 * metres, 1)); }
 QString point(double x, double y) { return GoalTool::tr("(%1, %2) m").arg(number(x, 3), number(y, 3)); }
+// The chooser's words for each path, in the order of PathKind.
+const char* const kPathWords[] = {QT_TRANSLATE_NOOP("gyro::ui::GoalTool", "hold the goal"),
+                                  QT_TRANSLATE_NOOP("gyro::ui::GoalTool", "along the waypoints"),
+                                  QT_TRANSLATE_NOOP("gyro::ui::GoalTool", "circle round the goal"),
+                                  QT_TRANSLATE_NOOP("gyro::ui::GoalTool", "figure eight through the goal")};
 QString controllerLabel(ControllerKind c) {
     return QCoreApplication::translate("Controllers", control::controllers()[static_cast<std::size_t>(c)].label);
 }
@@ -39,6 +47,18 @@ GoalTool::GoalTool(SceneView* scene, PlotPanel* plots, Hooks hooks, QObject* par
     auto* hint = new QLabel(tr("Ctrl+click on the floor (3D view or top view): the goal; Ctrl+Shift+click: "
                                "a waypoint more; drag a waypoint to move it"));
     hint->setWordWrap(true);
+    auto* pathRow = new QHBoxLayout;
+    auto* pathLabel = new QLabel(tr("Path"));
+    m_path = new QComboBox;
+    m_path->setObjectName("goal-path");
+    for (const char* words : kPathWords) m_path->addItem(tr(words));
+    m_path->setToolTip(tr("What the goal controller's reference does: holds the goal, runs along the waypoints, "
+                          "or goes round a circle or a figure eight at path_speed, of radius path_radius "
+                          "(both under Controller); choosing one sets the goal controller driving (undoable)"));
+    pathLabel->setBuddy(m_path);
+    pathRow->addWidget(pathLabel);
+    pathRow->addWidget(m_path, 1);
+    connect(m_path, &QComboBox::activated, this, [this](int i) { choosePath(static_cast<PathKind>(i)); });
     m_distance = new QLabel;
     m_torque = new QLabel;
     m_offset = new QLabel;
@@ -49,7 +69,9 @@ GoalTool::GoalTool(SceneView* scene, PlotPanel* plots, Hooks hooks, QObject* par
     m_distance->setObjectName("goal-distance");
     m_torque->setObjectName("goal-torque");
     m_offset->setObjectName("goal-offset");
-    for (QWidget* w : std::initializer_list<QWidget*>{hint, m_distance, m_torque, m_offset}) layout->addWidget(w);
+    layout->addWidget(hint);
+    layout->addLayout(pathRow);
+    for (QWidget* w : std::initializer_list<QWidget*>{m_distance, m_torque, m_offset}) layout->addWidget(w);
     if (m_scene) m_scene->setFloorHandler([this](const FloorPointer& p) { pointer(p); });
     connect(m_plots, &PlotPanel::floorPointer, this, &GoalTool::pointer);
 }
@@ -113,6 +135,22 @@ void GoalTool::clearGoal() {
     m_hooks.say(tr("Goal cleared; the controller is %1 (Undo brings the goal back)").arg(controllerLabel(q.controller)));
 }
 
+void GoalTool::choosePath(PathKind kind) {
+    Parameters q = m_hooks.shown();
+    const ControllerKind before = q.controller;
+    if (q.path == kind && before == ControllerKind::Goal) return;
+    q.path = kind;
+    q.controller = ControllerKind::Goal;
+    const QString speed = QLocale().toString(q.path_speed, 'g', 3), radius = QLocale().toString(q.path_radius, 'g', 3);
+    QString what = tr("Path: %1").arg(tr(kPathWords[static_cast<int>(kind)]));
+    if (kind == PathKind::Waypoints) what += tr(" (waypoints: %1, at %2 m/s)").arg(q.waypoints.points.size()).arg(speed);
+    if (kind == PathKind::Circle || kind == PathKind::Figure8) what += tr(" (radius %1 m, at %2 m/s)").arg(radius, speed);
+    if (before != ControllerKind::Goal)
+        what += tr("; the goal controller drives now (it was %1; Undo goes back)").arg(controllerLabel(before));
+    m_hooks.edit(q);
+    m_hooks.say(what);
+}
+
 void GoalTool::draw(const GoalDrawing& d) {
     if (m_scene) m_scene->setGoalDrawing(d);
     m_plots->setGoalDrawing(d);
@@ -120,6 +158,9 @@ void GoalTool::draw(const GoalDrawing& d) {
 
 void GoalTool::showFrame(const Snapshot& s, const Sample& shown) {
     const Parameters& p = s.parameters;
+    // The path of the set the next edit starts from: an edit on its way is not undone on the screen.
+    const int path = static_cast<int>(m_hooks.shown().path);
+    if (m_path->currentIndex() != path && !m_path->view()->isVisible()) m_path->setCurrentIndex(path);
     m_drawing = goalDrawing(p);
     draw(m_dragging ? m_dragDrawing : m_drawing);
     const GoalMeasures m = goalMeasures(p, shown.x[idx::r0], shown.x[idx::r0 + 1]);

@@ -2,7 +2,9 @@
 // goal, Ctrl+Shift+click appends a waypoint, a waypoint is dragged, Clear Goal clears them. Each
 // is a parameter edit (undoable, a change of the session's timeline, kept on Reset). It draws the
 // goal and path on both views and shows, in a small panel and on the status line, the distance to
-// the goal, the cross-track error, the motor torque against tau_max and the offset estimate.
+// the goal, the cross-track error, the motor torque against tau_max and the offset estimate. Its
+// chooser picks the path the goal controller's reference follows: the goal itself, the
+// waypoints, a circle round the goal or a figure eight through it (an edit like the others).
 #pragma once
 
 #include "ui/simulation/simulationworker.h"
@@ -12,6 +14,7 @@
 
 #include <functional>
 
+class QComboBox;
 class QGroupBox;
 class QLabel;
 
@@ -36,6 +39,9 @@ public:
     // A press or drag on the floor (from either view).
     void pointer(const FloorPointer& pointer);
     void clearGoal();
+    // The chooser's path for the goal controller (the goal controller drives from then on).
+    void choosePath(PathKind kind);
+    QComboBox* pathChooser() const { return m_path; }
     // Per frame: draws the goal for the set in force and measures the shown sample against it.
     void showFrame(const Snapshot& s, const Sample& shown);
     // The status line's goal words ("" without the goal controller).
@@ -49,6 +55,7 @@ private:
     PlotPanel* m_plots;
     Hooks m_hooks;
     QGroupBox* m_panel;
+    QComboBox* m_path;
     QLabel* m_distance;
     QLabel* m_torque;
     QLabel* m_offset;
