@@ -262,6 +262,11 @@ void TestGoalTool::comparisonPinsTheCommandLinesBaselineRun() {
         QVERIFY2(named && plot->legend->visible(), qPrintable(QString("plot %1").arg(k)));
     }
     QVERIFY(w.statusBar()->currentMessage().contains(QString::asprintf("%.1f mm", 1000 * miss)));
+    // Drawn at once, though the window's run is still at t = 0 with no sample plotted: the
+    // position plot's ghosts (after its x and y) over its first window.
+    QCustomPlot* position = w.plots()->plots()[0];
+    QVERIFY2(position->graph(2)->data()->size() > 100 && position->graph(2)->visible(),
+             qPrintable(QString("%1 points of the ghost of x").arg(position->graph(2)->data()->size())));
     // Not where the goal controller does not drive.
     w.selectPreset("case2");
     QTRY_VERIFY(!compare->isEnabled());

@@ -1306,8 +1306,8 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
     </message>
     <message>
         <location line="+8"/>
-        <source>Pinned: the paper&apos;s controller 2 with the position loop, the same run to %1 s, ends %2 mm from the goal (pale curves, violet path)</source>
-        <translation>Angeheftet: Regler 2 der Arbeit mit dem Lageregelkreis, derselbe Lauf bis %1 s, endet %2 mm vom Ziel entfernt (blasse Kurven, violette Bahn)</translation>
+        <source>Pinned: the paper&apos;s controller 2 to %1 s; it ends %2 mm from the goal</source>
+        <translation>Angeheftet: Regler 2 der Arbeit bis %1 s; er endet %2 mm vom Ziel</translation>
     </message>
 </context>
 <context>

@@ -467,8 +467,17 @@ void PlotPanel::showReference() {
     fill(m_pathGhost, m_pathColumn);
     fill(m_axisGhost, m_axisColumn);
     refresh(m_now);  // redraws every plot, ghosts included, unless frozen or empty
+    if (m_history.size() == 0) drawReferenceAlone();
     if (m_freeze->isChecked() || m_history.size() == 0)
         for (QCustomPlot* plot : m_plots) plot->replot();
+}
+
+void PlotPanel::drawReferenceAlone() {
+    // A pinned reference is drawn over the run's first window, on its own ranges.
+    if (m_reference.size() == 0) return;
+    std::vector<bool> due(m_plots.size(), true);
+    due[timePlotSpecs().size()] = due[timePlotSpecs().size() + 1] = false;
+    draw(0, windowSeconds(), due);
 }
 
 void PlotPanel::clearReference() {
@@ -540,12 +549,7 @@ void PlotPanel::clear() {
         plot->xAxis->setRange(kEmptyRange);
         plot->yAxis->setRange(kEmptyRange);
     }
-    // A pinned reference is drawn over the new run's first window, on its own ranges.
-    if (m_reference.size() > 0) {
-        std::vector<bool> due(m_plots.size(), true);
-        due[timePlotSpecs().size()] = due[timePlotSpecs().size() + 1] = false;
-        draw(0, windowSeconds(), due);
-    }
+    drawReferenceAlone();
     for (QCustomPlot* plot : m_plots) plot->replot();
     showTimePlots();
     m_shownUntil = 0;
@@ -685,14 +689,24 @@ void PlotPanel::draw(double from, double now, const std::vector<bool>& due) {
             for (const Vec3& p : marks)
                 x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x()), y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
         }
+        if (m_reference.size() > 0) {  // the pinned run's trace in sight too
+            const auto& rx = m_reference.values(cx);
+            const auto& ry = m_reference.values(cy);
+            for (std::size_t i = 0; i < rx.size(); ++i)
+                if (std::isfinite(rx[i]) && std::isfinite(ry[i]))
+                    x0 = std::min(x0, rx[i]), x1 = std::max(x1, rx[i]), y0 = std::min(y0, ry[i]), y1 = std::max(y1, ry[i]);
+        }
         if (plot == m_path && m_dragged >= 0) {  // the axes hold still under a waypoint being dragged
             plot->replot();
             return;
         }
         const double span = std::max({x1 - x0, y1 - y0, equal ? 0.2 : 0.02}) * 0.55;
+        // The top view at one scale on both axes (a circle drawn round), the longer side wider.
+        const double w = plot->axisRect()->width(), h = plot->axisRect()->height();
+        const double sx = equal && w > h && h > 0 ? span * w / h : span, sy = equal && h > w && w > 0 ? span * h / w : span;
         const double cxm = 0.5 * (x0 + x1), cym = 0.5 * (y0 + y1);
-        plot->xAxis->setRange(cxm - span, cxm + span);
-        plot->yAxis->setRange(cym - span, cym + span);
+        plot->xAxis->setRange(cxm - sx, cxm + sx);
+        plot->yAxis->setRange(cym - sy, cym + sy);
         plot->replot();
     };
     if (due[timePlots]) fillCurve(m_pathCurve, m_path, m_pathColumn, m_pathColumn + 1, true);

@@ -173,6 +173,7 @@ private:
     void topViewMouse(QMouseEvent* event, FloorPointer::Phase phase);
     void draw(double from, double now, const std::vector<bool>& due);
     void showReference();  // the ghosts from m_reference (hidden when it is empty)
+    void drawReferenceAlone();  // the time plots' ghosts over the first window, before the run has a sample
     void reflow(int columns);
     void showTimePlots();  // every time plot's latest drawing on the screen; a new cycle next
     void revealTimePlots();  // lets every time plot show its latest drawing (and records its range)

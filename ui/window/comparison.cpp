@@ -111,8 +111,7 @@ void BaselineComparison::finish(long request, std::shared_ptr<Result> result) {
     const Sample& last = result->samples.back();
     const Vec3 goal = result->sets.back().second.goal;
     const double miss = std::hypot(last.x[idx::r0] - goal.x(), last.x[idx::r0 + 1] - goal.y());
-    m_hooks.say(tr("Pinned: the paper's controller 2 with the position loop, the same run to %1 s, ends %2 mm from the goal "
-                   "(pale curves, violet path)")
+    m_hooks.say(tr("Pinned: the paper's controller 2 to %1 s; it ends %2 mm from the goal")
                     .arg(QLocale().toString(last.t, 'g', 4), QLocale().toString(1000 * miss, 'f', 1)));
 }
 
