@@ -420,6 +420,22 @@ void PlotPanel::pinReference(const QString& runName) {
     showReference();
 }
 
+void PlotPanel::pinSamples(const std::vector<Sample>& samples, const std::vector<std::pair<double, Parameters>>& sets,
+                           const QString& name) {
+    History reference(std::max<std::size_t>(m_history.capacity(), samples.size()));
+    auto from = samples.begin();
+    for (std::size_t k = 0; k < sets.size() && from != samples.end(); ++k) {
+        // The samples up to the next set's time are this set's.
+        const double until = k + 1 < sets.size() ? sets[k + 1].first : INFINITY;
+        const auto to = std::find_if(from, samples.end(), [until](const Sample& s) { return s.t >= until; });
+        record(reference, std::vector<Sample>(from, to), sets[k].second);
+        from = to;
+    }
+    m_reference = std::move(reference);
+    m_referenceName = m_reference.size() > 0 ? name : QString();
+    showReference();
+}
+
 // The ghosts follow m_reference: shown with its data, or hidden when it is empty.
 void PlotPanel::showReference() {
     const bool on = m_reference.size() > 0;
@@ -451,8 +467,17 @@ void PlotPanel::showReference() {
     fill(m_pathGhost, m_pathColumn);
     fill(m_axisGhost, m_axisColumn);
     refresh(m_now);  // redraws every plot, ghosts included, unless frozen or empty
+    if (m_history.size() == 0) drawReferenceAlone();
     if (m_freeze->isChecked() || m_history.size() == 0)
         for (QCustomPlot* plot : m_plots) plot->replot();
+}
+
+void PlotPanel::drawReferenceAlone() {
+    // A pinned reference is drawn over the run's first window, on its own ranges.
+    if (m_reference.size() == 0) return;
+    std::vector<bool> due(m_plots.size(), true);
+    due[timePlotSpecs().size()] = due[timePlotSpecs().size() + 1] = false;
+    draw(0, windowSeconds(), due);
 }
 
 void PlotPanel::clearReference() {
@@ -524,12 +549,7 @@ void PlotPanel::clear() {
         plot->xAxis->setRange(kEmptyRange);
         plot->yAxis->setRange(kEmptyRange);
     }
-    // A pinned reference is drawn over the new run's first window, on its own ranges.
-    if (m_reference.size() > 0) {
-        std::vector<bool> due(m_plots.size(), true);
-        due[timePlotSpecs().size()] = due[timePlotSpecs().size() + 1] = false;
-        draw(0, windowSeconds(), due);
-    }
+    drawReferenceAlone();
     for (QCustomPlot* plot : m_plots) plot->replot();
     showTimePlots();
     m_shownUntil = 0;
@@ -537,6 +557,10 @@ void PlotPanel::clear() {
 
 void PlotPanel::append(const std::vector<Sample>& samples, const Parameters& params) {
     if (!samples.empty()) m_lastParameters = params;
+    record(m_history, samples, params);
+}
+
+void PlotPanel::record(History& history, const std::vector<Sample>& samples, const Parameters& params) {
     std::vector<double> values;
     for (const Sample& s : samples) {
         values.clear();
@@ -544,7 +568,7 @@ void PlotPanel::append(const std::vector<Sample>& samples, const Parameters& par
             for (const auto& series : spec.series) values.push_back(series.value(s, params));
         values.push_back(s.diagnostics.spinAxis.x());
         values.push_back(s.diagnostics.spinAxis.y());
-        m_history.append(s.t, values);
+        history.append(s.t, values);
     }
 }
 
@@ -665,14 +689,24 @@ void PlotPanel::draw(double from, double now, const std::vector<bool>& due) {
             for (const Vec3& p : marks)
                 x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x()), y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
         }
+        if (m_reference.size() > 0) {  // the pinned run's trace in sight too
+            const auto& rx = m_reference.values(cx);
+            const auto& ry = m_reference.values(cy);
+            for (std::size_t i = 0; i < rx.size(); ++i)
+                if (std::isfinite(rx[i]) && std::isfinite(ry[i]))
+                    x0 = std::min(x0, rx[i]), x1 = std::max(x1, rx[i]), y0 = std::min(y0, ry[i]), y1 = std::max(y1, ry[i]);
+        }
         if (plot == m_path && m_dragged >= 0) {  // the axes hold still under a waypoint being dragged
             plot->replot();
             return;
         }
         const double span = std::max({x1 - x0, y1 - y0, equal ? 0.2 : 0.02}) * 0.55;
+        // The top view at one scale on both axes (a circle drawn round), the longer side wider.
+        const double w = plot->axisRect()->width(), h = plot->axisRect()->height();
+        const double sx = equal && w > h && h > 0 ? span * w / h : span, sy = equal && h > w && w > 0 ? span * h / w : span;
         const double cxm = 0.5 * (x0 + x1), cym = 0.5 * (y0 + y1);
-        plot->xAxis->setRange(cxm - span, cxm + span);
-        plot->yAxis->setRange(cym - span, cym + span);
+        plot->xAxis->setRange(cxm - sx, cxm + sx);
+        plot->yAxis->setRange(cym - sy, cym + sy);
         plot->replot();
     };
     if (due[timePlots]) fillCurve(m_pathCurve, m_path, m_pathColumn, m_pathColumn + 1, true);

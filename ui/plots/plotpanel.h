@@ -118,6 +118,10 @@ public:
     // the same simulated times) while a new run is drawn over them. The legends name it by
     // runName (a preset's title) and its friction, "reference: Case 2, μ = 0.02".
     void pinReference(const QString& runName = QString());
+    // Pins another run's samples as the reference, named `name` in the legends: `sets` holds the
+    // parameters in force from each time on (s, in time order; the first from the run's start).
+    void pinSamples(const std::vector<Sample>& samples, const std::vector<std::pair<double, Parameters>>& sets,
+                    const QString& name);
     void clearReference();
     QString referenceName() const { return m_referenceName; }  // empty without a reference
     bool hasReference() const { return m_reference.size() > 0; }
@@ -162,11 +166,14 @@ private:
     QCPGraph* m_waypointMarks = nullptr;
     GoalDrawing m_goalDrawing;
     int m_dragged = -1;  // the waypoint a left drag on the top view moves
+    // The plotted values of each sample into history.
+    static void record(History& history, const std::vector<Sample>& samples, const Parameters& params);
     void buildGoalDrawing();
     void drawGoal();
     void topViewMouse(QMouseEvent* event, FloorPointer::Phase phase);
     void draw(double from, double now, const std::vector<bool>& due);
     void showReference();  // the ghosts from m_reference (hidden when it is empty)
+    void drawReferenceAlone();  // the time plots' ghosts over the first window, before the run has a sample
     void reflow(int columns);
     void showTimePlots();  // every time plot's latest drawing on the screen; a new cycle next
     void revealTimePlots();  // lets every time plot show its latest drawing (and records its range)
