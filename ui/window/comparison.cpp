@@ -93,6 +93,18 @@ void BaselineComparison::cancel() {
     stopThread();
 }
 
+void BaselineComparison::pin(const QString& runName) {
+    cancel();
+    m_plots->pinReference(runName);
+    m_hooks.pinned();
+}
+
+void BaselineComparison::clear() {
+    cancel();
+    m_plots->clearReference();
+    m_hooks.pinned();
+}
+
 void BaselineComparison::stopThread() {
     if (m_stop) *m_stop = true;
     if (m_thread.joinable()) m_thread.join();

@@ -2,7 +2,8 @@
 // its session's timeline, with the baseline (the paper's controller 2 inside the proportional
 // position loop, core/control/baseline.h) wherever the goal controller drove, run off the GUI
 // thread by the headless runner's replay and pinned as the reference ghost on every plot and as
-// the violet path. A computation under way when the run is reset or another starts is dropped.
+// the violet path. A computation under way when the run is reset or another starts is dropped, and
+// so is one when the window pins its own run or clears the reference (pin, clear).
 #pragma once
 
 #include "core/physics/session.h"
@@ -25,7 +26,7 @@ class BaselineComparison final : public QObject {
 
 public:
     struct Hooks {
-        std::function<void()> pinned;                // the plots hold the new reference: the 3D view and key follow
+        std::function<void()> pinned;                // the plots hold a new reference, or none: the 3D view and key follow
         std::function<void(const QString&)> say;     // a message on the status line
     };
     BaselineComparison(PlotPanel* plots, Hooks hooks, QObject* parent);
@@ -46,6 +47,10 @@ public:
     void start(const Session& run, double runLength, double shownTime);
     // Drops the computation under way, if any: nothing is pinned from it.
     void cancel();
+    // The window's own run as the reference instead (PlotPanel::pinReference; runName names it),
+    // or none: either drops the computation under way.
+    void pin(const QString& runName = QString());
+    void clear();
     bool computing() const { return m_computing; }
 
 private:

@@ -118,10 +118,8 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent) : QMainWin
                                return preset ? presetParameters(*preset) : Parameters::defaults();
                            }},
                           this);
-    m_comparison = new BaselineComparison(m_plots,
-                                          {.pinned = [this] { showReferencePath(); },
-                                           .say = [this](const QString& text) { statusBar()->showMessage(text, 10000); }},
-                                          this);
+    m_comparison = new BaselineComparison(
+        m_plots, {.pinned = [this] { showReferencePath(); }, .say = [this](const QString& text) { statusBar()->showMessage(text, 10000); }}, this);
 
     m_banner = new QLabel;
     m_banner->setObjectName("banner");
@@ -211,11 +209,7 @@ void MainWindow::buildMenus() {
         {"play-pause", [this] { togglePlayFromTimeline(); }},
         {"continue-past-end", [this] { play(); }},
         {"step", [this] { stepForward(); }},
-        {"reset",
-         [this] {
-             m_comparison->cancel();  // it was of the run before
-             m_thread->post([w = worker()] { w->reset(); });
-         }},
+        {"reset", [this] { m_comparison->cancel(); m_thread->post([w = worker()] { w->reset(); }); }},
         {"kick", [this] { kickNow(); }},
         {"back-one-sample", [this] { scrubBy(-1); }},
         {"back-one-second", [this] { scrubBy(-std::max(1L, std::lround(1.0 / m_last.sampleInterval))); }},
@@ -594,16 +588,10 @@ void MainWindow::showReferencePath() {
 }
 
 void MainWindow::pinReference() {
-    m_comparison->cancel();  // this run is the reference now
-    m_plots->pinReference(m_preset->currentText());
-    showReferencePath();
+    m_comparison->pin(m_preset->currentText());
     statusBar()->showMessage(tr("Pinned: this run stays on the plots as pale curves and in the 3D view as a violet path"), 8000);
 }
 
-void MainWindow::clearReference() {
-    m_comparison->cancel();  // nothing computing is pinned afterwards
-    m_plots->clearReference();
-    showReferencePath();
-}
+void MainWindow::clearReference() { m_comparison->clear(); }
 
 }  // namespace gyro::ui

@@ -158,9 +158,7 @@ void MainWindow::takeTimeline(const Snapshot& s) {
         m_branches = s.branches;
         const double tb = s.branchTime;
         // The abandoned future becomes the reference, as Pin keeps a run; then it leaves the run.
-        m_comparison->cancel();
-        m_plots->pinReference();
-        showReferencePath();
+        m_comparison->pin();
         m_plots->dropAfter(tb);
         while (!m_exportRows.empty() && m_exportRows.back()[0] > tb) m_exportRows.pop_back();
         m_timeline->dropAfter(tb);
