@@ -4,6 +4,7 @@
 #include "windowsupport.h"
 
 #include "ui/simulation/simulationworker.h"
+#include "ui/window/presentation.h"
 #include "ui/widgets/parameterpanel.h"
 #include "ui/widgets/translation.h"
 
@@ -86,6 +87,7 @@ private slots:
     void panelWidthsFitTheLanguage();
     void theEndNoteNamesTheCaseInGerman();
     void theStatusLineFitsTheLabLaptop();
+    void everyParameterRowIsWholeAtTheLabLaptop();
 
 private:
     std::set<QString> m_english;
@@ -226,6 +228,47 @@ void TestTranslation::theStatusLineFitsTheLabLaptop() {
     QVERIFY2(cut.isEmpty(), qPrintable(cut.join("; ")));
     auto* precession = w.statusBar()->findChild<QLabel*>("statusPrecession");
     QVERIFY(precession && precession->text().startsWith(QString::fromUtf8("Präzession")));
+}
+
+void TestTranslation::everyParameterRowIsWholeAtTheLabLaptop() {
+    // A 1366x768 laptop in German: every row of the controls panel shows its words and unit
+    // whole. Each label's text is laid out at the width it is shown with, and needs no more
+    // height than it is given and no word wider than that width; again after a larger text
+    // size (Ctrl +), which changes the rows' fonts and not their widths.
+    ui::MainWindow w(test::presetOptions("case3"));
+    w.resize(1366, 740);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(QTest::qWaitFor([&] { return w.framesHandled() >= 3; }, 10000));
+    auto* scroll = w.findChild<QDockWidget*>("controls")->findChild<QScrollArea*>();
+    QVERIFY(scroll && scroll->widget());
+    const auto cutRows = [&] {
+        QStringList cut;
+        int rows = 0;
+        for (QLabel* l : scroll->widget()->findChildren<QLabel*>()) {
+            if (!l->isVisible() || l->text().isEmpty()) continue;
+            ++rows;
+            const QString plain = QTextDocumentFragment::fromHtml(l->text()).toPlainText().simplified();
+            const int width = l->contentsRect().width();
+            const int needs = l->wordWrap() ? l->heightForWidth(l->width()) : l->sizeHint().height();
+            int widestWord = 0;
+            for (const QString& word : plain.split(' ', Qt::SkipEmptyParts))
+                widestWord = std::max(widestWord, l->fontMetrics().horizontalAdvance(word));
+            if (needs > l->height() || widestWord > width ||
+                (!l->wordWrap() && l->fontMetrics().horizontalAdvance(plain) > width))
+                cut << QString("'%1' needs %2 px high (widest word %3 px), shown %4x%5")
+                           .arg(plain).arg(needs).arg(widestWord).arg(width).arg(l->height());
+        }
+        if (rows < 30) cut << QString("only %1 labels in the panel").arg(rows);
+        return cut;
+    };
+    QTest::qWait(100);
+    QStringList cut = cutRows();
+    QVERIFY2(cut.isEmpty(), qPrintable(cut.join("; ")));
+    w.presentation()->zoomBy(1);
+    QTest::qWait(100);
+    cut = cutRows();
+    QVERIFY2(cut.isEmpty(), qPrintable("after Ctrl +: " + cut.join("; ")));
 }
 
 QTEST_MAIN(TestTranslation)

@@ -82,6 +82,31 @@ private:
     QString (*m_word)();
 };
 
+// A row's words, wrapped at the width the form gives them. QFormLayout sizes its labels by their
+// size hint (their lines at the hint's width), not by their height at the width they are given,
+// so a German label narrowed to the panel's column would lose its last line, the unit. The label
+// asks for the height its lines need at its width each time that width or its font changes.
+class RowLabel final : public QLabel {
+public:
+    explicit RowLabel(const QString& text) : QLabel(text) { setWordWrap(true); }
+
+protected:
+    void resizeEvent(QResizeEvent* event) override {
+        QLabel::resizeEvent(event);
+        askForItsLines();
+    }
+    void changeEvent(QEvent* event) override {
+        QLabel::changeEvent(event);
+        if (event->type() == QEvent::FontChange || event->type() == QEvent::StyleChange) askForItsLines();
+    }
+
+private:
+    void askForItsLines() {
+        const int needs = heightForWidth(width());
+        if (needs > 0 && needs != minimumHeight()) setMinimumHeight(needs);
+    }
+};
+
 bool neverAtMaximum(const ParamSpec& spec) { return std::string(spec.unit) == "s" && spec.max >= 1e6; }
 
 // tau_max: its slider is logarithmic over [sliderMin, sliderMax], and its last step is "unlimited".
@@ -141,8 +166,7 @@ void ParameterPanel::buildGroup(const char* group, const QString& title, QWidget
             // A vector's words once, above its three components.
             const QString unit = *spec.unit ? QString(" (%1)").arg(unitText(spec.unit)) : QString();
             if (components == 3 && c == 0) {
-                auto* heading = new QLabel(wordsAndSymbol(spec) + unit);
-                heading->setWordWrap(true);
+                auto* heading = new RowLabel(wordsAndSymbol(spec) + unit);
                 heading->setToolTip(tooltipFor(spec));
                 form->addRow(heading);
             }
@@ -182,9 +206,8 @@ void ParameterPanel::buildGroup(const char* group, const QString& title, QWidget
             if (e.check) {
                 form->addRow(field);  // the check box says what it is
             } else {
-                auto* name = new QLabel(label);
+                auto* name = new RowLabel(label);
                 name->setTextFormat(Qt::RichText);
-                name->setWordWrap(true);
                 name->setToolTip(tooltipFor(spec));
                 form->addRow(name, field);
             }
