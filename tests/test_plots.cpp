@@ -41,6 +41,13 @@ std::vector<Sample> run(const Parameters& p, double duration) {
 
 Parameters preset(const char* name) { return presetParameters(*findPreset(name)); }
 
+// Case 2 on a floor of mu = mu_k = 0.02, the reference a lecturer pins.
+Parameters slipperyCase2() {
+    Parameters p = preset("case2");
+    p.mu = p.mu_k = 0.02;
+    return p;
+}
+
 constexpr std::size_t kForces = 5, kTilt = 2;  // PlotPanel::plots(): the contact forces, the tilt
 constexpr int kFrictionUse = 3;                // the forces plot's fourth series
 
@@ -59,6 +66,7 @@ private slots:
     void emptyPlotsStartWithFreshRanges();
     void eventMarksGoWithTheRun();
     void pinnedReferenceIsNamed();
+    void everyLegendEntryStaysWholeWithAReference();
     void precessionEstimateOnlyWhereItHolds();
     void aNarrowPanelReflowsItsPlots();
     void aTimeThatNeverComesReadsNever();
@@ -174,8 +182,7 @@ void TestPlots::emptyPlotsStartWithFreshRanges() {
 }
 
 void TestPlots::pinnedReferenceIsNamed() {
-    Parameters p = preset("case2");
-    p.mu = p.mu_k = 0.02;
+    const Parameters p = slipperyCase2();
     const std::vector<Sample> samples = run(p, 2.0);
     PlotPanel panel(nullptr, samples.size());
     panel.resize(1000, 1200);
@@ -195,6 +202,44 @@ void TestPlots::pinnedReferenceIsNamed() {
     // Without a run's name: its friction alone.
     panel.pinReference();
     QCOMPARE(panel.referenceName(), QString("reference: \u03bc = 0.02"));
+}
+
+void TestPlots::everyLegendEntryStaysWholeWithAReference() {
+    // A plot as presentation shows four on a projector (about 480 px wide, legend text 22 px):
+    // after a reference is pinned every legend entry, each series and the reference, is shown at
+    // the width its icon and words need, and the legend stays inside its plot.
+    const Parameters p = slipperyCase2();
+    const std::vector<Sample> samples = run(p, 2.0);
+    PlotPanel panel(nullptr, samples.size());
+    panel.resize(500, 3000);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    QCOMPARE(panel.columns(), 1);
+    QFont legendFont("Sans");
+    legendFont.setPixelSize(22);
+    for (QCustomPlot* plot : panel.plots()) {
+        plot->legend->setFont(legendFont);
+        plot->legend->setIconSize(33, 15);
+        fitLegend(plot, plot->width() - 8);
+    }
+    panel.append(samples, p);
+    panel.pinReference("Case 2");
+    QStringList cut;
+    for (std::size_t k = 0; k < PlotPanel::timePlotSpecs().size(); ++k) {
+        QCustomPlot* plot = panel.plots()[k];
+        plot->replot();
+        QCPLegend* legend = plot->legend;
+        if (legend->outerRect().right() > plot->width() || legend->outerRect().left() < 0)
+            cut << QString("plot %1: the legend spans %2..%3 px of %4").arg(k).arg(legend->outerRect().left())
+                       .arg(legend->outerRect().right()).arg(plot->width());
+        for (int i = 0; i < legend->itemCount(); ++i) {
+            auto* item = qobject_cast<QCPPlottableLegendItem*>(legend->item(i));
+            if (!item) continue;
+            const int needs = legend->item(i)->minimumOuterSizeHint().width(), has = item->outerRect().width();
+            if (has < needs) cut << QString("plot %1: '%2' shown %3 px of %4").arg(k).arg(item->plottable()->name()).arg(has).arg(needs);
+        }
+    }
+    QVERIFY2(cut.isEmpty(), qPrintable(cut.join("; ")));
 }
 
 void TestPlots::precessionEstimateOnlyWhereItHolds() {

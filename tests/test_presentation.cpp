@@ -336,6 +336,42 @@ void TestPresentation::controlsFitTheirPresentationText() {
         QVERIFY2(titleWidth <= p->width(), qPrintable(QString("'%1' %2 px in a plot %3 px wide").arg(title->text()).arg(titleWidth).arg(p->width())));
     }
     QCOMPARE(visiblePlots(w).size(), std::size_t(4));
+    // The nutation, the top view, the contact forces and the tilt beside the panel: every legend
+    // entry at the width its words need. Then F9 hides the panel: the titles are as large as
+    // when the same four plots are chosen with no panel (the size does not hang on the route).
+    w.presentation()->setPresentedPlots({1, 6, 5, 2});
+    QTest::qWait(600);
+    const auto legendsCut = [&] {
+        QStringList squeezed;
+        for (QCustomPlot* p : visiblePlots(w))
+            for (int i = 0; i < p->legend->itemCount(); ++i) {
+                auto* item = qobject_cast<QCPPlottableLegendItem*>(p->legend->item(i));
+                if (item && item->outerRect().width() < p->legend->item(i)->minimumOuterSizeHint().width())
+                    squeezed << QString("'%1' %2 of %3 px").arg(item->plottable()->name()).arg(item->outerRect().width())
+                                    .arg(p->legend->item(i)->minimumOuterSizeHint().width());
+            }
+        return squeezed;
+    };
+    cut = legendsCut();
+    QVERIFY2(cut.isEmpty(), qPrintable("beside the panel: " + cut.join("; ")));
+    const auto titleSizes = [&] {
+        std::vector<int> sizes;
+        for (QCustomPlot* p : visiblePlots(w)) sizes.push_back(px(qobject_cast<QCPTextElement*>(p->plotLayout()->element(0, 0))->font()));
+        return sizes;
+    };
+    QTest::keyClick(&w, Qt::Key_F9);
+    QTRY_VERIFY(!controls->isVisible());
+    QTest::qWait(600);
+    const std::vector<int> afterPanel = titleSizes();
+    w.presentation()->setPresentedPlots({1, 6});
+    w.presentation()->setPresentedPlots({1, 6, 5, 2});
+    QTest::qWait(600);
+    QCOMPARE(afterPanel, titleSizes());
+    cut = legendsCut();
+    QVERIFY2(cut.isEmpty(), qPrintable("without the panel: " + cut.join("; ")));
+    QTest::keyClick(&w, Qt::Key_F9);
+    QTRY_VERIFY(controls->isVisible());
+    QTest::qWait(300);
     w.presentation()->setPresentedPlots({1, 6});
     // Ctrl +: the panel grows with its text.
     QTest::keyClick(&w, Qt::Key_Plus, Qt::ControlModifier);

@@ -9,6 +9,7 @@
 
 #include <QCheckBox>
 #include <QDoubleSpinBox>
+#include <QFontInfo>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -78,15 +79,20 @@ void styleAxes(QCustomPlot* plot, const QString& title, const QString& xLabel, c
 
 namespace {
 
-// px: the widest row of a legend laid out `columns` entries a row.
+// px: the width of a legend laid out `columns` entries a row (filled row by row): each column
+// is as wide as its widest entry, so a long entry widens its whole column.
 int legendRowWidth(QCPLegend* legend, int columns) {
-    int widest = 0, row = 0, inRow = 0;
+    std::vector<int> widest(static_cast<std::size_t>(columns), 0);
+    int placed = 0;
     for (int i = 0; i < legend->itemCount(); ++i) {
         if (!legend->item(i)) continue;
-        row += legend->item(i)->minimumOuterSizeHint().width() + (inRow > 0 ? legend->columnSpacing() : 0);
-        if (++inRow == columns) widest = std::max(widest, row), row = 0, inRow = 0;
+        int& column = widest[static_cast<std::size_t>(placed++ % columns)];
+        column = std::max(column, legend->item(i)->minimumOuterSizeHint().width());
     }
-    return std::max(widest, row) + legend->margins().left() + legend->margins().right();
+    const int used = std::min(placed, columns);
+    int width = legend->margins().left() + legend->margins().right() + std::max(0, used - 1) * legend->columnSpacing();
+    for (int w : widest) width += w;
+    return width;
 }
 
 }  // namespace
@@ -97,6 +103,13 @@ void fitLegend(QCustomPlot* plot, int width) {
     if (plot->legend->wrap() != columns) {
         plot->legend->setWrap(columns);
         plot->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);
+    }
+    // An entry wider than the plot even alone in its row: smaller text, down to 8 px.
+    QFont font = plot->legend->font();
+    int size = QFontInfo(font).pixelSize();
+    while (size > 8 && legendRowWidth(plot->legend, 1) > width) {
+        font.setPixelSize(--size);
+        plot->legend->setFont(font);  // and every entry's
     }
 }
 
@@ -435,6 +448,7 @@ void PlotPanel::showReference() {
             }
         }
         plot->legend->setVisible(on || timePlotSpecs()[k].series.size() > 1);
+        if (plot->width() > 0) fitLegend(plot, plot->width() - 8);  // the reference's entry may need fewer a row
     }
     // The planar ghosts are fixed: the reference's whole history, thinned.
     const auto fill = [&](QCPCurve* curve, std::size_t cx) {

@@ -51,6 +51,8 @@ QString parameterDescription(const ParamSpec& spec) {
 
 QString presetTitle(const Preset& preset) { return QCoreApplication::translate("Presets", preset.title.c_str()); }
 
+QString presetShortTitle(const Preset& preset) { return presetTitle(preset).section(':', 0, 0).trimmed(); }
+
 QString presetLookFor(const Preset& preset) {
     return QCoreApplication::translate("Presets", preset.lookFor.c_str());
 }

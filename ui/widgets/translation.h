@@ -24,5 +24,6 @@ QString parameterDescription(const ParamSpec& spec);
 // A shipped preset's title and what to look for in it; a user's own set keeps its own words.
 QString presetTitle(const Preset& preset);
 QString presetLookFor(const Preset& preset);
+QString presetShortTitle(const Preset& preset);  // the title before its colon: "Case 2"
 
 }  // namespace gyro::ui

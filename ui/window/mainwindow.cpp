@@ -577,7 +577,9 @@ void MainWindow::showSceneKey() {
 }
 
 void MainWindow::pinReference() {
-    m_plots->pinReference(m_preset->currentText());
+    // Named briefly ("Case 2"), as the end note names the run: the legend keeps room for it.
+    const Preset* preset = findPreset(m_preset->currentData().toString().toStdString());
+    m_plots->pinReference(preset ? presetShortTitle(*preset) : m_preset->currentText());
     m_scene->setReferencePath(m_plots->referencePath());
     showSceneKey();
     statusBar()->showMessage(tr("Pinned: this run stays on the plots as pale curves and in the 3D view as a violet path"), 8000);

@@ -256,6 +256,7 @@ void Presentation::remember() {
     m_scaled.push_back(m_window->menuBar());
     for (QMenu* menu : m_window->findChildren<QMenu*>()) m_scaled.push_back(menu);
     for (QCustomPlot* plot : m_plots->plots()) {
+        plot->installEventFilter(this);
         PlotLook look;
         if (QCPTextElement* title = titleOf(plot)) look.title = title->font();
         look.xLabel = plot->xAxis->labelFont();
@@ -272,18 +273,33 @@ void Presentation::remember() {
 // Titles and legends inside their plots at any size of text: a title wider than its plot gets
 // a smaller font, a legend wider than it fewer entries a row (three at most, as styleAxes has).
 void Presentation::fitPlotText() {
-    for (QCustomPlot* plot : m_plots->plots()) {
-        if (!plot->isVisible()) continue;
-        const int width = plot->width() - 8;
-        if (QCPTextElement* title = titleOf(plot)) {
-            QFont font = title->font();
-            int size = QFontInfo(font).pixelSize();
-            while (size > 8 && QFontMetrics(font).horizontalAdvance(title->text()) > width) font.setPixelSize(--size);
-            if (font != title->font()) title->setFont(font);
-        }
-        fitLegend(plot, width);
-        plot->replot(QCustomPlot::rpQueuedReplot);
+    const auto& plots = m_plots->plots();
+    for (std::size_t k = 0; k < plots.size(); ++k)
+        if (plots[k]->isVisible()) fitPlotText(plots[k], k);
+}
+
+// From the size apply() gave the title, not from the last fitted one: the text is the same
+// whichever way the plot came to its width (F9's panel shown and hidden, a maximised window).
+void Presentation::fitPlotText(QCustomPlot* plot, std::size_t k) {
+    const int width = plot->width() - 8;
+    if (QCPTextElement* title = titleOf(plot)) {
+        QFont font = k < m_titleFonts.size() ? m_titleFonts[k] : title->font();
+        int size = QFontInfo(font).pixelSize();
+        while (size > 8 && QFontMetrics(font).horizontalAdvance(title->text()) > width) font.setPixelSize(--size);
+        if (font != title->font()) title->setFont(font);
     }
+    if (k < m_legendFonts.size() && plot->legend->font() != m_legendFonts[k]) plot->legend->setFont(m_legendFonts[k]);
+    fitLegend(plot, width);
+    plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+bool Presentation::eventFilter(QObject* watched, QEvent* event) {
+    if (event->type() == QEvent::Resize) {
+        const auto& plots = m_plots->plots();
+        for (std::size_t k = 0; k < plots.size(); ++k)
+            if (plots[k] == watched) fitPlotText(plots[k], k);
+    }
+    return QObject::eventFilter(watched, event);
 }
 
 void Presentation::apply() {
@@ -301,7 +317,11 @@ void Presentation::apply() {
         // Four plots share half a screen: smaller titles, fewer ticks (QCustomPlot does not
         // thin them for the font's size).
         const bool four = m_presented.size() > 2;
-        if (QCPTextElement* title = titleOf(plot)) title->setFont(text(look.title, four ? 0.8 : 1.1));
+        if (QCPTextElement* title = titleOf(plot)) {
+            title->setFont(text(look.title, four ? 0.8 : 1.1));
+            if (m_titleFonts.size() <= k) m_titleFonts.resize(k + 1);
+            m_titleFonts[k] = title->font();
+        }
         for (QCPAxis* axis : {plot->xAxis, plot->yAxis}) axis->ticker()->setTickCount(m_presenting ? (four ? 3 : 4) : 5);
         plot->xAxis->setLabelFont(text(look.xLabel));
         plot->yAxis->setLabelFont(text(look.yLabel));
@@ -310,6 +330,8 @@ void Presentation::apply() {
         plot->yAxis->setTickLabelFont(text(look.yTicks));
         plot->yAxis2->setTickLabelFont(text(look.yTicks));
         plot->legend->setFont(text(look.legend));
+        if (m_legendFonts.size() <= k) m_legendFonts.resize(k + 1);
+        m_legendFonts[k] = plot->legend->font();
         const double iconScale = m_presenting ? px / 12.0 : m_zoom;
         plot->legend->setIconSize(static_cast<int>(18 * iconScale), static_cast<int>(8 * iconScale));
         for (int i = 0; i < plot->plottableCount() && i < static_cast<int>(look.pens.size()); ++i) {

@@ -60,6 +60,9 @@ signals:
     // The factor the plots' pens are scaled by now (1: the normal window), for the 3D view's paths.
     void lineScaleChanged(double scale);
 
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;  // a plot resized: its text fitted anew
+
 private:
     void apply();  // fonts and pens of every plot and scaled widget, for the mode and zoom
     void remember();
@@ -86,11 +89,13 @@ private:
         std::vector<double> pens;  // every plottable's pen width
     };
     std::vector<PlotLook> m_looks;
+    std::vector<QFont> m_titleFonts, m_legendFonts;  // each plot's as apply() sets them: fitting starts from them
     std::vector<QFont> m_scaledFonts;
     QLabel* m_caption = nullptr;
     QTimer* m_captionTimer = nullptr;
     void placeCaption();
     void fitPlotText();
+    void fitPlotText(QCustomPlot* plot, std::size_t k);
     void fitControls();
     void restoreControls();
     int m_controlsWidth = 0;   // px: the controls panel's width before presenting
