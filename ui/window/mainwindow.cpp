@@ -588,7 +588,9 @@ void MainWindow::showReferencePath() {
 }
 
 void MainWindow::pinReference() {
-    m_comparison->pin(m_preset->currentText());
+    // Named briefly ("Case 2"), as the end note names the run: the legend keeps room for it.
+    const Preset* preset = findPreset(m_preset->currentData().toString().toStdString());
+    m_comparison->pin(preset ? presetShortTitle(*preset) : m_preset->currentText());
     statusBar()->showMessage(tr("Pinned: this run stays on the plots as pale curves and in the 3D view as a violet path"), 8000);
 }
 
