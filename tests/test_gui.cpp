@@ -194,11 +194,11 @@ void TestGui::labelsSayWhatEachControlIs() {
         QVERIFY2(!tip.contains("K1 (K1)"), qPrintable(tip));
     }
     QVERIFY(kickFrame);
-    // K1's slider stops at 5, the box takes all of [0, 1000], and the tooltip says so.
+    // K1's slider stops at 5, the box takes all of 0 to 1000, and the tooltip says so.
     auto* k1Spin = w.findChild<QDoubleSpinBox*>("param-K1");
     QCOMPARE(k1Spin->maximum(), 1000.0);
     const QString tip = plainText(k1Spin->parentWidget()->toolTip());
-    QVERIFY2(tip.contains("slider spans 0 to 5") && tip.contains("[0, 1000]"), qPrintable(tip));
+    QVERIFY2(tip.contains("slider spans 0 to 5") && tip.contains("allowed: a number from 0 to 1000"), qPrintable(tip));
     k1Spin->setValue(40);
     QTRY_COMPARE(w.worker()->currentParameters().K1, 40.0);
 }

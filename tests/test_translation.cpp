@@ -8,6 +8,7 @@
 #include "ui/widgets/parameterpanel.h"
 #include "ui/widgets/translation.h"
 
+#include <QDoubleSpinBox>
 #include <QAbstractButton>
 #include <QComboBox>
 #include <QDockWidget>
@@ -85,6 +86,7 @@ private slots:
     void noEnglishIsLeft();
     void helpListsEveryKey();
     void panelWidthsFitTheLanguage();
+    void parameterTooltipsSayTheirRangeInGerman();
     void theEndNoteNamesTheCaseInGerman();
     void theStatusLineFitsTheLabLaptop();
     void everyParameterRowIsWholeAtTheLabLaptop();
@@ -192,6 +194,17 @@ void TestTranslation::panelWidthsFitTheLanguage() {
         const bool restored = QByteArray(language) == "de_DE";
         QCOMPARE(w.findChild<QDockWidget*>("controls")->isVisible(), !restored);
     }
+}
+
+// A row's tooltip says what is allowed in German, with the window's decimal commas: mu's box
+// takes 0 to 10, its slider spans 0 to 1.5.
+void TestTranslation::parameterTooltipsSayTheirRangeInGerman() {
+    ui::MainWindow w(test::presetOptions("case2"));
+    auto* spin = w.findChild<QDoubleSpinBox*>("param-mu");
+    QVERIFY(spin);
+    const QString tip = QTextDocumentFragment::fromHtml(spin->parentWidget()->toolTip()).toPlainText();
+    QVERIFY2(tip.contains("eine Zahl von 0 bis 10") && tip.contains("von 0 bis 1,5"), qPrintable(tip));
+    QVERIFY2(!tip.contains("a number") && !tip.contains("1.5"), qPrintable(tip));
 }
 
 void TestTranslation::theEndNoteNamesTheCaseInGerman() {

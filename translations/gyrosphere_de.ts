@@ -664,7 +664,7 @@
 <context>
     <name>gyro::ui</name>
     <message>
-        <location filename="../ui/plots/sweepfigures.cpp" line="+45"/>
+        <location filename="../ui/plots/sweepfigures.cpp" line="+42"/>
         <source> (the same in every run: %1)</source>
         <translation> (in jedem Lauf gleich: %1)</translation>
     </message>
@@ -1300,7 +1300,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Derselbe Lauf wird mit Regler 2 der Arbeit und dem Lageregelkreis berechnet (%1 s)...</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+54"/>
         <source>The comparison was not computed: %1</source>
         <translation>Der Vergleich wurde nicht berechnet: %1</translation>
     </message>
@@ -1817,19 +1817,19 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::MainWindow</name>
     <message>
-        <location filename="../ui/window/mainwindow.cpp" line="+299"/>
+        <location filename="../ui/window/mainwindow.cpp" line="+293"/>
         <location line="+238"/>
         <source>Continue</source>
         <translation>Weiter</translation>
     </message>
     <message>
-        <location line="-466"/>
-        <location line="+484"/>
+        <location line="-460"/>
+        <location line="+478"/>
         <source>as fast as possible</source>
         <translation>so schnell wie möglich</translation>
     </message>
     <message>
-        <location line="-476"/>
+        <location line="-470"/>
         <source>gyrosphere: a gyro-driven spherical robot</source>
         <translation>gyrosphere: ein kreiselgetriebener Kugelroboter</translation>
     </message>
@@ -1839,12 +1839,12 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Die 3D-Ansicht ist für diesen Lauf abgeschaltet.</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+38"/>
         <source>Controls</source>
         <translation>Bedienelemente</translation>
     </message>
     <message>
-        <location line="+99"/>
+        <location line="+95"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -2029,7 +2029,42 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::ParameterPanel</name>
     <message>
-        <location filename="../ui/widgets/parameterpanel.cpp" line="+44"/>
+        <location filename="../ui/widgets/parameterpanel.cpp" line="+49"/>
+        <source>above %1, up to %2</source>
+        <translation>über %1, bis %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>from %1 to %2</source>
+        <translation>von %1 bis %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>a number %1</source>
+        <translation>eine Zahl %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>three numbers x, y, z, each %1</source>
+        <translation>drei Zahlen x, y, z, jede %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>three principal values x, y, z, each %1</source>
+        <translation>drei Hauptwerte x, y, z, jeder %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>on or off</source>
+        <translation>an oder aus</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>1 to %1 points x,y separated by &apos;;&apos;, each number %2, written with a decimal point</source>
+        <translation>1 bis %1 Punkte x,y, getrennt durch „;“, jede Zahl %2, mit Dezimalpunkt geschrieben</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>in %1</source>
         <translation>in %1</translation>
     </message>
@@ -2044,7 +2079,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Der Schieberegler reicht von %1 bis %2; jeden erlaubten Wert können Sie in das Feld tippen.</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>applies at once, while running</source>
         <translation>wirkt sofort, auch während des Laufs</translation>
     </message>
@@ -2074,7 +2109,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>unbegrenzt</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+73"/>
         <source>Controller</source>
         <translation>Regler</translation>
     </message>
@@ -2099,7 +2134,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Körper und Start (für Fortgeschrittene: wirkt beim Zurücksetzen)</translation>
     </message>
     <message>
-        <location line="+94"/>
+        <location line="+92"/>
         <source>Defaults</source>
         <translation>Standardwerte</translation>
     </message>
@@ -2152,7 +2187,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::PlotPanel</name>
     <message>
-        <location filename="../ui/plots/plotpanel.cpp" line="+163"/>
+        <location filename="../ui/plots/plotpanel.cpp" line="+176"/>
         <source>Position of the centre</source>
         <translation>Lage des Mittelpunkts</translation>
     </message>

@@ -12,6 +12,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QScrollArea>
@@ -39,15 +40,41 @@ QString wordsAndSymbol(const ParamSpec& spec) {
     return text;
 }
 
+// A number as the window's boxes write it (the locale's decimal separator, no group separator: a
+// German 1.000 would read as one), as short as it reads back.
+QString localNumber(double v) {
+    QLocale locale;
+    locale.setNumberOptions(QLocale::OmitGroupSeparator);
+    return locale.toString(v, 'g', QLocale::FloatingPointShortest);
+}
+
+// What the rule table allows (allowedText), in the window's language and numbers. A list is typed
+// as files write it, with points (the panel's list box reads it so).
+QString allowedWords(const ParamSpec& spec) {
+    const QString range = spec.minExclusive ? ParameterPanel::tr("above %1, up to %2").arg(localNumber(spec.min), localNumber(spec.max))
+                                            : ParameterPanel::tr("from %1 to %2").arg(localNumber(spec.min), localNumber(spec.max));
+    switch (spec.kind) {
+    case ParamKind::Scalar: return ParameterPanel::tr("a number %1").arg(range);
+    case ParamKind::Vector: return ParameterPanel::tr("three numbers x, y, z, each %1").arg(range);
+    case ParamKind::Diagonal: return ParameterPanel::tr("three principal values x, y, z, each %1").arg(range);
+    case ParamKind::Switch: return ParameterPanel::tr("on or off");
+    case ParamKind::Choice: return QString::fromStdString(allowedText(spec));
+    case ParamKind::List:
+        return ParameterPanel::tr("1 to %1 points x,y separated by ';', each number %2, written with a decimal point")
+            .arg(kMaxListPoints)
+            .arg(range);
+    }
+    return {};
+}
+
 QString tooltipFor(const ParamSpec& spec) {
     QString tip = QString("<b>%1</b>").arg(wordsAndSymbol(spec));
     if (*spec.unit) tip += " " + ParameterPanel::tr("in %1").arg(unitText(spec.unit));
     tip += QString("<br>%1").arg(parameterDescription(spec).toHtmlEscaped());
-    tip += "<br>" + ParameterPanel::tr("allowed: %1").arg(QString::fromStdString(allowedText(spec)).toHtmlEscaped());
+    tip += "<br>" + ParameterPanel::tr("allowed: %1").arg(allowedWords(spec).toHtmlEscaped());
     if (spec.kind != ParamKind::Switch && spec.kind != ParamKind::List && (spec.sliderMin > spec.min || spec.sliderMax < spec.max))
         tip += "<br>" + ParameterPanel::tr("The slider spans %1 to %2; type any allowed value into the box.")
-                            .arg(QString::fromStdString(formatNumber(spec.sliderMin)),
-                                 QString::fromStdString(formatNumber(spec.sliderMax)));
+                            .arg(localNumber(spec.sliderMin), localNumber(spec.sliderMax));
     tip += "<br>" + (spec.applies == Applies::Live ? ParameterPanel::tr("applies at once, while running") : ParameterPanel::tr("applies on reset"));
     tip += "<br>" + ParameterPanel::tr("on the command line and in files: %1").arg(QString("<tt>%1</tt>").arg(spec.name));
     if (std::string(spec.name) == "v_eps")
