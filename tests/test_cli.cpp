@@ -418,7 +418,7 @@ void TestCli::refusesBadInput_data() {
     row("zero-rtol", {"--rtol", "0"}, {"option --rtol: rtol = 0 is out of range", "[1e-14, 0.001]"});
     row("text-atol", {"--atol", "small"}, {"--atol", "'small'"});
     row("bad-stepper", {"--stepper", "euler"}, {"--stepper", "'euler'", "dopri5, rkck54, rkf78, bulirsch_stoer, rk4"});
-    row("bad-preset", {"--preset", "case9"}, {"--preset", "'case9'", "case1, case2, case3-goal, case3, free"});
+    row("bad-preset", {"--preset", "case9"}, {"--preset", "'case9'", "case1, case2, case3, case3-goal, free"});
     row("missing-value", {"--duration"}, {"--duration needs a value"});
     row("unknown-option", {"--speed", "2"}, {"unknown option '--speed'"});
     row("bad-sample-dt", {"--sample-dt", "0"}, {"--sample-dt"});

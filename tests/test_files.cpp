@@ -128,7 +128,7 @@ void TestFiles::parameterSetRoundTrip() {
 void TestFiles::presetsShipAsFiles() {
     QStringList names;
     for (const auto& p : presets()) names << QString::fromStdString(p.name);
-    QCOMPARE(names, QStringList({"case1", "case2", "case3-goal", "case3", "free"}));  // by file name
+    QCOMPARE(names, QStringList({"case1", "case2", "case3", "case3-goal", "free"}));  // by name
     const Parameters c3 = presetParameters(*findPreset("case3"));
     QCOMPARE(c3.R2, Vec3(0.004, -0.006, -0.007));
     QCOMPARE(c3.R3, Vec3(0, 0, 0.01));

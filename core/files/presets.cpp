@@ -17,7 +17,11 @@ namespace {
 // Reads every parameter-set file of a folder; a file with a preset's name replaces it, others
 // are added. A bad file is reported and passed over: it never takes the program down.
 void readPresetFolder(const QDir& dir, std::vector<Preset>& out) {
-    for (const QString& file : dir.entryList({"*.json"}, QDir::Files, QDir::Name)) {
+    // In the order of their names without ".json": case3 before case3-goal (a name that another
+    // begins with comes first).
+    QStringList files = dir.entryList({"*.json"}, QDir::Files);
+    std::sort(files.begin(), files.end(), [](const QString& a, const QString& b) { return a.chopped(5) < b.chopped(5); });
+    for (const QString& file : files) {
         try {
             Preset preset = parameterSetFromJson(readFile(dir.filePath(file)));
             auto same = std::find_if(out.begin(), out.end(), [&](const Preset& p) { return p.name == preset.name; });
