@@ -3,6 +3,7 @@
 // hall: axis labels, tick labels, legends, the status text and the 3D view's key at least 24 px,
 // plot lines at least 3 px, measured in the fonts and pens and on a picture of the screen.
 // Escape leaves it as the window was; Ctrl + and Ctrl - scale the normal window's text.
+#include "ui/timeline/eventlist.h"
 #include "ui/window/framegrabber.h"
 #include "ui/window/mainwindow.h"
 #include "ui/plots/plotpanel.h"
@@ -12,6 +13,8 @@
 
 #include <qcustomplot.h>
 
+#include <QHeaderView>
+#include <QTableWidget>
 #include <QAbstractButton>
 #include <QAbstractSlider>
 #include <QDockWidget>
@@ -212,6 +215,17 @@ void TestPresentation::everythingTheHallSeesIsScaledTogether() {
     for (QMenu* menu : w.menuBar()->findChildren<QMenu*>()) QCOMPARE(px(menu->font()), text);
     QCOMPARE(px(w.plots()->toolbar()->font()), text);
     for (QWidget* child : w.plots()->toolbar()->findChildren<QWidget*>()) QCOMPARE(px(child->font()), text);
+    // View > Events, opened while presenting (a window made after the mode began): its table at
+    // the projector's size, each row as high as its text.
+    w.findChild<QAction*>("events")->trigger();
+    QTRY_VERIFY(w.eventList()->isVisible());
+    QTableWidget* events = w.eventList()->table();
+    QCOMPARE(px(events->font()), text);
+    const int rowHeight = events->verticalHeader()->defaultSectionSize();
+    QVERIFY2(rowHeight >= QFontMetrics(events->font()).height(),
+             qPrintable(QString("a row %1 px high for %2 px text").arg(rowHeight).arg(text)));
+    w.eventList()->hide();
+    w.activateWindow();
     // The status line's time and speed read apart: the end of one's text and the start of the
     // next's at least a third of a line's height apart (they ran together, "t = 0.00 spaused").
     QLabel* timeLabel = statusLabel(w, "t = ");

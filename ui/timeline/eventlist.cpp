@@ -2,11 +2,16 @@
 
 #include "eventmarkers.h"
 
+#include <QEvent>
+#include <QFontMetrics>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLocale>
+#include <QScreen>
 #include <QTableWidget>
 #include <QVBoxLayout>
+
+#include <cmath>
 
 namespace gyro::ui {
 
@@ -31,7 +36,21 @@ EventListDialog::EventListDialog(QWidget* parent) : QDialog(parent) {
     connect(m_table, &QTableWidget::cellClicked, this, [this](int row, int) {
         if (row >= 0 && row < static_cast<int>(m_events.size())) emit eventChosen(m_events[static_cast<std::size_t>(row)].t);
     });
+    m_lineAtStart = QFontMetrics(font()).height();
     resize(720, 420);
+}
+
+void EventListDialog::changeEvent(QEvent* event) {
+    QDialog::changeEvent(event);
+    if (event->type() != QEvent::FontChange || m_lineAtStart <= 0) return;
+    const int line = QFontMetrics(font()).height();
+    m_table->verticalHeader()->setDefaultSectionSize(line + line / 3);
+    m_table->resizeColumnToContents(0);  // the time and the kind whole; the detail takes the rest
+    m_table->resizeColumnToContents(1);
+    const double scale = static_cast<double>(line) / m_lineAtStart;
+    QSize size(static_cast<int>(std::lround(720 * scale)), static_cast<int>(std::lround(420 * scale)));
+    if (const QScreen* screen = this->screen()) size = size.boundedTo(screen->availableGeometry().size() * 0.9);
+    resize(size);
 }
 
 void EventListDialog::setEvents(const std::vector<RunEvent>& events) {

@@ -24,7 +24,13 @@ public:
 signals:
     void eventChosen(double t);  // s: the event clicked
 
+protected:
+    // Another text size (presentation, Ctrl + and -): rows as high as their text, the window as
+    // large as it was for the text it had.
+    void changeEvent(QEvent* event) override;
+
 private:
+    int m_lineAtStart = 0;  // px: a line's height in the font the dialog was made with
     QTableWidget* m_table = nullptr;
     QLabel* m_count = nullptr;
     std::vector<RunEvent> m_events;

@@ -4,6 +4,7 @@
 #include "mainwindow.h"
 
 #include "comparison.h"
+#include "presentation.h"
 #include "statusline.h"
 #include "ui/widgets/elidedlabel.h"
 #include "ui/timeline/eventlist.h"
@@ -41,6 +42,7 @@ EventListDialog* MainWindow::eventList() {
     if (m_eventList == nullptr) {
         m_eventList = new EventListDialog(this);
         m_eventList->setEvents(runEvents());
+        m_presentation->adopt(m_eventList);
         connect(m_eventList, &EventListDialog::eventChosen, this, [this](double t) {
             QString error;
             if (!scrubTo(t, &error)) statusBar()->showMessage(error, 10000);

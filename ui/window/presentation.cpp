@@ -241,6 +241,13 @@ void Presentation::setPresenting(bool on) {
     if (!on) restoreControls();
 }
 
+void Presentation::adopt(QWidget* window) {
+    m_scaled.push_back(window);
+    if (m_looks.empty()) return;  // its font is remembered with the others' when first needed
+    m_scaledFonts.push_back(window->font());
+    if (m_presenting || m_zoom != 1) apply();
+}
+
 void Presentation::zoomBy(int steps) { setZoom(m_zoom * std::pow(kZoomStep, steps)); }
 
 void Presentation::setZoom(double zoom) {

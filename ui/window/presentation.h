@@ -37,6 +37,8 @@ public:
                  std::vector<QWidget*> detail);
 
     void addActions(QMenu* view);  // Presentation, Show Controls, text size, the plots to present
+    // A window made later (the Events dialog): its text follows the size too, from now on.
+    void adopt(QWidget* window);
     void setPresenting(bool on);
     bool presenting() const { return m_presenting; }
     void setZoom(double zoom);  // 1: the normal size; clamped to [kMinZoom, kMaxZoom]
