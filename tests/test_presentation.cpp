@@ -368,6 +368,20 @@ void TestPresentation::controlsFitTheirPresentationText() {
     };
     cut = legendsCut();
     QVERIFY2(cut.isEmpty(), qPrintable("beside the panel: " + cut.join("; ")));
+    // Their x tick labels apart: neighbours at least a third of a label's height between them
+    // (they ran together beside the panel, "02.57.510").
+    for (QCustomPlot* p : visiblePlots(w)) {
+        p->replot();
+        const QFontMetrics metrics(p->xAxis->tickLabelFont());
+        const QVector<double> ticks = p->xAxis->tickVector();
+        const QVector<QString> labels = p->xAxis->tickVectorLabels();
+        for (int i = 1; i < ticks.size() && i < labels.size(); ++i) {
+            const double gap = std::abs(p->xAxis->coordToPixel(ticks[i]) - p->xAxis->coordToPixel(ticks[i - 1])) -
+                               0.5 * (metrics.horizontalAdvance(labels[i]) + metrics.horizontalAdvance(labels[i - 1]));
+            QVERIFY2(gap >= metrics.height() / 3.0,
+                     qPrintable(QString("ticks '%1' and '%2' %3 px apart in a plot %4 px wide").arg(labels[i - 1], labels[i]).arg(gap).arg(p->width())));
+        }
+    }
     const auto titleSizes = [&] {
         std::vector<int> sizes;
         for (QCustomPlot* p : visiblePlots(w)) sizes.push_back(px(qobject_cast<QCPTextElement*>(p->plotLayout()->element(0, 0))->font()));

@@ -296,6 +296,14 @@ void Presentation::fitPlotText(QCustomPlot* plot, std::size_t k) {
         if (font != title->font()) title->setFont(font);
     }
     if (k < m_legendFonts.size() && plot->legend->font() != m_legendFonts[k]) plot->legend->setFont(m_legendFonts[k]);
+    // As many ticks along x as labels as wide as "-0.25" fit with a label's width between them
+    // (a narrow plot beside F9's panel ran them together, "02.57.510"), at most what apply() chose.
+    if (k < m_tickCounts.size()) {
+        const int label = QFontMetrics(plot->xAxis->tickLabelFont()).horizontalAdvance(QStringLiteral("-0.25"));
+        const int fit = std::max(2, plot->axisRect()->width() / std::max(1, 2 * label));
+        const int count = std::min(m_tickCounts[k], fit);
+        if (plot->xAxis->ticker()->tickCount() != count) plot->xAxis->ticker()->setTickCount(count);
+    }
     fitLegend(plot, width);
     plot->replot(QCustomPlot::rpQueuedReplot);
 }
@@ -329,7 +337,9 @@ void Presentation::apply() {
             if (m_titleFonts.size() <= k) m_titleFonts.resize(k + 1);
             m_titleFonts[k] = title->font();
         }
-        for (QCPAxis* axis : {plot->xAxis, plot->yAxis}) axis->ticker()->setTickCount(m_presenting ? (four ? 3 : 4) : 5);
+        if (m_tickCounts.size() <= k) m_tickCounts.resize(k + 1);
+        m_tickCounts[k] = m_presenting ? (four ? 3 : 4) : 5;
+        for (QCPAxis* axis : {plot->xAxis, plot->yAxis}) axis->ticker()->setTickCount(m_tickCounts[k]);
         plot->xAxis->setLabelFont(text(look.xLabel));
         plot->yAxis->setLabelFont(text(look.yLabel));
         plot->yAxis2->setLabelFont(text(look.yLabel));
