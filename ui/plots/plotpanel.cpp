@@ -342,7 +342,15 @@ void PlotPanel::setGoalDrawing(const GoalDrawing& d) {
     if (d == m_goalDrawing) return;
     m_goalDrawing = d;
     drawGoal();
-    m_path->replot();
+    // Framed and drawn at once, paused too: the top view's axes take the goal in (a frozen
+    // view's are the user's).
+    if (m_freeze->isChecked()) {
+        m_path->replot();
+        return;
+    }
+    std::vector<bool> due(m_plots.size(), false);
+    due[timePlotSpecs().size()] = true;
+    draw(m_now - windowSeconds(), m_now, due);
 }
 
 void PlotPanel::drawGoal() {
@@ -684,8 +692,9 @@ void PlotPanel::draw(double from, double now, const std::vector<bool>& due) {
     }
     // The two planar traces show the whole history, thinned to a few thousand points.
     const auto fillCurve = [&](QCPCurve* curve, QCustomPlot* plot, std::size_t cx, std::size_t cy, bool equal) {
-        const auto& xs = m_history.values(cx);
-        const auto& ys = m_history.values(cy);
+        static const std::deque<double> none;  // no columns before the first sample
+        const auto& xs = m_history.size() > 0 ? m_history.values(cx) : none;
+        const auto& ys = m_history.size() > 0 ? m_history.values(cy) : none;
         const std::size_t n = xs.size(), stride = std::max<std::size_t>(1, n / 4000);
         QVector<QCPCurveData> data;
         data.reserve(static_cast<int>(n / stride + 1));
@@ -696,13 +705,13 @@ void PlotPanel::draw(double from, double now, const std::vector<bool>& due) {
         }
         if (n > 0 && (n - 1) % stride != 0) data.append(QCPCurveData(static_cast<double>(data.size()), xs[n - 1], ys[n - 1]));
         curve->data()->set(data, true);
-        if (!std::isfinite(x0)) return;
-        if (plot == m_path && m_goalDrawing.shown) {  // the goal and its path in sight too
+        if (plot == m_path && m_goalDrawing.shown) {  // the goal and its path in sight too, before the first sample
             std::vector<Vec3> marks = m_goalDrawing.path;
             marks.push_back(m_goalDrawing.goal);
             for (const Vec3& p : marks)
                 x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x()), y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
         }
+        if (!std::isfinite(x0)) return;
         if (m_reference.size() > 0) {  // the pinned run's trace in sight too
             const auto& rx = m_reference.values(cx);
             const auto& ry = m_reference.values(cy);

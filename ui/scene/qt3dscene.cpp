@@ -31,6 +31,7 @@
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QQuaternion>
+#include <QTimer>
 #include <QVector4D>
 
 #include <algorithm>
@@ -500,8 +501,23 @@ void Qt3DSceneView::buildTranslucentParts(float r, Qt3DExtras::QSphereMesh* sphe
 }
 
 void Qt3DSceneView::setContinuousRendering(bool on) {
+    m_continuous = on;
     m_window->renderSettings()->setRenderPolicy(on ? Qt3DRender::QRenderSettings::Always
                                                    : Qt3DRender::QRenderSettings::OnDemand);
+}
+
+void Qt3DSceneView::drawForAMoment() {
+    if (m_continuous) return;
+    if (!m_backToOnDemand) {
+        m_backToOnDemand = new QTimer(m_container);
+        m_backToOnDemand->setSingleShot(true);
+        m_backToOnDemand->setInterval(300);  // a few frames on software GL
+        QObject::connect(m_backToOnDemand, &QTimer::timeout, m_container, [this] {
+            if (!m_continuous) m_window->renderSettings()->setRenderPolicy(Qt3DRender::QRenderSettings::OnDemand);
+        });
+    }
+    m_window->renderSettings()->setRenderPolicy(Qt3DRender::QRenderSettings::Always);
+    m_backToOnDemand->start();
 }
 
 void Qt3DSceneView::setOptions(const SceneOptions& o) {
@@ -520,6 +536,7 @@ void Qt3DSceneView::setReferencePath(const std::vector<std::pair<double, double>
     if (!path.empty())
         m_reference->append(QVector3D(static_cast<float>(path.back().first), static_cast<float>(path.back().second), 0.0015f));
     m_reference->flush();
+    drawForAMoment();
 }
 
 void Qt3DSceneView::setLineScale(double scale) {
@@ -582,6 +599,7 @@ void Qt3DSceneView::setGoalDrawing(const GoalDrawing& d) {
             m_waypointMarks[i]->flush();
         }
     }
+    drawForAMoment();
 }
 
 std::optional<Vec3> Qt3DSceneView::floorPointAt(const QPointF& pixel) const {

@@ -12,6 +12,8 @@
 #include <optional>
 #include <vector>
 
+class QTimer;
+
 namespace Qt3DCore {
 class QEntity;
 class QTransform;
@@ -84,6 +86,9 @@ private:
     void buildArrowsAndSlipCue(float r);
     void buildTranslucentParts(float r, Qt3DExtras::QSphereMesh* sphere);
     void layOutPaths();  // the paths' width for the view's height and the line scale
+    // Draws every frame for a moment: on demand, Qt3D does not draw a ribbon's new vertices
+    // until something else changes, which a paused run never does.
+    void drawForAMoment();
 
     Qt3DExtras::Qt3DWindow* m_window = nullptr;
     QWidget* m_container = nullptr;
@@ -115,6 +120,8 @@ private:
     long m_frames = 0;
     double m_lineScale = 1;
     bool m_captureBottomUp = false;  // the renderer reads its frames back bottom row first
+    bool m_continuous = false;       // setContinuousRendering
+    QTimer* m_backToOnDemand = nullptr;
 };
 
 }  // namespace gyro::ui
