@@ -102,7 +102,11 @@ void GoalTool::pointer(const FloorPointer& pointer) {
     q.controller = ControllerKind::Goal;
     QString what;
     if (pointer.modifiers & Qt::ShiftModifier) {
-        if (before != ControllerKind::Goal || q.path != PathKind::Waypoints) q.waypoints.points.clear();  // a new path
+        if (before != ControllerKind::Goal || q.path != PathKind::Waypoints) {  // a new path
+            q.waypoints.points.clear();
+            // From the goal held, if there is one: the goal and two clicks make three waypoints.
+            if (before == ControllerKind::Goal && q.path == PathKind::Point) q.waypoints.points.emplace_back(q.goal.x(), q.goal.y(), 0);
+        }
         if (q.waypoints.points.size() >= kMaxListPoints) {
             m_hooks.say(tr("A path has at most %1 waypoints: this one was not added").arg(kMaxListPoints));
             return;

@@ -1,7 +1,8 @@
 // The goal tool: Ctrl+click on the floor (the 3D view, the top view) sets the goal controller's
-// goal, Ctrl+Shift+click appends a waypoint, a waypoint is dragged, Clear Goal clears them. Each
-// is a parameter edit (undoable, a change of the session's timeline, kept on Reset). It draws the
-// goal and path on both views and shows, in a small panel and on the status line, the distance to
+// goal, Ctrl+Shift+click appends a waypoint (the first after a goal held starts the path at that
+// goal), a waypoint is dragged, Clear Goal clears them. Each is a parameter edit (undoable, a
+// change of the session's timeline, kept on Reset). It draws the goal and path on both views, at
+// once whether the run goes or not, and shows, in a small panel and on the status line, the distance to
 // the goal, the cross-track error, the motor torque against tau_max and the offset estimate. Its
 // chooser picks the path the goal controller's reference follows: the goal itself, the
 // waypoints, a circle round the goal or a figure eight through it (an edit like the others).
