@@ -1,6 +1,7 @@
 // The goal tool of the window under a real display (run through xvfb-run): Ctrl+click on the
-// floor of the 3D view sets the goal (the goal controller takes over, undoably), Ctrl+Shift+click
-// on the top view appends waypoints, a waypoint is dragged on both views, Reset keeps the goal, a
+// floor of the 3D view sets the goal (the goal controller takes over, undoably) and is drawn at
+// once on both views while paused, two Ctrl+Shift+clicks after it make a path of three waypoints
+// from that goal, Ctrl+Shift+click on the top view appends waypoints, a waypoint is dragged on both views, Reset keeps the goal, a
 // preset change and Clear Goal clear it, the drawn goal is on the screen's pixels, and a goal set
 // while running is in the session, which the headless replay repeats to the bit. The comparison
 // with the paper's controller pins the command line's baseline run, named in the legends, and
@@ -87,6 +88,7 @@ class TestGoalTool : public QObject {
 
 private slots:
     void goalByCtrlClickInThe3DViewUndoAndScreenPixels();
+    void goalMovedWhilePausedDrawnAtOnceOnBothViews();
     void waypointsOnTheTopViewDragResetPresetAndClear();
     void goalSetWhileRunningReplaysToTheBit();
     void comparisonPinsTheCommandLinesBaselineRun();
@@ -128,13 +130,24 @@ void TestGoalTool::goalByCtrlClickInThe3DViewUndoAndScreenPixels() {
     QTRY_COMPARE(live(w).controller, ControllerKind::Goal);
     QCOMPARE(live(w).goal, p.goal);
 
-    // A waypoint dragged in the 3D view: three waypoints by Ctrl+Shift+click, the second moved.
-    const Vec3 corners[] = {{0.3, 0.0, 0}, {0.3, 0.3, 0}, {0.0, 0.3, 0}};
-    for (const Vec3& c : corners)
+    // The goal and two Ctrl+Shift+clicks: a path of three waypoints, the goal its first.
+    const Vec3 corners[] = {p.goal, {0.3, 0.3, 0}, {0.0, 0.3, 0}};
+    for (const Vec3& c : {corners[1], corners[2]})
         QTest::mouseClick(scene->window(), Qt::LeftButton, Qt::ControlModifier | Qt::ShiftModifier, scene->pixelOf(c).toPoint());
+    QTRY_COMPARE(live(w).path, PathKind::Waypoints);
     QTRY_COMPARE(live(w).waypoints.points.size(), std::size_t(3));
-    QCOMPARE(live(w).path, PathKind::Waypoints);
+    QCOMPARE(live(w).waypoints.points[0], p.goal);
+    QVERIFY((live(w).waypoints.points[2] - corners[2]).norm() < 0.01);
     QTRY_COMPARE(w.goalTool()->drawing().waypoints.size(), std::size_t(3));
+    // The first waypoint's undo takes the path away and gives the goal back.
+    w.undoStack()->undo();
+    w.undoStack()->undo();
+    QTRY_COMPARE(live(w).path, PathKind::Point);
+    QCOMPARE(live(w).goal, p.goal);
+    w.undoStack()->redo();
+    w.undoStack()->redo();
+    QTRY_COMPARE(live(w).waypoints.points.size(), std::size_t(3));
+    // A waypoint dragged in the 3D view: the second moved.
     const Vec3 moved(0.2, 0.35, 0);
     const QPoint from = scene->pixelOf(live(w).waypoints.points[1]).toPoint(), to = scene->pixelOf(moved).toPoint();
     QTest::mousePress(scene->window(), Qt::LeftButton, Qt::NoModifier, from);
@@ -142,6 +155,34 @@ void TestGoalTool::goalByCtrlClickInThe3DViewUndoAndScreenPixels() {
     QTest::mouseRelease(scene->window(), Qt::LeftButton, Qt::NoModifier, to);
     QTRY_VERIFY((live(w).waypoints.points[1] - moved).norm() < 0.01);
     QVERIFY((live(w).waypoints.points[0] - corners[0]).norm() < 0.01);
+}
+
+void TestGoalTool::goalMovedWhilePausedDrawnAtOnceOnBothViews() {
+    // Paused at t = 0 with the goal already drawn (at (1, 0.5) m): a new goal moves the ring on
+    // the screen at once, on the 3D view and on the top view, with no frame of the run after it.
+    MainWindow w(test::presetOptions("case3-goal"));
+    if (!showAndRender(w)) QSKIP("no OpenGL on this display");
+    auto* scene = dynamic_cast<Qt3DSceneView*>(w.scene());
+    QVERIFY(scene);
+    w.action("camera-top")->trigger();
+    QCustomPlot* top = w.plots()->topView();
+    w.plots()->findChild<QScrollArea*>()->ensureWidgetVisible(top);
+    QTest::qWait(300);
+    const Vec3 target(0.25, -0.2, 0);
+    const QPointF at = scene->pixelOf(target);
+    QVERIFY(goalPixelsOnScreen(w.scene()->widget(), at, 30) < 5);
+    QVERIFY(goalPixelsOnScreen(top, plotPixel(top, target.x(), target.y()), 5) < 3);
+    QTest::mouseClick(scene->window(), Qt::LeftButton, Qt::ControlModifier, at.toPoint());
+    QTRY_VERIFY((live(w).goal - target).norm() < 0.01);
+    QVERIFY(!w.lastSnapshot().running);
+    QTRY_VERIFY_WITH_TIMEOUT(goalPixelsOnScreen(w.scene()->widget(), at, 30) > 60, 2000);
+    QTRY_VERIFY_WITH_TIMEOUT(goalPixelsOnScreen(top, plotPixel(top, target.x(), target.y()), 5) >= 3, 2000);
+    QVERIFY2(top->axisRect()->rect().contains(plotPixel(top, target.x(), target.y())),
+             qPrintable(QString("top view x %1 to %2, y %3 to %4 m").arg(top->xAxis->range().lower).arg(top->xAxis->range().upper)
+                            .arg(top->yAxis->range().lower).arg(top->yAxis->range().upper)));
+    qInfo("goal-coloured pixels at the new goal: %d on the 3D view, %d on the top view",
+          goalPixelsOnScreen(w.scene()->widget(), at, 30), goalPixelsOnScreen(top, plotPixel(top, target.x(), target.y()), 5));
+    QCOMPARE(w.lastSnapshot().t, 0.0);
 }
 
 void TestGoalTool::waypointsOnTheTopViewDragResetPresetAndClear() {
