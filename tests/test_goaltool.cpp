@@ -138,7 +138,6 @@ void TestGoalTool::goalByCtrlClickInThe3DViewUndoAndScreenPixels() {
     QTRY_COMPARE(live(w).waypoints.points.size(), std::size_t(3));
     QCOMPARE(live(w).waypoints.points[0], p.goal);
     QVERIFY((live(w).waypoints.points[2] - corners[2]).norm() < 0.01);
-    QTRY_COMPARE(w.goalTool()->drawing().waypoints.size(), std::size_t(3));
     // The first waypoint's undo takes the path away and gives the goal back.
     w.undoStack()->undo();
     w.undoStack()->undo();
@@ -147,6 +146,7 @@ void TestGoalTool::goalByCtrlClickInThe3DViewUndoAndScreenPixels() {
     w.undoStack()->redo();
     w.undoStack()->redo();
     QTRY_COMPARE(live(w).waypoints.points.size(), std::size_t(3));
+    QTRY_VERIFY(w.goalTool()->drawing() == goalDrawing(live(w)));  // the drawing a drag picks from
     // A waypoint dragged in the 3D view: the second moved.
     const Vec3 moved(0.2, 0.35, 0);
     const QPoint from = scene->pixelOf(live(w).waypoints.points[1]).toPoint(), to = scene->pixelOf(moved).toPoint();
