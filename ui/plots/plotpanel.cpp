@@ -342,9 +342,14 @@ void PlotPanel::setGoalDrawing(const GoalDrawing& d) {
     if (d == m_goalDrawing) return;
     m_goalDrawing = d;
     drawGoal();
-    // Framed and drawn at once, paused too: the top view's axes take the goal in (a frozen
-    // view's are the user's).
-    if (m_freeze->isChecked()) {
+    // Framed and drawn at once, paused too: the top view's axes take the goal in where it lies
+    // outside them (a frozen view's are the user's; inside them, the next click's point stays put).
+    std::vector<Vec3> marks = d.path;
+    marks.push_back(d.goal);
+    const bool inSight = std::all_of(marks.begin(), marks.end(), [&](const Vec3& p) {
+        return m_path->xAxis->range().contains(p.x()) && m_path->yAxis->range().contains(p.y());
+    });
+    if (m_freeze->isChecked() || !d.shown || inSight) {
         m_path->replot();
         return;
     }
