@@ -279,10 +279,11 @@ set(GYRO_SLOW_TESTS test_monkey install test_replay contract)
 # share the two cores with the other tests, and three of its functions are left to the Release
 # run: each runs the program for tens of thousands of steps (a sweep of twelve 20,000-step runs
 # interrupted and resumed; 30,000 changes 1e-9 s apart; seven runs until the guard against
-# unbounded runs stops them), which under the sanitizers takes 40-80 times as long as in Release
-# (a row of unboundedRunsStop 0.1 s against 4 s). What they try is tried under the sanitizers on
-# short runs too: the guard by test_simulation, a resumed sweep and a stop by a signal by
-# sweepRefusesAnotherSweepsFolder and signalRemovesPartialFiles.
+# unbounded runs stops them), which under the sanitizers take 7 to 25 times as long as in Release
+# (43, 43 and 36 s against 2.3, 5.9 and 1.5 s, the sanitizer figures on a busy machine). What
+# they try is tried under the sanitizers on short runs too: the guard by test_simulation, a
+# resumed sweep and a stop by a signal by sweepRefusesAnotherSweepsFolder and
+# signalRemovesPartialFiles.
 if(GYRO_ASAN)
   set(GYRO_CLI_RELEASE_ONLY interruptedSweepResumes changesTooCloseTogetherAreNamed unboundedRunsStop)
   list(JOIN GYRO_CLI_RELEASE_ONLY "," leave)
