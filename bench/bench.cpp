@@ -41,9 +41,7 @@ const char* verdict(double value, double target) { return targets.below(value, t
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string exe = GYROSPHERE_EXE;
-    for (int i = 1; i + 1 < argc; ++i)
-        if (std::strcmp(argv[i], "--exe") == 0) exe = argv[i + 1];
+    const std::string exe = programFromArguments(argc, argv, GYROSPHERE_EXE);
     std::printf("gyrosphere benchmark (medians of 7 runs unless said)\n\n");
     const Parameters p3 = presetParameters(*findPreset("case3"));
     const State x = case3State();

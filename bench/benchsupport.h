@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,14 @@ inline double nsPerEvaluation(ContactMode mode, const State& x, const Parameters
 }
 
 // Wall time of one start of the program, to its exit (output to /dev/null); -1 if it failed.
+// The program the benchmark starts: the build's (built), or the one after --exe.
+inline std::string programFromArguments(int argc, char** argv, const char* built) {
+    std::string exe = built;
+    for (int i = 1; i + 1 < argc; ++i)
+        if (std::strcmp(argv[i], "--exe") == 0) exe = argv[i + 1];
+    return exe;
+}
+
 inline double processMs(const std::string& exe, const std::vector<std::string>& args) {
     std::vector<char*> argv{const_cast<char*>(exe.c_str())};
     for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));

@@ -131,9 +131,7 @@ Study monteCarlo(const std::string& exe, const char* controller, const char* job
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string exe = GYROSPHERE_EXE;
-    for (int i = 1; i + 1 < argc; ++i)
-        if (std::strcmp(argv[i], "--exe") == 0) exe = argv[i + 1];
+    const std::string exe = programFromArguments(argc, argv, GYROSPHERE_EXE);
     std::printf("gyrosphere goal benchmark\n\n");
 
     const Hold goal = toTheGoal("goal"), baseline = toTheGoal("baseline");

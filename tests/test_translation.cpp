@@ -32,6 +32,14 @@ using namespace gyro;
 
 namespace {
 
+// The window as a 1366x768 laptop shows it (its frame and panel below the screen's 768), after
+// `frames` frames of the run.
+bool showAtTheLabLaptop(ui::MainWindow& w, int frames) {
+    w.resize(1366, 740);
+    w.show();
+    return QTest::qWaitForWindowExposed(&w) && QTest::qWaitFor([&] { return w.framesHandled() >= frames; }, 10000);
+}
+
 // Every text the window shows: menus and their items, labels, buttons, group titles, combo
 // box items and tooltips, and the plots' titles and axis labels.
 std::set<QString> shownTexts(ui::MainWindow& w) {
@@ -222,10 +230,7 @@ void TestTranslation::theStatusLineFitsTheLabLaptop() {
     // estimate does not apply): no label of the status line runs past its room. A label too
     // long for it shows an ellipsis and keeps its whole text as its tooltip.
     ui::MainWindow w(test::presetOptions("case3"));
-    w.resize(1366, 740);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QVERIFY(QTest::qWaitFor([&] { return w.framesHandled() >= 5; }, 10000));
+    QVERIFY(showAtTheLabLaptop(w, 5));
     QTest::qWait(200);
     QStringList cut;
     for (QLabel* l : w.statusBar()->findChildren<QLabel*>()) {
@@ -249,10 +254,7 @@ void TestTranslation::everyParameterRowIsWholeAtTheLabLaptop() {
     // height than it is given and no word wider than that width; again after a larger text
     // size (Ctrl +), which changes the rows' fonts and not their widths.
     ui::MainWindow w(test::presetOptions("case3"));
-    w.resize(1366, 740);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QVERIFY(QTest::qWaitFor([&] { return w.framesHandled() >= 3; }, 10000));
+    QVERIFY(showAtTheLabLaptop(w, 3));
     auto* scroll = w.findChild<QDockWidget*>("controls")->findChild<QScrollArea*>();
     QVERIFY(scroll && scroll->widget());
     const auto cutRows = [&] {

@@ -1,6 +1,7 @@
 """Controllers written in Python: sampled at a fixed rate with the torque held, stopping the run
 on an exception; the paper's controller 2 in Python against the built-in continuous one."""
 import os
+import runpy
 import signal
 import threading
 import time
@@ -15,22 +16,19 @@ CASE2 = gyrosphere.preset("case2")
 DURATION = 8.0  # s: past t_d = 5 s, where omega_10d steps to zero
 
 
-def controller2(p):
-    """core/control/feedback.cpp's law: tau2 = K1 C2^T (w10 - w_d) - K2 [C2^T w20]_(x, y, 0)."""
-    K1, K2, w_d, t_d = p["K1"], p["K2"], np.array(p["w_d"]), p["t_d"]
+# core/control/feedback.cpp's law in Python, tau2 = K1 C2^T (w10 - w_d) - K2 [C2^T w20]_(x, y, 0):
+# the example script's, whose gains and set-point are written in it as Case 2's.
+CONTROLLER2 = runpy.run_path(os.path.join(os.path.dirname(__file__), "..", "..", "examples", "controller2.py"))
 
-    def law(t, obs):
-        C2 = obs["case_frame"]
-        desired = w_d if t < t_d else np.zeros(3)
-        case_rate = C2.T @ obs["case_rate"]
-        case_rate[2] = 0
-        return K1 * (C2.T @ (obs["shell_rate"] - desired)) - K2 * case_rate
-    return law
+
+def test_the_example_law_has_case_2s_gains_and_set_point():
+    assert (CONTROLLER2["K1"], CONTROLLER2["K2"], CONTROLLER2["T_D"]) == (CASE2["K1"], CASE2["K2"], CASE2["t_d"])
+    assert list(CONTROLLER2["W_D"]) == list(CASE2["w_d"])
 
 
 def sampled_run(rate):
     sim = gyrosphere.Simulation(CASE2)
-    sim.set_controller(controller2(CASE2), rate=rate)
+    sim.set_controller(CONTROLLER2["control"], rate=rate)
     return sim.run(DURATION)
 
 
@@ -99,7 +97,7 @@ def test_giving_the_motor_back_starts_the_run_again_with_the_set_in_force():
     sim = gyrosphere.Simulation(CASE2)
     sim.run(0.3)
     sim.set("K1", 2.0)
-    sim.set_controller(controller2(CASE2), rate=500)
+    sim.set_controller(CONTROLLER2["control"], rate=500)
     sim.run(0.2)
     sim.set_controller(None)
     assert sim.time == 0

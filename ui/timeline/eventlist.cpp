@@ -15,6 +15,12 @@
 
 namespace gyro::ui {
 
+namespace {
+
+const QSize kEventListSize(720, 420);  // px: the window at the font it is made with
+
+}  // namespace
+
 EventListDialog::EventListDialog(QWidget* parent) : QDialog(parent) {
     setWindowTitle(tr("Events of the run"));
     setObjectName("event-list");
@@ -37,7 +43,7 @@ EventListDialog::EventListDialog(QWidget* parent) : QDialog(parent) {
         if (row >= 0 && row < static_cast<int>(m_events.size())) emit eventChosen(m_events[static_cast<std::size_t>(row)].t);
     });
     m_lineAtStart = QFontMetrics(font()).height();
-    resize(720, 420);
+    resize(kEventListSize);
 }
 
 void EventListDialog::changeEvent(QEvent* event) {
@@ -48,7 +54,7 @@ void EventListDialog::changeEvent(QEvent* event) {
     m_table->resizeColumnToContents(0);  // the time and the kind whole; the detail takes the rest
     m_table->resizeColumnToContents(1);
     const double scale = static_cast<double>(line) / m_lineAtStart;
-    QSize size(static_cast<int>(std::lround(720 * scale)), static_cast<int>(std::lround(420 * scale)));
+    QSize size(static_cast<int>(std::lround(kEventListSize.width() * scale)), static_cast<int>(std::lround(kEventListSize.height() * scale)));
     if (const QScreen* screen = this->screen()) size = size.boundedTo(screen->availableGeometry().size() * 0.9);
     resize(size);
 }
