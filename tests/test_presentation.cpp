@@ -8,6 +8,7 @@
 #include "ui/window/mainwindow.h"
 #include "ui/plots/plotpanel.h"
 #include "ui/window/presentation.h"
+#include "ui/widgets/elidedlabel.h"
 #include "ui/widgets/scenekey.h"
 #include "windowsupport.h"
 
@@ -65,6 +66,16 @@ std::vector<QCustomPlot*> visiblePlots(MainWindow& w) {
 
 int px(const QFont& f) { return QFontInfo(f).pixelSize(); }
 
+// F11 pressed in the active window: true once it fills the 1920x1080 screen and has laid out.
+bool presentByF11(MainWindow& w) {
+    w.activateWindow();
+    if (!QTest::qWaitForWindowActive(&w)) return false;
+    QTest::keyClick(&w, Qt::Key_F11);
+    if (!QTest::qWaitFor([&] { return w.geometry().size() == QSize(1920, 1080); }, 5000)) return false;
+    QTest::qWait(500);
+    return true;
+}
+
 }  // namespace
 
 class TestPresentation : public QObject {
@@ -75,6 +86,7 @@ private slots:
     void ctrlPlusAndMinusScaleTheNormalWindow();
     void everythingTheHallSeesIsScaledTogether();
     void controlsFitTheirPresentationText();
+    void theStatusLineKeepsTheLessonsNumbers();
 };
 
 void TestPresentation::presentationIsReadableFromTheBack() {
@@ -203,11 +215,7 @@ void TestPresentation::everythingTheHallSeesIsScaledTogether() {
     QVERIFY(muBox);
     QVERIFY(px(w.menuBar()->font()) < 24 && px(muBox->font()) < 24);
 
-    w.activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(&w));
-    QTest::keyClick(&w, Qt::Key_F11);
-    QTRY_COMPARE(w.geometry().size(), QSize(1920, 1080));
-    QTest::qWait(500);
+    QVERIFY(presentByF11(w));
     // The menus, the plots' bar and F9's controls at the projector's size, as the plots are.
     const int text = w.presentation()->textPixels();
     QCOMPARE(text, 30);
@@ -413,6 +421,52 @@ void TestPresentation::controlsFitTheirPresentationText() {
     QTRY_VERIFY2(std::abs(controls->width() - normalWidth) <= 2,
                  qPrintable(QString("the panel %1 px wide after presentation, %2 px before").arg(controls->width()).arg(normalWidth)));
     QVERIFY(px(refusal->font()) < 24);
+}
+
+
+void TestPresentation::theStatusLineKeepsTheLessonsNumbers() {
+    // Presenting Case 1 at its end at 1920x1080: the nutation period (theory and measured) and
+    // the precession are on the status line whole, at the projector's text (they had been hidden
+    // and cut to "precession..."). The end's long note gives way instead, cut with an ellipsis
+    // and whole in its tooltip; no label runs past its room or off the bar.
+    MainWindow w(test::presetOptions("case1"));
+    w.resize(1600, 980);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.simulation()->post([worker = w.worker()] { worker->setRunLength(2.0, "Case 1"); });
+    w.setSpeedIndex(9);
+    w.play();
+    QTRY_VERIFY_WITH_TIMEOUT(statusLabel(w, "end of"), 30000);
+    QVERIFY(presentByF11(w));
+    const int text = w.presentation()->textPixels();
+    const auto whole = [&](QLabel* l) { return l && l->isVisible() && l->width() >= l->sizeHint().width(); };
+    QLabel* nutation = statusLabel(w, "nutation period: theory ");
+    QLabel* precession = statusLabel(w, "precession ");
+    QVERIFY2(whole(nutation), nutation ? qPrintable(QString("'%1' %2 of %3 px").arg(nutation->text()).arg(nutation->width()).arg(nutation->sizeHint().width())) : "no nutation line");
+    QVERIFY2(whole(precession), precession ? qPrintable(QString("'%1' %2 of %3 px").arg(precession->text()).arg(precession->width()).arg(precession->sizeHint().width())) : "no precession line");
+    QVERIFY(nutation->text().contains("measured 0."));
+    QCOMPARE(px(nutation->font()), text);
+    QLabel* end = statusLabel(w, "end of Case 1");
+    QVERIFY(end && dynamic_cast<ElidedLabel*>(end));
+    // Cut, it says where the run is whole ("end of Case 1 (2 s)..."), not half of how to go on.
+    const QString endShown = dynamic_cast<ElidedLabel*>(end)->shownText();
+    QVERIFY2(end->width() >= end->sizeHint().width() || endShown == QString::fromUtf8("end of Case 1 (2 s)…"),
+             qPrintable(endShown));
+    const int bar = w.statusBar()->width();
+    QStringList cut;
+    for (QLabel* l : w.statusBar()->findChildren<QLabel*>()) {
+        if (!l->isVisible() || l->text().isEmpty()) continue;
+        const QRect at(l->mapTo(w.statusBar(), QPoint(0, 0)), l->size());
+        const bool elides = dynamic_cast<ElidedLabel*>(l) != nullptr && l->toolTip() == l->text();
+        if (at.right() >= bar || (l->width() < l->sizeHint().width() && !elides))
+            cut << QString("'%1' %2 of %3 px at x = %4").arg(l->text()).arg(l->width()).arg(l->sizeHint().width()).arg(at.x());
+    }
+    QVERIFY2(cut.isEmpty(), qPrintable(cut.join("; ")));
+    qInfo("presenting: '%s' %d of %d px, shown '%s'; '%s' whole", qPrintable(end->text()), end->width(), end->sizeHint().width(), qPrintable(endShown),
+          qPrintable(precession->text()));
+    QTest::keyClick(&w, Qt::Key_Escape);
+    QTRY_VERIFY(!w.presentation()->presenting());
+    QVERIFY(statusLabel(w, "H change since start"));
 }
 
 QTEST_MAIN(TestPresentation)

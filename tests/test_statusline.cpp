@@ -251,13 +251,16 @@ void TestStatusLine::statusLineWholeAt1600x1000() {
     QVERIFY2(drawing->shownLines().size() == 2, qPrintable(lines));
     if (messageWhole) QVERIFY2(drawing->shownLines().join(QLatin1Char(' ')) == message, qPrintable(lines));
     QCOMPARE(w.statusBar()->toolTip(), message);
-    // Every label of the status line whole, and on the bar.
+    // Every label of the status line whole, and on the bar. At the end, the speed's long note
+    // ("end of Case 2 (1 s): Continue Past the End (Ctrl+Space) goes on") gives way to the
+    // message while it shows: cut with an ellipsis, whole in its tooltip.
     const int bar = w.statusBar()->width();
     for (QLabel* label : w.statusBar()->findChildren<QLabel*>()) {
         if (!label->isVisible()) continue;
         const QRect at(label->mapTo(w.statusBar(), QPoint(0, 0)), label->size());
         const QString text = label->text();
-        QVERIFY2(label->width() >= label->sizeHint().width() && at.right() < bar,
+        const bool givesWay = atTheEnd && label->objectName() == "statusSpeed" && label->toolTip() == text;
+        QVERIFY2((givesWay || label->width() >= label->sizeHint().width()) && at.right() < bar,
                  qPrintable(QString("'%1' has %2 of its %3 px, from x = %4 in a bar %5 px wide")
                                 .arg(text).arg(label->width()).arg(label->sizeHint().width()).arg(at.x()).arg(bar)));
     }

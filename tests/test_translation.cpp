@@ -5,7 +5,9 @@
 
 #include "ui/simulation/simulationworker.h"
 #include "ui/window/presentation.h"
+#include "ui/widgets/elidedlabel.h"
 #include "ui/widgets/parameterpanel.h"
+#include "ui/widgets/statusmessage.h"
 #include "ui/widgets/translation.h"
 
 #include <QDoubleSpinBox>
@@ -228,24 +230,41 @@ void TestTranslation::theEndNoteNamesTheCaseInGerman() {
 void TestTranslation::theStatusLineFitsTheLabLaptop() {
     // A 1366x768 laptop in German, Case 3 (the longest precession line: both reasons the
     // estimate does not apply): no label of the status line runs past its room. A label too
-    // long for it shows an ellipsis and keeps its whole text as its tooltip.
+    // long for it shows an ellipsis and keeps its whole text as its tooltip. A message (pinning
+    // the run) keeps room for its words: the read-outs had left it 40 px ("Angehef…").
     ui::MainWindow w(test::presetOptions("case3"));
     QVERIFY(showAtTheLabLaptop(w, 5));
+    const auto cutLabels = [&] {
+        QStringList cut;
+        for (QLabel* l : w.statusBar()->findChildren<QLabel*>()) {
+            if (!l->isVisible() || l->text().isEmpty()) continue;
+            const QString plain = QTextDocumentFragment::fromHtml(l->text()).toPlainText();
+            const int needs = l->fontMetrics().horizontalAdvance(plain);
+            const QRect at(l->mapTo(&w, QPoint(0, 0)), l->size());
+            const bool elides = dynamic_cast<ui::ElidedLabel*>(l) != nullptr;
+            if (at.right() > w.width()) cut << QString("'%1' ends at %2 of %3 px").arg(plain).arg(at.right()).arg(w.width());
+            else if (needs > l->contentsRect().width() && !(elides && l->toolTip() == l->text()))
+                cut << QString("'%1' needs %2 px, has %3").arg(plain).arg(needs).arg(l->contentsRect().width());
+        }
+        return cut;
+    };
     QTest::qWait(200);
-    QStringList cut;
-    for (QLabel* l : w.statusBar()->findChildren<QLabel*>()) {
-        if (!l->isVisible() || l->text().isEmpty()) continue;
-        const QString plain = QTextDocumentFragment::fromHtml(l->text()).toPlainText();
-        const int needs = l->fontMetrics().horizontalAdvance(plain);
-        const QRect at(l->mapTo(&w, QPoint(0, 0)), l->size());
-        const bool elides = l->objectName() == "statusPrecession";
-        if (at.right() > w.width()) cut << QString("'%1' ends at %2 of %3 px").arg(plain).arg(at.right()).arg(w.width());
-        else if (needs > l->contentsRect().width() && !(elides && l->toolTip() == l->text()))
-            cut << QString("'%1' needs %2 px, has %3").arg(plain).arg(needs).arg(l->contentsRect().width());
-    }
+    QStringList cut = cutLabels();
     QVERIFY2(cut.isEmpty(), qPrintable(cut.join("; ")));
     auto* precession = w.statusBar()->findChild<QLabel*>("statusPrecession");
     QVERIFY(precession && precession->text().startsWith(QString::fromUtf8("Präzession")));
+    w.pinReference();
+    const QString message = w.statusBar()->currentMessage();
+    QVERIFY2(message.startsWith("Angeheftet"), qPrintable(message));
+    QTest::qWait(200);
+    auto* drawing = w.statusBar()->findChild<ui::StatusMessageDrawing*>();
+    QVERIFY(drawing);
+    const QString shown = drawing->shownLines().join(' ').remove(QChar(0x2026));
+    QVERIFY2(shown.size() >= 40, qPrintable(QString("%1 of the message's %2 characters shown: %3")
+                                                 .arg(shown.size()).arg(message.size()).arg(drawing->shownLines().join(" | "))));
+    cut = cutLabels();
+    QVERIFY2(cut.isEmpty(), qPrintable("with the message: " + cut.join("; ")));
+    qInfo("the message: %s", qPrintable(drawing->shownLines().join(" | ")));
 }
 
 void TestTranslation::everyParameterRowIsWholeAtTheLabLaptop() {

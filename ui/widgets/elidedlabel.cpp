@@ -8,19 +8,29 @@ ElidedLabel::ElidedLabel(QWidget* parent) : QLabel(parent) {
     setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
 }
 
-void ElidedLabel::setFullText(const QString& text) {
+void ElidedLabel::setFullText(const QString& text, const QString& brief) {
+    if (brief != m_brief) {
+        m_brief = brief;
+        update();
+    }
+    if (text == this->text()) return;  // set each frame: no layout or tooltip change for the same words
     setText(text);
     setToolTip(text);
 }
 
 QSize ElidedLabel::minimumSizeHint() const { return {0, QLabel::minimumSizeHint().height()}; }
 
+QString ElidedLabel::shownText() const {
+    const int width = contentsRect().width();
+    const QFontMetrics metrics = fontMetrics();
+    if (metrics.horizontalAdvance(text()) <= width || m_brief.isEmpty()) return metrics.elidedText(text(), Qt::ElideRight, width);
+    return metrics.elidedText(m_brief + QChar(0x2026), Qt::ElideRight, width);
+}
+
 void ElidedLabel::paintEvent(QPaintEvent*) {
     QPainter painter(this);
-    const QRect area = contentsRect();
     painter.setPen(palette().color(foregroundRole()));
-    painter.drawText(area, Qt::AlignLeft | Qt::AlignVCenter,
-                     fontMetrics().elidedText(text(), Qt::ElideRight, area.width()));
+    painter.drawText(contentsRect(), Qt::AlignLeft | Qt::AlignVCenter, shownText());
 }
 
 }  // namespace gyro::ui
