@@ -3,6 +3,7 @@
 // run's), consecutive frames differ while the sphere rolls, the 3D view's pixels are in them, and
 // each frame is the exact state at its time: the last frame equals a fresh picture of the state
 // the recording stopped at. Bad options exit 2, a full disk 4, and no part file is left behind.
+#include "ui/timeline/timeline.h"
 #include "ui/window/framegrabber.h"
 #include "ui/window/mainwindow.h"
 #include "ui/plots/plotpanel.h"
@@ -26,6 +27,7 @@
 #include <QProcess>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QSplitter>
 #include <QScrollBar>
 #include <QTemporaryDir>
 #include <QTimer>
@@ -367,7 +369,7 @@ void TestVideo::recordedLayoutRule() {
         QVERIFY(l.textPixels >= 0.02 * h && l.textPixels >= 10);
         QVERIFY(l.columns * l.rows >= kWindowPlots);
         QVERIFY((w - kSplitterHandle - l.sceneWidth) / l.columns >= kPlotWidthInText * l.textPixels);
-        QVERIFY((h - kPlotBarHeight) / l.rows >= kPlotHeightInText * l.textPixels);
+        QVERIFY((h - plotBarHeight(l.textPixels)) / l.rows >= kPlotHeightInText * l.textPixels);
         QVERIFY(l.sceneWidth >= 320 && l.sceneWidth >= 0.25 * w);
     }
     const RecordedLayout hd = recordedLayout(1280, 720, kWindowPlots);
@@ -432,6 +434,9 @@ void TestVideo::recordedLayoutHoldsEveryPlot() {
     WriteError error;
     auto* controls = w.findChild<QDockWidget*>("controls");
     const int controlsWidth = controls->width();
+    auto* split = qobject_cast<QSplitter*>(area);
+    QVERIFY(split);
+    const QList<int> splitBefore = split->sizes();
     QVERIFY2(w.startRecording(s, &error),
              qPrintable(QString("%1x%2 area: %3").arg(area->width()).arg(area->height()).arg(error.message.c_str())));
     if (asOnScreen) frame = QSize(area->width() & ~1, area->height() & ~1);  // the area, as recorded
@@ -470,14 +475,37 @@ void TestVideo::recordedLayoutHoldsEveryPlot() {
         }
         QVERIFY2(plot->axisRect()->height() >= 2 * title->font().pixelSize(),
                  qPrintable(QString("'%1' has %2 px for its data").arg(title->text()).arg(plot->axisRect()->height())));
-        for (const QFont& f : {title->font(), plot->xAxis->tickLabelFont(), plot->yAxis->tickLabelFont(),
-                               plot->xAxis->labelFont(), plot->yAxis->labelFont(), plot->legend->font()}) {
+        // The tick labels up each side apart (the friction use's eleven ran into one another).
+        for (QCPAxis* axis : {plot->yAxis, plot->yAxis2}) {
+            if (!axis->visible()) continue;
+            int ticks = 0;
+            for (double v : axis->tickVector()) ticks += axis->range().contains(v);
+            const int needs = (ticks - 1) * QFontMetrics(axis->tickLabelFont()).height();
+            QVERIFY2(needs <= plot->axisRect()->height(),
+                     qPrintable(QString("'%1': %2 tick labels %3 px apart in all up a side %4 px high").arg(title->text()).arg(ticks).arg(needs).arg(plot->axisRect()->height())));
+        }
+        std::vector<QFont> fonts{title->font(), plot->xAxis->tickLabelFont(), plot->yAxis->tickLabelFont(),
+                                 plot->xAxis->labelFont(), plot->yAxis->labelFont(), plot->legend->font()};
+        if (plot->yAxis2->visible()) fonts.insert(fonts.end(), {plot->yAxis2->tickLabelFont(), plot->yAxis2->labelFont()});
+        for (const QFont& f : fonts) {
             const double px = (f.pixelSize() > 0 ? f.pixelSize() : f.pointSizeF() * plot->logicalDpiY() / 72.0) * scale;
-            QVERIFY2(px >= least - 1e-9, qPrintable(QString("'%1': text %2 px in the frame, under %3 px")
-                                                        .arg(title->text()).arg(px).arg(least)));
+            QVERIFY2(px >= least - 1e-9, qPrintable(QString("'%1': text %2 px in the frame, under %3 px (%4 px in an area %5x%6)")
+                                                        .arg(title->text()).arg(px).arg(least).arg(px / scale).arg(area->width()).arg(area->height())));
         }
     }
     QCOMPARE(shown, static_cast<int>(w.plots()->plots().size()));
+    // The recording's progress on the status line before the run's read-outs, every label on the bar.
+    auto* progress = w.statusBar()->findChild<QLabel*>("recording");
+    auto* time = w.statusBar()->findChild<QLabel*>("statusTime");
+    QVERIFY(progress && time && progress->isVisible());
+    QVERIFY2(progress->x() + progress->width() <= time->x(), qPrintable(QString("progress at %1, time at %2").arg(progress->x()).arg(time->x())));
+    for (QLabel* l : w.statusBar()->findChildren<QLabel*>())
+        QVERIFY2(!l->isVisible() || l->mapTo(w.statusBar(), QPoint(l->width(), 0)).x() <= w.statusBar()->width(), qPrintable(l->text()));
+    // The bar above the plots, the timeline and the 3D view's key too (they were 10 px at 1080).
+    for (QWidget* around : {w.plots()->toolbar(), static_cast<QWidget*>(w.timeline())}) {
+        const double px = QFontInfo(around->font()).pixelSize() * scale;
+        QVERIFY2(px >= least - 1e-9, qPrintable(QString("%1: text %2 px in the frame, under %3 px").arg(around->metaObject()->className()).arg(px).arg(least)));
+    }
     qInfo("%dx%d area for a %dx%d frame: %d plots in %d columns, text %d px in the area, %.1f px in the frame",
           area->width(), area->height(), frame.width(), frame.height(), shown, w.plots()->columns(),
           w.plots()->plots()[0]->xAxis->tickLabelFont().pixelSize(),
@@ -493,10 +521,25 @@ void TestVideo::recordedLayoutHoldsEveryPlot() {
     connect(&w, &MainWindow::recordingFinished, this, [&] { finished = true; });
     w.play();
     QTRY_VERIFY_WITH_TIMEOUT(finished, 60000);
-    QCOMPARE(QImage(QDir(s.path).filePath("frame-00000.png")).size(), frame);
+    const QImage first(QDir(s.path).filePath("frame-00000.png"));
+    QCOMPARE(first.size(), frame);
+    // The frame filled: no dark border along any edge (the area had been scaled into it with
+    // its own shape, 142 px of border each side at 1920x1080 beside the controls panel).
+    const auto border = [&](int x0, int y0, int dx, int dy, int n) {
+        int dark = 0;
+        for (int i = 0; i < n; ++i) dark += qGray(first.pixel(x0 + i * dx, y0 + i * dy)) < 48;
+        return static_cast<double>(dark) / n;
+    };
+    for (const auto& [edge, share] : std::vector<std::pair<const char*, double>>{
+             {"left", border(0, 0, 0, 1, first.height())}, {"right", border(first.width() - 1, 0, 0, 1, first.height())},
+             {"top", border(0, 0, 1, 0, first.width())}, {"bottom", border(0, first.height() - 1, 1, 0, first.width())}})
+        QVERIFY2(share < 0.05, qPrintable(QString("the %1 edge %2 % dark").arg(edge).arg(100 * share, 0, 'f', 1)));
     QCOMPARE(w.plots()->plots()[0]->xAxis->tickLabelFont(), before);  // the window's own look again
     QVERIFY(controls->isVisible());  // and its controls, as wide as before
     QTRY_VERIFY2(std::abs(controls->width() - controlsWidth) <= 2, qPrintable(QString("%1 px, %2 before").arg(controls->width()).arg(controlsWidth)));
+    // The 3D view and the plots side by side as before (the frame's shape had kept the 3D view wider).
+    QTRY_VERIFY2(split->sizes().size() == 2 && std::abs(split->sizes()[0] - splitBefore[0]) <= 2 && std::abs(split->sizes()[1] - splitBefore[1]) <= 2,
+                 qPrintable(QString("%1 + %2 px, %3 + %4 before").arg(split->sizes().value(0)).arg(split->sizes().value(1)).arg(splitBefore[0]).arg(splitBefore[1])));
 }
 
 // File > Record Video: the 3D view with the plots at 640x360 is refused in the dialog, which

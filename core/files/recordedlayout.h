@@ -23,6 +23,8 @@ inline constexpr double kPlotHeightInText = 10.5;
 // Fixed parts, px: the bar over the plots (time window, freeze), the splitter's handle, and the
 // 3D view's narrowest (its own minimum, and a quarter of the width so that it stays a view).
 inline constexpr int kPlotBarHeight = 34;
+// The bar's height with its text at the plots' size (recorded, it takes their text).
+inline int plotBarHeight(int textPixels) { return std::max(kPlotBarHeight, 2 * textPixels); }
 inline constexpr int kSplitterHandle = 6;
 inline constexpr int kSceneMinimumWidth = 320;
 inline constexpr double kSceneMinimumShare = 0.25;
@@ -59,7 +61,7 @@ inline RecordedLayout recordedLayout(int width, int height, int textPixels, int 
         if (sceneMost < sceneLeast) continue;
         const int scene = std::clamp(static_cast<int>(std::lround(kScenePreferredShare * width)), sceneLeast, sceneMost);
         const double cellWidth = static_cast<double>(width - kSplitterHandle - scene) / columns;
-        const double cellHeight = static_cast<double>(height - kPlotBarHeight) / rows;
+        const double cellHeight = static_cast<double>(height - plotBarHeight(textPixels)) / rows;
         if (cellHeight < needHeight) continue;
         const double room = std::min(cellWidth / needWidth, cellHeight / needHeight);
         if (room > bestRoom) {

@@ -243,7 +243,11 @@ bool VideoEncoder::addFrame(const QImage& image) {
         frame = image.copy(QRect(QPoint(0, 0), m_size)).convertToFormat(QImage::Format_RGB888);
     } else {
         frame.fill(kBorder);
-        const QImage scaled = image.scaled(m_size, Qt::KeepAspectRatio, Qt::SmoothTransformation);
+        // An area of the frame's shape but for its whole pixels (a 3d+plots recording's) fills
+        // the frame: no border a pixel wide.
+        const double shape = (static_cast<double>(image.width()) / image.height()) / (static_cast<double>(m_size.width()) / m_size.height());
+        const QImage scaled = image.scaled(m_size, std::abs(shape - 1) < 0.01 ? Qt::IgnoreAspectRatio : Qt::KeepAspectRatio,
+                                           Qt::SmoothTransformation);
         QPainter painter(&frame);
         painter.drawImage((m_size.width() - scaled.width()) / 2, (m_size.height() - scaled.height()) / 2, scaled);
     }

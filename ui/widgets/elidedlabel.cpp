@@ -18,7 +18,12 @@ void ElidedLabel::setFullText(const QString& text, const QString& brief) {
     setToolTip(text);
 }
 
-QSize ElidedLabel::minimumSizeHint() const { return {0, QLabel::minimumSizeHint().height()}; }
+QSize ElidedLabel::minimumSizeHint() const { return {0, sizeHint().height()}; }
+
+QSize ElidedLabel::sizeHint() const {
+    const QMargins m = contentsMargins();
+    return QLabel::sizeHint().expandedTo({0, fontMetrics().height() + m.top() + m.bottom()});
+}
 
 QString ElidedLabel::shownText() const {
     const int width = contentsRect().width();

@@ -13,6 +13,7 @@ public:
     void setFullText(const QString& text, const QString& brief = {});
     QString shownText() const;  // what is drawn at the label's width
     QSize minimumSizeHint() const override;
+    QSize sizeHint() const override;  // a line high even before it has text (the status line keeps its height)
 
 protected:
     void paintEvent(QPaintEvent* event) override;

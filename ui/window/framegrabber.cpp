@@ -4,6 +4,8 @@
 
 #include "mainwindow.h"
 #include "ui/plots/plotpanel.h"
+#include "ui/timeline/timeline.h"
+#include "ui/widgets/scenekey.h"
 
 #include <qcustomplot.h>
 
@@ -54,15 +56,17 @@ bool FrameGrabber::start(WriteError* error) {
             m_controlsSetAside = true;
             controls->hide();
             QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
-            layout = layoutFor(m_window, m_settings);
-            if (!layout.fits()) giveBackControls();
         }
+        if (layout.fits()) layout = shapeArea();
         if (!layout.fits()) {
+            giveBackArea();
+            giveBackControls();
             error->message = layoutRefusal(m_window, m_settings).toStdString();
             error->machine = false;
             return false;
         }
         if (!m_encoder.open(m_settings, m_window->centralWidget()->size(), error)) {
+            giveBackArea();
             giveBackControls();
             return false;
         }
@@ -137,6 +141,7 @@ void FrameGrabber::onShown(const Snapshot& s) {
 void FrameGrabber::capture() {
     m_capturing = true;
     m_requested = false;
+    if (m_layout.textPixels > 0) fitPlots();
     QPointer<FrameGrabber> self(this);
     m_window->scene()->captureFrame([self](const QImage& scene) {
         if (!self || !self->m_active) return;
@@ -183,6 +188,63 @@ int FrameGrabber::shownPlots(MainWindow* window) {
 QDockWidget* FrameGrabber::besideControls(MainWindow* window) {
     auto* dock = window->findChild<QDockWidget*>("controls");
     return dock && dock->isVisible() && !dock->isFloating() ? dock : nullptr;
+}
+
+RecordedLayout FrameGrabber::shapeArea() {
+    QWidget* area = m_window->centralWidget();
+    auto* split = qobject_cast<QSplitter*>(area);
+    if (!m_settings.size.isValid() || !split || split->count() != 2) return layoutFor(m_window, m_settings);
+    const QSize room = area->size();
+    const QSize shaped = m_settings.size.scaled(room, Qt::KeepAspectRatio);
+    const RecordedLayout layout = layoutIn(shaped, m_settings, shownPlots(m_window));
+    if (shaped == room || !layout.fits()) return layoutFor(m_window, m_settings);
+    // A splitter takes its largest size from its two sides (QSplitter sets its own maximum).
+    m_shaped = true;
+    m_splitSizes = split->sizes();  // the window's own, put back at the end
+    for (int i = 0; i < 2; ++i) m_sideMaximum[i] = split->widget(i)->maximumSize();
+    split->widget(0)->setMaximumSize(layout.sceneWidth, shaped.height());
+    split->widget(1)->setMaximumSize(shaped.width() - layout.sceneWidth - split->handleWidth(), shaped.height());
+    QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+    return layoutFor(m_window, m_settings);  // of the area as it is now
+}
+
+void FrameGrabber::giveBackArea() {
+    if (!m_shaped) return;
+    m_shaped = false;
+    if (auto* split = qobject_cast<QSplitter*>(m_window->centralWidget()); split && split->count() == 2)
+        for (int i = 0; i < 2; ++i) split->widget(i)->setMaximumSize(m_sideMaximum[i]);
+}
+
+namespace {
+
+// The tick labels up an axis apart: a label's height from one to the next at least.
+bool ticksApart(const QCPAxis* axis, const QCustomPlot* plot) {
+    int ticks = 0;
+    for (double v : axis->tickVector()) ticks += axis->range().contains(v);
+    return (ticks - 1) * QFontMetrics(axis->tickLabelFont()).height() <= plot->axisRect()->height();
+}
+
+}  // namespace
+
+void FrameGrabber::fitPlots() {
+    const auto& plots = m_window->plots()->plots();
+    m_fittedSizes.resize(plots.size());
+    for (std::size_t k = 0; k < plots.size(); ++k) {
+        QCustomPlot* plot = plots[k];
+        if (!plot->isVisible()) continue;
+        if (plot->size() != m_fittedSizes[k]) {
+            m_fittedSizes[k] = plot->size();
+            fitLegend(plot, plot->width() - 8);
+            plot->replot(QCustomPlot::rpImmediateRefresh);
+        }
+        // Fewer ticks up a side too low for them (the friction use's 0, 0.25, ... 1 ran
+        // together), looked at each frame: the plots' ranges move as the run goes on.
+        for (QCPAxis* axis : {plot->yAxis, plot->yAxis2})
+            for (int count = axis->ticker()->tickCount(); axis->visible() && count > 1 && !ticksApart(axis, plot); --count) {
+                axis->ticker()->setTickCount(count - 1);
+                plot->replot(QCustomPlot::rpImmediateRefresh);
+            }
+    }
 }
 
 void FrameGrabber::giveBackControls() {
@@ -247,6 +309,7 @@ QString FrameGrabber::layoutRefusal(MainWindow* window, const VideoSettings& set
 
 void FrameGrabber::applyLayout(const RecordedLayout& layout) {
     m_layout = layout;
+    m_window->presentation()->holdPlotText(true);
     PlotPanel* panel = m_window->plots();
     auto* split = qobject_cast<QSplitter*>(m_window->centralWidget());
     auto* scroll = panel->findChild<QScrollArea*>();
@@ -259,9 +322,12 @@ void FrameGrabber::applyLayout(const RecordedLayout& layout) {
         look.xTicks = plot->xAxis->tickLabelFont();
         look.yTicks = plot->yAxis->tickLabelFont();
         look.legend = plot->legend->font();
+        look.y2Label = plot->yAxis2->labelFont();
+        look.y2Ticks = plot->yAxis2->tickLabelFont();
         look.minimum = plot->minimumSize();
         look.xTickCount = plot->xAxis->ticker()->tickCount();
         look.yTickCount = plot->yAxis->ticker()->tickCount();
+        look.y2TickCount = plot->yAxis2->ticker()->tickCount();
         look.legendWrap = plot->legend->wrap();
         m_looks.push_back(look);
 
@@ -275,13 +341,26 @@ void FrameGrabber::applyLayout(const RecordedLayout& layout) {
         plot->xAxis->setTickLabelFont(sized(look.xTicks));
         plot->yAxis->setTickLabelFont(sized(look.yTicks));
         plot->legend->setFont(sized(look.legend));
+        plot->yAxis2->setLabelFont(sized(look.y2Label));  // the friction use, right of the contact forces
+        plot->yAxis2->setTickLabelFont(sized(look.y2Ticks));
         // Large text takes the ticks' room: fewer of them (QCustomPlot does not thin them itself).
         plot->xAxis->ticker()->setTickCount(4);
         plot->yAxis->ticker()->setTickCount(3);
+        plot->yAxis2->ticker()->setTickCount(3);
         // The grid gives each plot its cell, which holds it (recordedlayout.h); a minimum of 0
         // would fall back on QCustomPlot's own hint, taller than a cell.
         plot->setMinimumSize(1, 1);
         plot->replot();
+    }
+    // The bar above the plots, the timeline and the key under the 3D view at the plots' text.
+    m_texts.clear();
+    std::vector<QWidget*> texts{panel->toolbar(), m_window->timeline()};
+    if (auto* key = m_window->findChild<SceneKey*>()) texts.push_back(key);
+    for (QWidget* widget : texts) {
+        m_texts.emplace_back(widget, widget->font());
+        QFont font = widget->font();
+        font.setPixelSize(layout.textPixels);
+        widget->setFont(font);
     }
     m_only = panel->shownOnly();
     m_onlyColumns = panel->shownOnlyColumns();
@@ -294,22 +373,21 @@ void FrameGrabber::applyLayout(const RecordedLayout& layout) {
         scroll->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     }
     if (split && split->count() == 2) {
-        m_splitSizes = split->sizes();
+        if (!m_shaped) m_splitSizes = split->sizes();
         const int total = m_splitSizes.value(0) + m_splitSizes.value(1);
         split->setSizes({layout.sceneWidth, total - layout.sceneWidth});
     }
     QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
-    // Each legend inside its cell at the recorded text (a row of four entries ran past it).
-    for (QCustomPlot* plot : panel->plots())
-        if (plot->isVisible()) {
-            fitLegend(plot, plot->width() - 8);
-            plot->replot();
-        }
+    // Each legend inside its cell at the recorded text (a row of four entries ran past it) and
+    // the tick labels apart, again before each frame wherever a plot's size has changed since.
+    m_fittedSizes.clear();
+    fitPlots();
 }
 
 void FrameGrabber::restoreLayout() {
     if (m_layout.textPixels == 0) return;
     m_layout = {};
+    m_window->presentation()->holdPlotText(false);
     PlotPanel* panel = m_window->plots();
     for (std::size_t k = 0; k < panel->plots().size() && k < m_looks.size(); ++k) {
         QCustomPlot* plot = panel->plots()[k];
@@ -320,13 +398,18 @@ void FrameGrabber::restoreLayout() {
         plot->xAxis->setTickLabelFont(look.xTicks);
         plot->yAxis->setTickLabelFont(look.yTicks);
         plot->legend->setFont(look.legend);
+        plot->yAxis2->setLabelFont(look.y2Label);
+        plot->yAxis2->setTickLabelFont(look.y2Ticks);
         plot->xAxis->ticker()->setTickCount(look.xTickCount);
         plot->yAxis->ticker()->setTickCount(look.yTickCount);
+        plot->yAxis2->ticker()->setTickCount(look.y2TickCount);
         plot->setMinimumSize(look.minimum);
         plot->legend->setWrap(look.legendWrap);
         plot->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);
         plot->replot();
     }
+    for (auto& [widget, font] : m_texts) widget->setFont(font);
+    m_texts.clear();
     panel->showOnly(m_only, m_onlyColumns);
     if (auto* scroll = panel->findChild<QScrollArea*>())
         scroll->setVerticalScrollBarPolicy(static_cast<Qt::ScrollBarPolicy>(m_scrollPolicy));
@@ -346,6 +429,7 @@ void FrameGrabber::end() {
     m_ended = true;
     disconnect(m_window, &MainWindow::frameShown, this, &FrameGrabber::onShown);
     m_window->setDrawEveryFrame(false);
+    giveBackArea();  // first: the splitter takes back its own sizes only without the frame's shape
     restoreLayout();
     giveBackControls();
     m_window->simulation()->post([w = m_window->worker()] {

@@ -5,8 +5,11 @@
 // picture (the 3D view's rendered pixels painted into the widgets' picture) and hands it to the
 // VideoEncoder, waiting for ffmpeg to take it before the next step. Nothing is dropped.
 // A recording of the 3D view with the plots lays the window out for its size while it runs
-// (recordedlayout.h): every shown plot whole, no scroll bar, the plots' text 2 % of the frame's
-// height; the window's own layout comes back when it ends.
+// (recordedlayout.h): every shown plot whole, no scroll bar, the text of the plots (both axes),
+// of the bar above them, of the timeline and of the 3D view's key 2 % of the frame's height,
+// each legend and each side's ticks refitted to its plot before a frame is taken; and at a chosen size the area takes
+// the frame's shape (the rest of the window stays empty meanwhile), so that the frame is filled
+// without borders. The window's own layout comes back when it ends.
 #pragma once
 
 #include "core/files/recordedlayout.h"
@@ -76,17 +79,25 @@ private:
     // The controls panel, docked beside the 3D view and the plots; null when hidden or floating.
     static QDockWidget* besideControls(MainWindow* window);
     void giveBackControls();  // the panel set aside for the recording, back at its width
+    void giveBackArea();      // the area's own shape
     bool m_controlsSetAside = false;
     int m_controlsWidth = 0;
 
     // The window's own look, put back at the end.
     struct PlotLook {
-        QFont title, xLabel, yLabel, xTicks, yTicks, legend;
+        QFont title, xLabel, yLabel, xTicks, yTicks, legend, y2Label, y2Ticks;
         QSize minimum;
-        int xTickCount = 5, yTickCount = 5;
+        int xTickCount = 5, yTickCount = 5, y2TickCount = 5;
         int legendWrap = 3;  // legend entries a row
     };
     std::vector<PlotLook> m_looks;
+    std::vector<std::pair<QWidget*, QFont>> m_texts;  // the bar above the plots, the timeline, the 3D view's key
+    std::vector<QSize> m_fittedSizes;                 // each plot's size when its legend and ticks were last fitted
+    QSize m_sideMaximum[2];                           // the 3D view's and the plots' own, while the area is shaped
+    bool m_shaped = false;
+    // At a chosen size, the area of the frame's shape within its room; its layout.
+    RecordedLayout shapeArea();
+    void fitPlots();     // each shown plot's legend to its width (where that changed) and ticks to its height
     QList<int> m_splitSizes;
     std::vector<std::size_t> m_only;
     int m_onlyColumns = 0;

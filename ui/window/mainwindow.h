@@ -131,6 +131,7 @@ public:
     // The timeline (mainwindow_timeline.cpp): the kept history under the 3D view, scrubbed while
     // paused; Continue from here branches the run at a kept sample.
     TimelineBar* timeline() const { return m_timeline; }
+    StatusLine* statusLine() const { return m_status; }
     // Moves the shown instant by `samples` kept samples (, and . one, Shift+, and Shift+. one second).
     void scrubBy(long samples);
     // Shows the kept sample nearest t (s), pausing the run; false with why in error outside the kept history.

@@ -280,6 +280,7 @@ void Presentation::remember() {
 // Titles and legends inside their plots at any size of text: a title wider than its plot gets
 // a smaller font, a legend wider than it fewer entries a row (three at most, as styleAxes has).
 void Presentation::fitPlotText() {
+    if (m_plotTextHeld) return;
     const auto& plots = m_plots->plots();
     for (std::size_t k = 0; k < plots.size(); ++k)
         if (plots[k]->isVisible()) fitPlotText(plots[k], k);
@@ -309,7 +310,7 @@ void Presentation::fitPlotText(QCustomPlot* plot, std::size_t k) {
 }
 
 bool Presentation::eventFilter(QObject* watched, QEvent* event) {
-    if (event->type() == QEvent::Resize) {
+    if (event->type() == QEvent::Resize && !m_plotTextHeld) {
         const auto& plots = m_plots->plots();
         for (std::size_t k = 0; k < plots.size(); ++k)
             if (plots[k] == watched) fitPlotText(plots[k], k);

@@ -53,6 +53,9 @@ public:
     void showCaption(const QString& text);
     QLabel* caption() const { return m_caption; }
     static constexpr int kCaptionMs = 5000;
+    // While a recording lays the plots out for its frame, it sizes their text: a plot's resize
+    // leaves their titles and legends as they are (it had put the window's back mid-recording).
+    void holdPlotText(bool held) { m_plotTextHeld = held; }
 
     static constexpr double kZoomStep = 1.15;
     static constexpr double kMinZoom = 0.5, kMaxZoom = 2.5;
@@ -76,6 +79,7 @@ private:
     std::vector<QWidget*> m_scaled;
     std::vector<QWidget*> m_detail;
     bool m_presenting = false;
+    bool m_plotTextHeld = false;
     double m_zoom = 1;
     std::vector<std::size_t> m_presented{1, 6};  // the nutation and the path of the contact
     QAction* m_presentAction = nullptr;

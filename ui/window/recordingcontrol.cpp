@@ -3,6 +3,7 @@
 #include "framegrabber.h"
 #include "mainwindow.h"
 #include "runfiles.h"
+#include "statusline.h"
 #include "ui/recording/recorddialog.h"
 
 #include <QAction>
@@ -51,7 +52,7 @@ bool RecordingControl::start(const VideoSettings& settings, WriteError* error) {
     if (!m_status) {
         m_status = new QLabel;
         m_status->setObjectName("recording");
-        m_window->statusBar()->insertPermanentWidget(0, m_status);
+        m_window->statusLine()->addReadout(m_status);
     }
     const auto show = [this] {
         m_status->setText(tr("<b style='color:#c00'>\u25CF REC</b> %1").arg(m_recording->progressText().toHtmlEscaped()));

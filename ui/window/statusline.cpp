@@ -10,6 +10,7 @@
 #include <QLocale>
 #include <QSizeGrip>
 #include <QStatusBar>
+#include <QStyle>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -48,6 +49,12 @@ StatusLine::StatusLine(QStatusBar* bar)
     for (ElidedLabel* l : {m_speed, m_nutation, m_precession, m_drift})
         l->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Preferred);  // its text's width where there is room
     m_goal->hide();
+    // Other parts' read-outs (addReadout) first, in a row of their own.
+    m_readouts = new QWidget;
+    auto* readouts = new QHBoxLayout(m_readouts);
+    readouts->setContentsMargins(0, 0, 0, 0);
+    m_readouts->hide();
+    bar->addPermanentWidget(m_readouts);
     bar->addPermanentWidget(m_goal);
     // Two lines: nutation over precession (side by side they would not fit 1024 px), the contact
     // over the change of H (beside them, Case 3's precession line would not fit 1600 px).
@@ -57,6 +64,12 @@ StatusLine::StatusLine(QStatusBar* bar)
     m_drawing = StatusMessageDrawing::install(bar);
     bar->installEventFilter(this);
     connect(bar, &QStatusBar::messageChanged, this, &StatusLine::fit);
+}
+
+void StatusLine::addReadout(QWidget* readout) {
+    m_readouts->layout()->addWidget(readout);
+    m_readouts->show();
+    fit();
 }
 
 bool StatusLine::eventFilter(QObject* watched, QEvent* event) {
@@ -99,10 +112,9 @@ void StatusLine::fit() {
     shares[2].least = std::min(shares[2].natural, std::max(shares[2].least, wholeLine(m_nutation, m_gyroLines)));
     // What is left of the bar after the message's room, the read-outs shown whole, the size grip
     // and the row's spacing (one between two widgets, one at each end).
-    const auto* row = m_bar->findChild<QHBoxLayout*>();
-    const int spacing = row != nullptr && row->spacing() >= 0 ? row->spacing() : 6;
+    const int spacing = std::max(6, m_bar->style()->pixelMetric(QStyle::PM_LayoutHorizontalSpacing));
     int left = m_bar->width() - messageRoom() - 4 * spacing - 8;
-    for (QWidget* whole : {static_cast<QWidget*>(m_time), static_cast<QWidget*>(m_goal)})
+    for (QWidget* whole : {m_readouts, static_cast<QWidget*>(m_time), static_cast<QWidget*>(m_goal)})
         if (!whole->isHidden()) left -= whole->sizeHint().width() + spacing;
     if (const auto* grip = m_bar->findChild<QSizeGrip*>(); grip != nullptr && !grip->isHidden()) left -= grip->width();
     for (Share& s : shares) {

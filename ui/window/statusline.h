@@ -41,6 +41,9 @@ public:
     // The goal tool's words (distance, cross-track error, clipping); empty hides them.
     void showGoal(const QString& text);
 
+    // A read-out of another part (the recording's progress): before the run's, shown whole.
+    void addReadout(QWidget* readout);
+
     void showRunNote(const QString& text);
     void clearRunNote();
 
@@ -66,6 +69,7 @@ private:
     QLabel* m_goal;
     QWidget* m_contactLines;  // the contact over the change of H
     QWidget* m_gyroLines;     // nutation over precession
+    QWidget* m_readouts = nullptr;  // addReadout's, in a row
     StatusMessageDrawing* m_drawing;
     QString m_runNote;  // the message showRunNote shows, while it shows
 };
