@@ -8,6 +8,7 @@
 #include "core/files/sessionfile.h"
 #include "ui/window/mainwindow.h"
 #include "ui/widgets/parameterpanel.h"
+#include "ui/window/runfiles.h"
 #include "windowsupport.h"
 
 #include <qcustomplot.h>
@@ -20,6 +21,7 @@
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QGroupBox>
+#include <QFileDialog>
 #include <QFormLayout>
 #include <QScrollArea>
 #include <QScrollBar>
@@ -129,6 +131,7 @@ private slots:
     void legendsStayOffTheData();
     void windowIsUsableFrom1024x700();
     void windowIsUsableFrom1024x700_data();
+    void fileDialogsStartInAFolderThatIsThere();
 };
 
 // Scrolling the panel over a slider or a box moves the panel, not the parameter; once clicked
@@ -1023,6 +1026,46 @@ void TestGui::helpListsEveryKey() {
     for (const char* key : {"<td>Space</td>", "<td>,</td>", "<td>Shift+,</td>", "<td>Ctrl+B</td>", "<td>F11</td>",
                             "<td>F9</td>", "<td>Ctrl+0</td>", "<td>Esc</td>", "View &gt; Events..."})
         QVERIFY2(help.contains(QString::fromLatin1(key)), key);
+}
+
+// A clean home has no ~/Documents: File > Export had started in the working folder and Record
+// Video had suggested ~/Documents/gyrosphere.mp4, which it then could not write. Both start in
+// the folder last used while it is there, else in ~/Documents if there is one, else in home.
+void TestGui::fileDialogsStartInAFolderThatIsThere() {
+    QTemporaryDir home;
+    const QByteArray ownHome = qgetenv("HOME");
+    qputenv("HOME", home.path().toUtf8());
+    MainWindow w(options("case2"));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.files()->setLastFolder(home.filePath("gone"));
+    QCOMPARE(w.files()->startFolder(), home.path());
+    // File > Export Data: Whole Run, in the window's own dialog.
+    QString exportFolder;
+    QTimer::singleShot(300, this, [&] {
+        if (auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget())) {
+            exportFolder = dialog->directory().absolutePath();
+            dialog->reject();
+        }
+    });
+    w.findChild<QAction*>("export-whole-run")->trigger();
+    QCOMPARE(exportFolder, home.path());
+    // File > Record Video: the file it suggests is in a folder that is there.
+    QVERIFY(QDir(home.path()).mkdir("Documents"));
+    QCOMPARE(w.files()->startFolder(), home.filePath("Documents"));
+    QString suggested;
+    QTimer::singleShot(300, this, [&] {
+        if (auto* dialog = qobject_cast<QDialog*>(QApplication::activeModalWidget())) {
+            if (auto* path = dialog->findChild<QLineEdit*>("video-path")) suggested = path->text();
+            dialog->reject();
+        }
+    });
+    w.findChild<QAction*>("record-video")->trigger();
+    QVERIFY2(QFileInfo(suggested).absolutePath() == home.filePath("Documents"), qPrintable(suggested));
+    // The folder last used, once it is there again.
+    QVERIFY(QDir(home.path()).mkdir("gone"));
+    QCOMPARE(w.files()->startFolder(), home.filePath("gone"));
+    qputenv("HOME", ownHome);
 }
 
 QTEST_MAIN(TestGui)

@@ -32,10 +32,10 @@ void RecordingControl::toggle() {
     }
     VideoSettings settings;
     MainWindow* window = m_window;
-    if (!askVideoSettings(window, m_files->lastFolder(), settings,
+    if (!askVideoSettings(window, m_files->startFolder(), settings,
                           [window](const VideoSettings& asked) { return FrameGrabber::layoutRefusal(window, asked); }))
         return;
-    m_files->lastFolder() = QFileInfo(settings.path).absolutePath();
+    m_files->setLastFolder(QFileInfo(settings.path).absolutePath());
     WriteError error;
     if (!start(settings, &error)) m_files->fileError(tr("The recording did not start."), QString::fromStdString(error.message));
 }

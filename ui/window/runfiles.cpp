@@ -126,10 +126,16 @@ QString RunFiles::askAndAct(const FileAsk& ask, const std::function<bool(const Q
     return path;
 }
 
+QString RunFiles::startFolder() const {
+    for (const QString& folder : {m_lastFolder, QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation)})
+        if (!folder.isEmpty() && QFileInfo(folder).isDir()) return folder;
+    return QDir::homePath();
+}
+
 QString RunFiles::askPath(bool save, const QString& title, const QString& name, const QString& filter) {
-    const QString start = QDir(m_lastFolder).filePath(name);
-    const QString path = save ? QFileDialog::getSaveFileName(m_window, title, start, filter)
-                              : QFileDialog::getOpenFileName(m_window, title, m_lastFolder, filter);
+    const QString folder = startFolder();
+    const QString path = save ? QFileDialog::getSaveFileName(m_window, title, QDir(folder).filePath(name), filter)
+                              : QFileDialog::getOpenFileName(m_window, title, folder, filter);
     if (!path.isEmpty()) m_lastFolder = QFileInfo(path).absolutePath();
     return path;
 }
@@ -360,7 +366,7 @@ void RunFiles::saveWindowSettings() {
     settings.setValue("window/state", m_window->saveState());
     settings.setValue("window/stateLanguage", QLocale().name());
     settings.setValue("window/userPlots", m_window->m_instruments->userPlotChoices());
-    settings.setValue("files/lastFolder", lastFolder());
+    settings.setValue("files/lastFolder", m_lastFolder);
     Preset meta{m_window->m_last.presetName, m_window->m_last.presetName, "", 10.0, {}};
     if (const Preset* p = presetNamed(m_window->m_last.presetName)) meta = *p;
     meta.assignments.clear();

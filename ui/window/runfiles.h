@@ -63,7 +63,11 @@ public:
     const Preset* presetNamed(const std::string& name) const;
     const std::vector<Preset>& userSets() const { return m_userSets; }
     QStringList readUserSets();  // from userSetFolder(); the files skipped, with why
-    QString& lastFolder() { return m_lastFolder; }
+    // Where a file dialog starts: the folder last used while it is still there, else the
+    // documents folder if there is one, else home (a clean home has no ~/Documents: Export had
+    // started in the working folder, and Record Video had suggested a file there it could not write).
+    QString startFolder() const;
+    void setLastFolder(const QString& folder) { m_lastFolder = folder; }
 
     static QString userSetFolder();
     static bool restoreLastUsed(WindowOptions& options, QString* note);

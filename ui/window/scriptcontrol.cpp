@@ -73,11 +73,10 @@ Simulation::ControllerMaker ScriptControl::makerFor(const control::ControllerScr
 }
 
 void ScriptControl::loadFromFile() {
-    QString& folder = m_window->files()->lastFolder();
-    const QString path = QFileDialog::getOpenFileName(m_window, tr("Load a controller script"), folder,
+    const QString path = QFileDialog::getOpenFileName(m_window, tr("Load a controller script"), m_window->files()->startFolder(),
                                                       tr("Python controller scripts (*.py)"));
     if (path.isEmpty()) return;
-    folder = QFileInfo(path).absolutePath();
+    m_window->files()->setLastFolder(QFileInfo(path).absolutePath());
     QString error;
     try {
         if (drive(readControllerScript(path.toStdString()), &error)) return;
