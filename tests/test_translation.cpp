@@ -3,7 +3,9 @@
 // is left on the window that a German user reads.
 #include "windowsupport.h"
 
+#include "core/physics/events.h"
 #include "ui/simulation/simulationworker.h"
+#include "ui/timeline/eventmarkers.h"
 #include "ui/window/presentation.h"
 #include "ui/widgets/elidedlabel.h"
 #include "ui/widgets/parameterpanel.h"
@@ -98,6 +100,7 @@ private slots:
     void panelWidthsFitTheLanguage();
     void parameterTooltipsSayTheirRangeInGerman();
     void theEndNoteNamesTheCaseInGerman();
+    void theEventsSpeakGerman();
     void theStatusLineFitsTheLabLaptop();
     void everyParameterRowIsWholeAtTheLabLaptop();
 
@@ -225,6 +228,41 @@ void TestTranslation::theEndNoteNamesTheCaseInGerman() {
     ui::Snapshot s;
     QVERIFY(worker.takeSnapshot(s));
     QCOMPARE(s.endNote, QString("Ende von Fall 2 (10 s)"));
+}
+
+void TestTranslation::theEventsSpeakGerman() {
+    // Case 2 slipping (mu = 0.02, mu' = 0.01), K1 changed at 1 s, run past its t_d at 5 s: View >
+    // Events and the markers' tooltips give each detail in German with decimal commas (they
+    // were the program's English, "t_d: the desired shell rate steps from (0, 1, 0) rad/s to zero").
+    Parameters p = presetParameters(*findPreset("case2"));
+    p.mu = 0.02;
+    p.mu_k = 0.01;
+    ui::SimulationWorker worker(p, "case2", SimulationSettings{});
+    worker.setLockstep(true);
+    worker.stepTo(1.0);
+    p.K1 = 0.25;
+    worker.applyEdit(p);
+    worker.stepTo(6.0);
+    const std::vector<RunEvent> events = runEvents(worker.sessionRecord(), worker.eventLog(), 6.0);
+    std::set<RunEventKind> kinds;
+    QStringList english;
+    for (const RunEvent& e : events) {
+        kinds.insert(e.kind);
+        const QString shown = ui::eventDetailText(e);
+        static const QRegularExpression words("\\b(the|reached|steps|would|exceed|zero|impulse|for)\\b");
+        static const QRegularExpression pointNumber("\\d\\.\\d");
+        if (words.match(shown).hasMatch() || pointNumber.match(shown).hasMatch())
+            english << QString("%1 (%2)").arg(shown, QString::fromStdString(e.detail));
+    }
+    for (RunEventKind k : {RunEventKind::StickToSlip, RunEventKind::SlipToStick, RunEventKind::SetPointStep, RunEventKind::ParameterChange})
+        QVERIFY2(kinds.count(k), qPrintable(ui::eventKindText(k)));
+    QVERIFY2(english.isEmpty(), qPrintable(english.join("; ")));
+    for (const RunEvent& e : events) {
+        if (e.kind == RunEventKind::SetPointStep)
+            QCOMPARE(ui::eventDetailText(e), QString("t_d: die Soll-Drehrate der Schale springt von (0; 1; 0) rad/s auf null"));
+        if (e.kind == RunEventKind::ParameterChange) QCOMPARE(ui::eventDetailText(e), QString("Parameter: K1 = 0,25"));
+    }
+    qInfo("%zu events, e.g. '%s'", events.size(), qPrintable(ui::eventDetailText(events.front())));
 }
 
 void TestTranslation::theStatusLineFitsTheLabLaptop() {

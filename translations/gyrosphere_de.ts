@@ -568,7 +568,7 @@
         <translation>Änderung von %1 Parametern</translation>
     </message>
     <message>
-        <location filename="../ui/scene/qt3dscene.cpp" line="+286"/>
+        <location filename="../ui/scene/qt3dscene.cpp" line="+287"/>
         <source>&lt;b&gt;No 3D view&lt;/b&gt;&lt;br&gt;&lt;br&gt;%1&lt;br&gt;&lt;br&gt;The simulation, the plots and every control work as usual.</source>
         <translation>&lt;b&gt;Keine 3D-Ansicht&lt;/b&gt;&lt;br&gt;&lt;br&gt;%1&lt;br&gt;&lt;br&gt;Die Simulation, die Diagramme und alle Bedienelemente arbeiten wie gewohnt.</translation>
     </message>
@@ -1417,7 +1417,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::EventListDialog</name>
     <message>
-        <location filename="../ui/timeline/eventlist.cpp" line="+14"/>
+        <location filename="../ui/timeline/eventlist.cpp" line="+25"/>
         <source>Events of the run</source>
         <translation>Ereignisse des Laufs</translation>
     </message>
@@ -1442,7 +1442,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Ein Klick auf ein Ereignis zeigt den Lauf in diesem Augenblick (der Lauf hält dort an).</translation>
     </message>
     <message numerus="yes">
-        <location line="+27"/>
+        <location line="+41"/>
         <source>%n event(s) so far</source>
         <translation>
             <numerusform>%n Ereignis bisher</numerusform>
@@ -1453,7 +1453,67 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::EventMarkers</name>
     <message>
-        <location filename="../ui/timeline/eventmarkers.cpp" line="+37"/>
+        <location filename="../ui/timeline/eventmarkers.cpp" line="+75"/>
+        <source>impulse τ₂ = %1 N m (gyro-case frame) for %2 s</source>
+        <translation>Impuls τ₂ = %1 N m (System des Kreiselgehäuses) für %2 s</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>t_d: the desired shell rate steps from %1 rad/s to zero</source>
+        <translation>t_d: die Soll-Drehrate der Schale springt von %1 rad/s auf null</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>the friction |λΨ| = %1 N reached its limit μ λΦ = %2 N</source>
+        <translation>die Reibung |λΨ| = %1 N erreichte ihre Grenze μ λΦ = %2 N</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the stick force |λΨ| = %1 N would exceed its limit μ λΦ = %2 N</source>
+        <translation>die Haftkraft |λΨ| = %1 N läge über ihrer Grenze μ λΦ = %2 N</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>the slip velocity |Ψ| reached zero; the stick force is admissible</source>
+        <translation>die Gleitgeschwindigkeit |Ψ| erreichte null; die Haftkraft ist zulässig</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>integrator: %1, rtol %2, atol %3, dt %4</source>
+        <translation>Integrator: %1, rtol %2, atol %3, dt %4</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>parameters</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>controller</source>
+        <translation>Regler</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>manual drive</source>
+        <translation>Handsteuerung</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>continued from the kept sample here; the run after it was dropped</source>
+        <translation>hier vom gespeicherten Abtastwert aus fortgesetzt; der Lauf danach wurde verworfen</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>lift-off at t = %1 s: the normal force fell to zero (the robot would leave the floor, which the model does not cover)</source>
+        <translation>Abheben bei t = %1 s: die Normalkraft fiel auf null (der Roboter würde den Boden verlassen, was das Modell nicht abdeckt)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>lift-off at t = %1 s: the normal force would be %2 N; the model needs the shell on the floor</source>
+        <translation>Abheben bei t = %1 s: die Normalkraft wäre %2 N; das Modell braucht die Schale auf dem Boden</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>kick</source>
         <translation>Stoß</translation>
     </message>
@@ -1506,12 +1566,12 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::FrameGrabber</name>
     <message>
-        <location filename="../ui/window/framegrabber.cpp" line="+100"/>
+        <location filename="../ui/window/framegrabber.cpp" line="+104"/>
         <source>%1: %2 frames, %3, t = %4 s</source>
         <translation>%1: %2 Bilder, %3, t = %4 s</translation>
     </message>
     <message>
-        <location line="+133"/>
+        <location line="+191"/>
         <source>the window&apos;s 3D view and plots (%1x%2) cannot hold every plot whole with the text a %3x%4 frame needs (2 % of its height): make the window larger, or choose a smaller size</source>
         <translation>die 3D-Ansicht und die Diagramme des Fensters (%1x%2) fassen nicht jedes Diagramm ganz mit der Schrift, die ein Bild von %3x%4 braucht (2 % seiner Höhe): vergrößern Sie das Fenster oder wählen Sie eine kleinere Größe</translation>
     </message>
@@ -1584,7 +1644,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Wegpunkt %1 nach %2 verschoben</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+16"/>
         <source>A path has at most %1 waypoints: this one was not added</source>
         <translation>Ein Pfad hat höchstens %1 Wegpunkte: dieser wurde nicht hinzugefügt</translation>
     </message>
@@ -1986,7 +2046,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Angeheftet: dieser Lauf bleibt in den Diagrammen als blasse Kurven und in der 3D-Ansicht als violette Bahn</translation>
     </message>
     <message>
-        <location filename="../ui/window/mainwindow_timeline.cpp" line="+57"/>
+        <location filename="../ui/window/mainwindow_timeline.cpp" line="+59"/>
         <source>Nothing kept yet to go back to</source>
         <translation>Noch nichts gespeichert, zu dem man zurückgehen könnte</translation>
     </message>
@@ -2029,7 +2089,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::ParameterPanel</name>
     <message>
-        <location filename="../ui/widgets/parameterpanel.cpp" line="+49"/>
+        <location filename="../ui/widgets/parameterpanel.cpp" line="+54"/>
         <source>above %1, up to %2</source>
         <translation>über %1, bis %2</translation>
     </message>
@@ -2273,12 +2333,12 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
     </message>
     <message>
         <location line="+16"/>
-        <location line="+192"/>
+        <location line="+205"/>
         <source>pinned reference</source>
         <translation>angeheftete Referenz</translation>
     </message>
     <message>
-        <location line="-174"/>
+        <location line="-187"/>
         <source>Path of the contact (top view)</source>
         <translation>Bahn des Kontaktpunkts (Draufsicht)</translation>
     </message>
@@ -2313,7 +2373,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Wegpunkte</translation>
     </message>
     <message>
-        <location line="+96"/>
+        <location line="+109"/>
         <source>reference: μ = %1</source>
         <translation>Referenz: μ = %1</translation>
     </message>
@@ -2374,7 +2434,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::RecordingControl</name>
     <message>
-        <location filename="../ui/window/recordingcontrol.cpp" line="+39"/>
+        <location filename="../ui/window/recordingcontrol.cpp" line="+40"/>
         <source>The recording did not start.</source>
         <translation>Die Aufnahme hat nicht begonnen.</translation>
     </message>
@@ -2418,12 +2478,12 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
     </message>
     <message>
         <location line="+1"/>
-        <location line="+273"/>
+        <location line="+279"/>
         <source>PNG pictures (*.png)</source>
         <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
-        <location line="-273"/>
+        <location line="-279"/>
         <source>The picture was not saved.</source>
         <translation>Das Bild wurde nicht gespeichert.</translation>
     </message>
@@ -2533,7 +2593,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Ein Bild der 3D-Ansicht speichern</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+44"/>
         <source>gyrosphere</source>
         <translation>gyrosphere</translation>
     </message>
@@ -2680,7 +2740,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>Dieses Fenster führt keine Regler-Skripte aus.</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+14"/>
         <source>Load a controller script</source>
         <translation>Ein Regler-Skript laden</translation>
     </message>
@@ -2781,7 +2841,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::StatusLine</name>
     <message>
-        <location filename="../ui/window/statusline.cpp" line="+48"/>
+        <location filename="../ui/window/statusline.cpp" line="+143"/>
         <source>t = %1 s</source>
         <translation>t = %1 s</translation>
     </message>
@@ -2951,7 +3011,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>ffmpeg kam %1 s lang nicht voran (es nahm kein Bild an, schrieb nichts und verbrauchte keine Rechenzeit) und wurde beendet%2</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+44"/>
         <source>ffmpeg stopped taking frames: %1</source>
         <translation>ffmpeg nimmt keine Bilder mehr an: %1</translation>
     </message>

@@ -74,7 +74,7 @@ void EventListDialog::setEvents(const std::vector<RunEvent>& events) {
         kind->setForeground(eventColour(e.kind));
         m_table->setItem(row, 0, time);
         m_table->setItem(row, 1, kind);
-        m_table->setItem(row, 2, new QTableWidgetItem(QString::fromStdString(e.detail)));
+        m_table->setItem(row, 2, new QTableWidgetItem(eventDetailText(e)));
     }
     m_table->resizeColumnsToContents();
     m_count->setText(tr("%n event(s) so far", nullptr, static_cast<int>(m_events.size())));

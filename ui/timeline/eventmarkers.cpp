@@ -4,6 +4,7 @@
 
 #include <QHelpEvent>
 #include <QLocale>
+#include <QRegularExpression>
 #include <QToolTip>
 
 #include <algorithm>
@@ -30,7 +31,102 @@ void putAt(QCPItemStraightLine* line, double t) {
     line->point2->setCoords(t, 1);
 }
 
+// A number as the window writes it (decimal commas in German), to core's nine digits.
+QString localNumber(const QString& text) {
+    bool ok = false;
+    const double v = text.trimmed().toDouble(&ok);  // core writes the C locale's numbers
+    if (!ok) return text;
+    QLocale here;
+    here.setNumberOptions(QLocale::OmitGroupSeparator);
+    return here.toString(v, 'g', 9);
+}
+
+// "(0, 1, 0)" as the window writes a vector: "(0; 1; 0)" where the decimal separator is a comma.
+QString localVector(const QString& x, const QString& y, const QString& z) {
+    const QString apart = QLocale().decimalPoint() == QStringLiteral(",") ? QStringLiteral("; ") : QStringLiteral(", ");
+    return "(" + localNumber(x) + apart + localNumber(y) + apart + localNumber(z) + ")";
+}
+
+// "mu = 0.02, K1 = 0.2": the names as the files and the command line give them, the values the
+// window's numbers, one assignment from the next apart by "; " where numbers have commas.
+QString localAssignments(const QString& text) {
+    QStringList parts;
+    static const QRegularExpression assignment(QStringLiteral("^\\s*([^=]+?) = (.*)$"));
+    for (const QString& part : text.split(QStringLiteral(", "))) {
+        const QRegularExpressionMatch m = assignment.match(part);
+        parts << (m.hasMatch() ? m.captured(1) + " = " + localNumber(m.captured(2)) : part);
+    }
+    return parts.join(QLocale().decimalPoint() == QStringLiteral(",") ? QStringLiteral("; ") : QStringLiteral(", "));
+}
+
 }  // namespace
+
+QString eventDetailText(const RunEvent& event) {
+    const QString detail = QString::fromStdString(event.detail);
+    const auto match = [&](const char* pattern) {
+        return QRegularExpression(QString::fromLatin1(pattern)).match(detail);
+    };
+    static const char* const vector = "\\(([^,]+), ([^,]+), ([^)]+)\\)";
+    QRegularExpressionMatch m;
+    switch (event.kind) {
+    case RunEventKind::Kick:
+        m = match((QByteArray("^impulse tau2 = ") + vector + " N m \\(gyro-case frame\\) for (\\S+) s$").constData());
+        if (m.hasMatch())
+            return EventMarkers::tr("impulse τ₂ = %1 N m (gyro-case frame) for %2 s")
+                .arg(localVector(m.captured(1), m.captured(2), m.captured(3)), localNumber(m.captured(4)));
+        break;
+    case RunEventKind::SetPointStep:
+        m = match((QByteArray("^t_d: the desired shell rate steps from ") + vector + " rad/s to zero$").constData());
+        if (m.hasMatch())
+            return EventMarkers::tr("t_d: the desired shell rate steps from %1 rad/s to zero")
+                .arg(localVector(m.captured(1), m.captured(2), m.captured(3)));
+        break;
+    case RunEventKind::StickToSlip:
+        m = match("^\\|lambda_Psi\\| = (\\S+) N reached mu lambda_Phi = (\\S+) N$");
+        if (m.hasMatch())
+            return EventMarkers::tr("the friction |λΨ| = %1 N reached its limit μ λΦ = %2 N")
+                .arg(localNumber(m.captured(1)), localNumber(m.captured(2)));
+        m = match("^the stick force \\|lambda_Psi\\| = (\\S+) N would exceed mu lambda_Phi = (\\S+) N$");
+        if (m.hasMatch())
+            return EventMarkers::tr("the stick force |λΨ| = %1 N would exceed its limit μ λΦ = %2 N")
+                .arg(localNumber(m.captured(1)), localNumber(m.captured(2)));
+        break;
+    case RunEventKind::SlipToStick:
+        if (detail == QLatin1String("|Psi| reached zero; the stick force is admissible"))
+            return EventMarkers::tr("the slip velocity |Ψ| reached zero; the stick force is admissible");
+        break;
+    case RunEventKind::ParameterChange:
+        m = match("^integrator: (\\S+), rtol (\\S+), atol (\\S+), dt (\\S+)$");
+        if (m.hasMatch())
+            return EventMarkers::tr("integrator: %1, rtol %2, atol %3, dt %4")
+                .arg(m.captured(1), localNumber(m.captured(2)), localNumber(m.captured(3)), localNumber(m.captured(4)));
+        m = match("^(parameters|controller|manual-drive): ?(.*)$");
+        if (m.hasMatch()) {
+            const QString kind = m.captured(1) == "parameters"   ? EventMarkers::tr("parameters")
+                                 : m.captured(1) == "controller" ? EventMarkers::tr("controller")
+                                                                 : EventMarkers::tr("manual drive");
+            return kind + ": " + localAssignments(m.captured(2));
+        }
+        break;
+    case RunEventKind::Branch:
+        if (detail == QLatin1String("continued from the kept sample here; the run after it was dropped"))
+            return EventMarkers::tr("continued from the kept sample here; the run after it was dropped");
+        break;
+    case RunEventKind::LiftOff:
+        m = match("^lift-off at t = (\\S+) s: the normal force fell to zero");
+        if (m.hasMatch())
+            return EventMarkers::tr("lift-off at t = %1 s: the normal force fell to zero (the robot would leave the floor, "
+                                    "which the model does not cover)")
+                .arg(localNumber(m.captured(1)));
+        m = match("^lift-off at t = (\\S+) s: the normal force would be (\\S+) N");
+        if (m.hasMatch())
+            return EventMarkers::tr("lift-off at t = %1 s: the normal force would be %2 N; the model needs the shell on the floor")
+                .arg(localNumber(m.captured(1)), localNumber(m.captured(2)));
+        break;
+    case RunEventKind::Failure: break;
+    }
+    return detail;
+}
 
 QString eventKindText(RunEventKind kind) {
     switch (kind) {
@@ -118,7 +214,7 @@ QString EventMarkers::describeNear(std::size_t k, int x) const {
             lines << tr("... and more");
             break;
         }
-        lines << tr("t = %1 s: %2 (%3)").arg(QLocale().toString(e.t, 'f', 4), eventKindText(e.kind), QString::fromStdString(e.detail));
+        lines << tr("t = %1 s: %2 (%3)").arg(QLocale().toString(e.t, 'f', 4), eventKindText(e.kind), eventDetailText(e));
     }
     return lines.join('\n');
 }

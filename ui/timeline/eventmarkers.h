@@ -19,6 +19,10 @@ namespace gyro::ui {
 
 // The translated name of an event kind ("kick", "stick to slip", ...).
 QString eventKindText(RunEventKind kind);
+// An event's detail in the window's language and numbers: core's words (English, as the
+// command line and the files keep them) read back by their shape; a detail of a shape not
+// known here (a rare integrator failure) stays as core wrote it.
+QString eventDetailText(const RunEvent& event);
 QColor eventColour(RunEventKind kind);
 
 class EventMarkers final : public QObject {
