@@ -22,6 +22,7 @@
 #include <QStatusBar>
 #include <QGroupBox>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QRegularExpression>
 #include <QScrollArea>
@@ -100,6 +101,7 @@ private slots:
     void panelWidthsFitTheLanguage();
     void parameterTooltipsSayTheirRangeInGerman();
     void theEndNoteNamesTheCaseInGerman();
+    void theWaypointsBoxWritesGermanNumbers();
     void theEventsSpeakGerman();
     void theStatusLineFitsTheLabLaptop();
     void everyParameterRowIsWholeAtTheLabLaptop();
@@ -228,6 +230,40 @@ void TestTranslation::theEndNoteNamesTheCaseInGerman() {
     ui::Snapshot s;
     QVERIFY(worker.takeSnapshot(s));
     QCOMPARE(s.endNote, QString("Ende von Fall 2 (10 s)"));
+}
+
+void TestTranslation::theWaypointsBoxWritesGermanNumbers() {
+    // case3-goal's waypoints in the German window: "(0,5; 0) (0,5; 0,5) ..." as every box writes
+    // its numbers (it showed the files' "0.5,0; 0.5,0.5; ..."); typed so, they are taken; the
+    // files' own form pasted in is taken too; a word where a number goes is refused and named.
+    ui::MainWindow w(test::presetOptions("case3-goal"));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    auto* box = w.findChild<QLineEdit*>("param-waypoints");
+    QVERIFY(box);
+    QTRY_COMPARE(box->text(), QString("(0,5; 0) (0,5; 0,5) (0; 0,5) (0; 0)"));
+    QCOMPARE(box->placeholderText(), QString("(x; y) (x; y) ..."));
+    const auto type = [&](const QString& text) {
+        box->setText(text);
+        emit box->editingFinished();
+    };
+    const auto points = [&] { return w.worker()->currentParameters().waypoints.points; };
+    type("(1; 0,25)  (0,5;0,5)");
+    QTRY_COMPARE(points().size(), std::size_t(2));
+    QCOMPARE(points()[0], Vec3(1, 0.25, 0));
+    QCOMPARE(points()[1], Vec3(0.5, 0.5, 0));
+    QTRY_COMPARE(box->text(), QString("(1; 0,25) (0,5; 0,5)"));
+    type("0.2,0.1;0.3,0.4");
+    QTRY_COMPARE(points().size(), std::size_t(2));
+    QTRY_COMPARE(points()[0], Vec3(0.2, 0.1, 0));
+    QTRY_COMPARE(box->text(), QString("(0,2; 0,1) (0,3; 0,4)"));
+    type("(1; zwei)");
+    QTest::qWait(100);
+    QCOMPARE(points()[0], Vec3(0.2, 0.1, 0));
+    bool named = false;
+    for (QLabel* l : w.findChildren<QLabel*>())
+        named = named || (l->isVisible() && l->text().contains("(1; zwei)") && l->text().contains("(0,2; 0,1) (0,3; 0,4)"));
+    QVERIFY2(named, "the refusal names the text and the points in force");
 }
 
 void TestTranslation::theEventsSpeakGerman() {

@@ -2089,7 +2089,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::ParameterPanel</name>
     <message>
-        <location filename="../ui/widgets/parameterpanel.cpp" line="+54"/>
+        <location filename="../ui/widgets/parameterpanel.cpp" line="+96"/>
         <source>above %1, up to %2</source>
         <translation>über %1, bis %2</translation>
     </message>
@@ -2119,7 +2119,12 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>an oder aus</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
+        <source>1 to %1 points (x; y) one after another, each number %2</source>
+        <translation>1 bis %1 Punkte (x; y) nacheinander, jede Zahl %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>1 to %1 points x,y separated by &apos;;&apos;, each number %2, written with a decimal point</source>
         <translation>1 bis %1 Punkte x,y, getrennt durch „;“, jede Zahl %2, mit Dezimalpunkt geschrieben</translation>
     </message>
@@ -2205,13 +2210,13 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
     </message>
     <message>
         <location line="+68"/>
-        <location line="+37"/>
+        <location line="+38"/>
         <source>%1 = %2 was not applied (%3). %1 stays %4.</source>
         <translation>%1 = %2 wurde nicht übernommen (%3). %1 bleibt %4.</translation>
     </message>
     <message>
-        <location line="-32"/>
-        <location line="+40"/>
+        <location line="-33"/>
+        <location line="+41"/>
         <source>%1 = %2 (was %3)</source>
         <translation>%1 = %2 (war %3)</translation>
     </message>

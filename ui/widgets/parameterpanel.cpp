@@ -14,6 +14,7 @@
 #include <QLineEdit>
 #include <QLocale>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSignalBlocker>
 #include <QScrollArea>
 #include <QSlider>
@@ -48,8 +49,49 @@ QString localNumber(double v) {
     return locale.toString(v, 'g', QLocale::FloatingPointShortest);
 }
 
+bool decimalComma() { return QLocale().decimalPoint() == QStringLiteral(","); }
+
+// A list of points as the list box shows it: as files write it ("0.5,0; 0.5,0.5") where numbers
+// have decimal points, and "(0,5; 0) (0,5; 0,5)" where they have commas (the German window had
+// shown its one list with points among boxes with commas).
+QString listShown(const std::string& file) {
+    const QString text = QString::fromStdString(file);
+    if (!decimalComma()) return QString(text).replace(";", "; ");
+    QStringList points;
+    for (const QString& point : text.split(';', Qt::SkipEmptyParts)) {
+        const QStringList xy = point.split(',');
+        if (xy.size() != 2) return text;  // not a list of points: as it is
+        points << QString("(%1; %2)").arg(localNumber(xy[0].toDouble()), localNumber(xy[1].toDouble()));
+    }
+    return points.join(' ');
+}
+
+// The list box's text as files write it: "(x; y) (x; y)" in the window's numbers, or the files'
+// own form (pasted from a session); anything else as typed, for the rule table to name.
+std::string listRead(const QString& shown) {
+    const QString text = shown.simplified();
+    static const QRegularExpression point(QStringLiteral("\\(\\s*([^;()]+?)\\s*;\\s*([^;()]+?)\\s*\\)"));
+    if (decimalComma() && text.startsWith('(')) {
+        QStringList points;
+        int at = 0;
+        QLocale here;
+        for (auto it = point.globalMatch(text); it.hasNext();) {
+            const QRegularExpressionMatch m = it.next();
+            if (!text.mid(at, m.capturedStart() - at).trimmed().isEmpty()) return text.toStdString();
+            bool okX = false, okY = false;
+            const double x = here.toDouble(m.captured(1), &okX), y = here.toDouble(m.captured(2), &okY);
+            if (!okX || !okY) return text.toStdString();
+            points << formatNumber(x).c_str() + QString(",") + formatNumber(y).c_str();
+            at = static_cast<int>(m.capturedEnd());
+        }
+        if (text.mid(at).trimmed().isEmpty() && !points.isEmpty()) return points.join(';').toStdString();
+        return text.toStdString();
+    }
+    return QString(text).remove(' ').toStdString();
+}
+
 // What the rule table allows (allowedText), in the window's language and numbers. A list is typed
-// as files write it, with points (the panel's list box reads it so).
+// as the list box shows it (listShown).
 QString allowedWords(const ParamSpec& spec) {
     const QString range = spec.minExclusive ? ParameterPanel::tr("above %1, up to %2").arg(localNumber(spec.min), localNumber(spec.max))
                                             : ParameterPanel::tr("from %1 to %2").arg(localNumber(spec.min), localNumber(spec.max));
@@ -60,6 +102,8 @@ QString allowedWords(const ParamSpec& spec) {
     case ParamKind::Switch: return ParameterPanel::tr("on or off");
     case ParamKind::Choice: return QString::fromStdString(allowedText(spec));
     case ParamKind::List:
+        if (decimalComma())
+            return ParameterPanel::tr("1 to %1 points (x; y) one after another, each number %2").arg(kMaxListPoints).arg(range);
         return ParameterPanel::tr("1 to %1 points x,y separated by ';', each number %2, written with a decimal point")
             .arg(kMaxListPoints)
             .arg(range);
@@ -203,7 +247,7 @@ void ParameterPanel::buildGroup(const char* group, const QString& title, QWidget
             if (spec.kind == ParamKind::List) {
                 e.line = new QLineEdit;
                 e.line->setObjectName(QString("param-%1").arg(spec.name));
-                e.line->setPlaceholderText("x,y; x,y; ...");
+                e.line->setPlaceholderText(decimalComma() ? "(x; y) (x; y) ..." : "x,y; x,y; ...");
                 field = e.line;
             } else if (spec.kind == ParamKind::Switch) {
                 e.check = new QCheckBox(parameterWords(spec));
@@ -296,7 +340,7 @@ void ParameterPanel::setValue(Parameters& p, const Editor& e, double value) cons
 void ParameterPanel::refreshEditor(const Editor& e) {
     if (e.line) {
         QSignalBlocker b(e.line);
-        const QString text = QString::fromStdString(formatParameter(m_current, *e.spec)).replace(";", "; ");
+        const QString text = listShown(formatParameter(m_current, *e.spec));
         if (e.line->text() != text) e.line->setText(text);
         return;
     }
@@ -356,11 +400,12 @@ void ParameterPanel::showRefusal(const Editor& e, const QString& text) {
 void ParameterPanel::listEdited(const Editor& e) {
     if (m_updating) return;
     Parameters candidate = m_current;
-    const QString text = e.line->text().simplified().remove(' ');
-    const QString before = QString::fromStdString(formatParameter(m_current, *e.spec));
-    if (text == before) return;
+    const std::string file = listRead(e.line->text());
+    const QString text = e.line->text().simplified();
+    const QString before = listShown(formatParameter(m_current, *e.spec));
+    if (file == formatParameter(m_current, *e.spec)) return;
     try {
-        setParameter(candidate, e.spec->name, text.toStdString());  // the one reader of the rows' text
+        setParameter(candidate, e.spec->name, file);  // the one reader of the rows' text
         validate(candidate);
     } catch (const InputError& err) {
         showRefusal(e, tr("%1 = %2 was not applied (%3). %1 stays %4.")
@@ -371,7 +416,7 @@ void ParameterPanel::listEdited(const Editor& e) {
     m_current = candidate;
     refreshEditor(e);
     emit parametersEdited(candidate);
-    emit changeMade(tr("%1 = %2 (was %3)").arg(e.spec->name, text, before));
+    emit changeMade(tr("%1 = %2 (was %3)").arg(e.spec->name, listShown(file), before));
 }
 
 QString ParameterPanel::rowName(const Editor& e) const {
