@@ -26,6 +26,8 @@
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QStatusBar>
+#include <QPainter>
+#include <QStyleOptionMenuItem>
 #include <QtTest>
 
 using namespace gyro;
@@ -66,6 +68,27 @@ std::vector<QCustomPlot*> visiblePlots(MainWindow& w) {
 
 int px(const QFont& f) { return QFontInfo(f).pixelSize(); }
 
+// QMenu's style option for an item, which it keeps to itself.
+struct MenuOptions : QMenu {
+    static QStyleOptionMenuItem of(QMenu* menu, QAction* action) {
+        QStyleOptionMenuItem option;
+        static_cast<MenuOptions*>(menu)->initStyleOption(&option, action);
+        option.rect = menu->actionGeometry(action);
+        return option;
+    }
+};
+
+// An item as the menu's style draws it in a rect of that width, on white.
+QImage menuItemPicture(QMenu* menu, QAction* action, int width) {
+    QStyleOptionMenuItem option = MenuOptions::of(menu, action);
+    option.rect = QRect(0, 0, width, option.rect.height());
+    QImage picture(option.rect.size(), QImage::Format_RGB32);
+    picture.fill(Qt::white);
+    QPainter painter(&picture);
+    menu->style()->drawControl(QStyle::CE_MenuItem, &option, &painter, menu);
+    return picture;
+}
+
 // F11 pressed in the active window: true once it fills the 1920x1080 screen and has laid out.
 bool presentByF11(MainWindow& w) {
     w.activateWindow();
@@ -87,6 +110,7 @@ private slots:
     void everythingTheHallSeesIsScaledTogether();
     void controlsFitTheirPresentationText();
     void theStatusLineKeepsTheLessonsNumbers();
+    void menusHoldTheirItemsWhole();
 };
 
 void TestPresentation::presentationIsReadableFromTheBack() {
@@ -467,6 +491,40 @@ void TestPresentation::theStatusLineKeepsTheLessonsNumbers() {
     QTest::keyClick(&w, Qt::Key_Escape);
     QTRY_VERIFY(!w.presentation()->presenting());
     QVERIFY(statusLabel(w, "H change since start"));
+}
+
+void TestPresentation::menusHoldTheirItemsWhole() {
+    // Presenting (30 px text), every menu item is drawn whole: drawn as wide again, an item
+    // without a shortcut or a submenu shows the same pixels (its text had been cut in the
+    // middle, "New user plot (any column aga...t any other, or its spectrum)"). Ctrl + twice too.
+    MainWindow w(test::presetOptions("case2"));
+    w.resize(1600, 980);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(presentByF11(w));
+    for (int zoom = 0; zoom < 2; ++zoom) {
+        QStringList cut;
+        int items = 0;
+        for (QMenu* menu : w.menuBar()->findChildren<QMenu*>()) {
+            menu->popup(QPoint(0, 0));
+            QTRY_VERIFY(menu->isVisible());
+            for (QAction* action : menu->actions()) {
+                if (action->isSeparator() || action->menu() || !action->shortcut().isEmpty() || !action->isVisible()) continue;
+                ++items;
+                const int width = menu->actionGeometry(action).width();
+                const QImage shown = menuItemPicture(menu, action, width);
+                const QImage room = menuItemPicture(menu, action, width + 400).copy(shown.rect());
+                if (shown != room) cut << QString("'%1' in %2 px").arg(action->text()).arg(width);
+            }
+            menu->hide();
+        }
+        QVERIFY2(items > 30, qPrintable(QString::number(items)));
+        QVERIFY2(cut.isEmpty(), qPrintable(QString("at %1 px: ").arg(w.presentation()->textPixels()) + cut.join("; ")));
+        w.presentation()->zoomBy(1);
+        w.presentation()->zoomBy(1);
+        QTest::qWait(200);
+    }
+    QTest::keyClick(&w, Qt::Key_Escape);
 }
 
 QTEST_MAIN(TestPresentation)

@@ -15,7 +15,10 @@
 #include <QLayout>
 #include <QMainWindow>
 #include <QMenu>
+#include <QCoreApplication>
 #include <QMenuBar>
+#include <QPointer>
+#include <QProxyStyle>
 #include <QScreen>
 #include <QScrollArea>
 #include <QScrollBar>
@@ -40,6 +43,18 @@ QFont scaledFont(QFont font, double f) {
     else font.setPixelSize(std::max(1, static_cast<int>(std::lround(font.pixelSize() * f))));
     return font;
 }
+
+// Menu items as wide as the style draws them: Fusion draws an item's check column 0.79 of its
+// height wide but sizes the item for a 21 px column, so at presentation's 30 px text the widest
+// item lost 14 px and was cut in its middle ("New user plot (any column aga...t any other...)").
+class MenuItemRoom final : public QProxyStyle {
+public:
+    QSize sizeFromContents(ContentsType type, const QStyleOption* option, const QSize& size, const QWidget* widget) const override {
+        QSize s = QProxyStyle::sizeFromContents(type, option, size, widget);
+        if (type == CT_MenuItem) s.rwidth() += std::max(0, static_cast<int>(std::lround(0.8 * s.height())) - 21);
+        return s;
+    }
+};
 
 QFont pixelFont(QFont font, int pixels) {
     font.setPixelSize(pixels);
@@ -261,7 +276,16 @@ void Presentation::remember() {
     if (!m_looks.empty()) return;
     // The menu bar and its menus (windows of their own: a font does not pass on to them).
     m_scaled.push_back(m_window->menuBar());
-    for (QMenu* menu : m_window->findChildren<QMenu*>()) m_scaled.push_back(menu);
+    // One style for every window's menus, the application's own (a style must outlive its widgets).
+    static QPointer<QStyle> menuStyle;
+    if (!menuStyle) {
+        menuStyle = new MenuItemRoom;
+        menuStyle->setParent(QCoreApplication::instance());
+    }
+    for (QMenu* menu : m_window->findChildren<QMenu*>()) {
+        m_scaled.push_back(menu);
+        menu->setStyle(menuStyle);
+    }
     for (QCustomPlot* plot : m_plots->plots()) {
         plot->installEventFilter(this);
         PlotLook look;

@@ -89,8 +89,9 @@ int StatusLine::messageRoom() const {
 }
 
 void StatusLine::fit() {
-    // The read-outs that give way, each from the least it shows (the contact whole, a few
-    // characters of the others) to its text's width.
+    // The read-outs that give way, each from the least it shows (the contact and the nutation
+    // period whole, the speed's words up to 24 characters: "paused (speed 1x)", "end of Case 2
+    // (10 s)..."; a few characters of the change of H) to its text's width.
     struct Share {
         QWidget* widget;
         int weight;  // the gyro's lines (the lesson's numbers) take twice a share
@@ -108,6 +109,7 @@ void StatusLine::fit() {
     const auto wholeLine = [](const QWidget* line, const QWidget* in) {
         return line->isHidden() ? 0 : line->sizeHint().width() + in->contentsMargins().left() + in->contentsMargins().right();
     };
+    shares[0].least = std::min(shares[0].natural, 3 * few);
     shares[1].least = std::min(shares[1].natural, std::max(shares[1].least, wholeLine(m_contact, m_contactLines)));
     shares[2].least = std::min(shares[2].natural, std::max(shares[2].least, wholeLine(m_nutation, m_gyroLines)));
     // What is left of the bar after the message's room, the read-outs shown whole, the size grip
