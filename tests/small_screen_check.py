@@ -7,6 +7,9 @@
    its frame lies on the screen: frame and position, read from X (xwininfo, xprop), so that the
    status bar is not below the screen's edge. With --wm openbox this is checked under a window
    manager (started and stopped here), which adds a title bar and places the window itself.
+3. Under the window manager, the window moved (xdotool, as a hand drags it) and then F11:
+   presentation covers the screen exactly, no pixel low (it had been left 20 px low, its bottom
+   off the screen); Escape brings the framed window back where it was.
 
 usage: small_screen_check.py GYROSPHERE WIDTHxHEIGHT [--wm openbox]   (under xvfb-run with that screen)
 """
@@ -81,6 +84,38 @@ def frame_of(window):
     return x - left, y - top, w + left + right, h + top + bottom
 
 
+def settled_inside(window):
+    """(x, y, width, height) of the window's inside once it holds still for half a second."""
+    last, end = None, time.time() + 8
+    while time.time() < end:
+        time.sleep(0.5)
+        info = subprocess.run(["xwininfo", "-id", window], capture_output=True, text=True).stdout
+        now = tuple(int(re.search(rf"{key}:\s*(-?\d+)", info).group(1))
+                    for key in ("Absolute upper-left X", "Absolute upper-left Y", "Width", "Height"))
+        if now == last:
+            return now
+        last = now
+    return last
+
+
+def check_presentation(window, width, height):
+    subprocess.run(["xdotool", "windowsize", window, str(width * 3 // 4), str(height * 3 // 4)], check=False)
+    subprocess.run(["xdotool", "windowmove", window, "40", "30"], check=False)
+    settled_inside(window)
+    before = frame_of(window)
+    subprocess.run(["xdotool", "windowactivate", "--sync", window], check=False)
+    subprocess.run(["xdotool", "key", "--window", window, "F11"], check=False)
+    inside = settled_inside(window)
+    ok = inside == (0, 0, width, height)
+    print(("ok   " if ok else "FAIL ") + f"presenting after a move: the window's inside is {inside}, the screen (0, 0, {width}, {height})")
+    subprocess.run(["xdotool", "key", "--window", window, "Escape"], check=False)
+    settled_inside(window)
+    frame = frame_of(window)
+    back = frame == before
+    print(("ok   " if back else "FAIL ") + f"after Escape the window with its frame is {frame}, as before F11 ({before})")
+    return ok and back
+
+
 def check_first_start(exe, width, height, wm):
     with tempfile.TemporaryDirectory() as work:
         env = clean_env(work)
@@ -114,6 +149,8 @@ def check_first_start(exe, width, height, wm):
             under = f" under {wm}" if wm else " without a window manager"
             print(("ok   " if ok else "FAIL ") +
                   f"the first window with its frame is {w}x{h} at ({x}, {y}) on a {width}x{height} screen{under}")
+            if wm:
+                ok = check_presentation(window, width, height) and ok
             return ok
         finally:
             app.terminate()

@@ -215,6 +215,11 @@ void Presentation::setPresentedPlots(const std::vector<std::size_t>& plots) {
     apply();  // four plots take smaller titles; each title and legend fitted to its new width
 }
 
+bool Presentation::coversTheScreen() const {
+    const QScreen* screen = m_window->screen();
+    return screen == nullptr || (m_window->geometry() == screen->geometry() && m_window->frameGeometry() == screen->geometry());
+}
+
 void Presentation::setPresenting(bool on) {
     if (on == m_presenting) return;
     remember();
@@ -231,8 +236,17 @@ void Presentation::setPresenting(bool on) {
         for (QWidget* w : m_detail) w->hide();
         m_plots->showOnly(m_presented, m_presented.size() <= 2 ? 1 : 2);
         m_window->showFullScreen();
-        // Without a window manager to honour the full-screen request, the screen's size itself.
-        if (const QScreen* screen = m_window->screen()) m_window->setGeometry(screen->geometry());
+        // A window manager that has not taken the full-screen request after a quarter second
+        // is asked once more; without one, the screen's size is set. Set at once, it could come
+        // before openbox took the request: the window kept its title bar and sat 20 px low, its
+        // bottom off the screen (seen once by a tester after moving the window).
+        QTimer::singleShot(250, this, [this] {
+            if (!m_presenting || coversTheScreen()) return;
+            m_window->showFullScreen();
+            QTimer::singleShot(250, this, [this] {
+                if (m_presenting && !coversTheScreen()) m_window->setGeometry(m_window->screen()->geometry());
+            });
+        });
         // Half the screen for the 3D view, half for the plots, once the window has its size.
         if (auto* split = qobject_cast<QSplitter*>(m_window->centralWidget())) {
             m_splitSizes = split->sizes();
@@ -254,6 +268,12 @@ void Presentation::setPresenting(bool on) {
     }
     apply();
     if (!on) restoreControls();
+    // Once more with the desktop's text in force: set while the projector's text still held the
+    // window's least size, the width came back larger (1084 px where it had been 1026).
+    if (!on && !m_wasMaximized)
+        QTimer::singleShot(200, this, [this] {
+            if (!m_presenting) m_window->setGeometry(m_geometry);
+        });
 }
 
 void Presentation::adopt(QWidget* window) {

@@ -102,6 +102,7 @@ private:
     QTimer* m_captionTimer = nullptr;
     void placeCaption();
     void fitPlotText();
+    bool coversTheScreen() const;  // the window, frame and all, is the screen
     void fitPlotText(QCustomPlot* plot, std::size_t k);
     void fitControls();
     void restoreControls();
