@@ -26,6 +26,8 @@
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QStatusBar>
+#include <QTemporaryDir>
+#include <QTextDocumentFragment>
 #include <QPainter>
 #include <QStyleOptionMenuItem>
 #include <QtTest>
@@ -111,6 +113,7 @@ private slots:
     void controlsFitTheirPresentationText();
     void theStatusLineKeepsTheLessonsNumbers();
     void menusHoldTheirItemsWhole();
+    void leavingGivesTheControlsTheirRows();
 };
 
 void TestPresentation::presentationIsReadableFromTheBack() {
@@ -525,6 +528,52 @@ void TestPresentation::menusHoldTheirItemsWhole() {
         QTest::qWait(200);
     }
     QTest::keyClick(&w, Qt::Key_Escape);
+}
+
+void TestPresentation::leavingGivesTheControlsTheirRows() {
+    // F11 and Escape: every row of the controls panel is again as high as its words need at the
+    // desktop's text (the rows had kept the height of the projector's, 130 px for two lines).
+    // As the program starts it: its settings in use (a clean home's, here an empty folder).
+    QTemporaryDir config;
+    const QByteArray ownConfig = qgetenv("XDG_CONFIG_HOME");
+    qputenv("XDG_CONFIG_HOME", config.path().toUtf8());
+    ui::WindowOptions options = test::presetOptions("case2");
+    options.useSettings = true;
+    MainWindow w(options);
+    w.resize(1600, 980);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    auto* scroll = w.findChild<QDockWidget*>("controls")->findChild<QScrollArea*>();
+    QVERIFY(scroll && scroll->widget());
+    const auto tallRows = [&] {
+        QStringList tall;
+        int rows = 0;
+        for (QLabel* l : scroll->widget()->findChildren<QLabel*>()) {
+            if (!l->isVisible() || !l->wordWrap() || l->text().isEmpty()) continue;
+            ++rows;
+            // What its words need at its width, asked of a twin (the label's own answer is at
+            // least its minimum height).
+            QLabel twin(l->text());
+            twin.setWordWrap(true);
+            twin.setFont(l->font());
+            twin.setContentsMargins(l->contentsMargins());
+            const int needs = twin.heightForWidth(l->width());
+            if (l->height() > needs + l->fontMetrics().lineSpacing())
+                tall << QString("'%1' %2 px high, needs %3").arg(QTextDocumentFragment::fromHtml(l->text()).toPlainText()).arg(l->height()).arg(needs);
+        }
+        if (rows < 20) tall << QString("only %1 rows").arg(rows);
+        return tall;
+    };
+    QTest::qWait(200);
+    QStringList tall = tallRows();
+    QVERIFY2(tall.isEmpty(), qPrintable("before: " + tall.join("; ")));
+    QVERIFY(presentByF11(w));
+    QTest::keyClick(&w, Qt::Key_Escape);
+    QTRY_VERIFY(!w.presentation()->presenting());
+    QTest::qWait(600);
+    tall = tallRows();
+    qputenv("XDG_CONFIG_HOME", ownConfig);
+    QVERIFY2(tall.isEmpty(), qPrintable("after Escape: " + tall.join("; ")));
 }
 
 QTEST_MAIN(TestPresentation)

@@ -172,9 +172,14 @@ protected:
     }
 
 private:
+    // QLabel's heightForWidth answers at least the minimum height: asked with the one set for a
+    // larger text (presentation's), it kept that height after the text was small again (two
+    // lines 175 px high). Asked here without it.
     void askForItsLines() {
+        const int held = minimumHeight();
+        setMinimumHeight(0);
         const int needs = heightForWidth(width());
-        if (needs > 0 && needs != minimumHeight()) setMinimumHeight(needs);
+        setMinimumHeight(needs > 0 ? needs : held);
     }
 };
 
