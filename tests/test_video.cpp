@@ -475,6 +475,10 @@ void TestVideo::recordedLayoutHoldsEveryPlot() {
         }
         QVERIFY2(plot->axisRect()->height() >= 2 * title->font().pixelSize(),
                  qPrintable(QString("'%1' has %2 px for its data").arg(title->text()).arg(plot->axisRect()->height())));
+        // The right side's label no longer than the side ("friction use" had run up into the legend).
+        if (plot->yAxis2->visible() && !plot->yAxis2->label().isEmpty())
+            QVERIFY2(QFontMetrics(plot->yAxis2->labelFont()).horizontalAdvance(plot->yAxis2->label()) <= plot->axisRect()->height(),
+                     qPrintable(QString("'%1': its label '%2' is longer than its side, %3 px").arg(title->text(), plot->yAxis2->label()).arg(plot->axisRect()->height())));
         // The tick labels up each side apart (the friction use's eleven ran into one another).
         for (QCPAxis* axis : {plot->yAxis, plot->yAxis2}) {
             if (!axis->visible()) continue;

@@ -237,6 +237,15 @@ void FrameGrabber::fitPlots() {
             fitLegend(plot, plot->width() - 8);
             plot->replot(QCustomPlot::rpImmediateRefresh);
         }
+        // A right axis's label longer than the side is high ran past it into the legend ("friction
+        // use" up 80 px); the legend names that axis ("use |friction| / μλΦ (right)"), so it goes.
+        if (plot->yAxis2->visible() && k < m_looks.size()) {
+            const bool fits = QFontMetrics(plot->yAxis2->labelFont()).horizontalAdvance(m_looks[k].y2Text) <= plot->axisRect()->height();
+            if (plot->yAxis2->label() != (fits ? m_looks[k].y2Text : QString())) {
+                plot->yAxis2->setLabel(fits ? m_looks[k].y2Text : QString());
+                plot->replot(QCustomPlot::rpImmediateRefresh);
+            }
+        }
         // Fewer ticks up a side too low for them (the friction use's 0, 0.25, ... 1 ran
         // together), looked at each frame: the plots' ranges move as the run goes on.
         for (QCPAxis* axis : {plot->yAxis, plot->yAxis2})
@@ -323,6 +332,7 @@ void FrameGrabber::applyLayout(const RecordedLayout& layout) {
         look.yTicks = plot->yAxis->tickLabelFont();
         look.legend = plot->legend->font();
         look.y2Label = plot->yAxis2->labelFont();
+        look.y2Text = plot->yAxis2->label();
         look.y2Ticks = plot->yAxis2->tickLabelFont();
         look.minimum = plot->minimumSize();
         look.xTickCount = plot->xAxis->ticker()->tickCount();
@@ -399,6 +409,7 @@ void FrameGrabber::restoreLayout() {
         plot->yAxis->setTickLabelFont(look.yTicks);
         plot->legend->setFont(look.legend);
         plot->yAxis2->setLabelFont(look.y2Label);
+        plot->yAxis2->setLabel(look.y2Text);
         plot->yAxis2->setTickLabelFont(look.y2Ticks);
         plot->xAxis->ticker()->setTickCount(look.xTickCount);
         plot->yAxis->ticker()->setTickCount(look.yTickCount);

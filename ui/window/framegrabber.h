@@ -86,6 +86,7 @@ private:
     // The window's own look, put back at the end.
     struct PlotLook {
         QFont title, xLabel, yLabel, xTicks, yTicks, legend, y2Label, y2Ticks;
+        QString y2Text;  // the right axis's label ("friction use")
         QSize minimum;
         int xTickCount = 5, yTickCount = 5, y2TickCount = 5;
         int legendWrap = 3;  // legend entries a row
