@@ -30,6 +30,7 @@
 #include <QTextDocumentFragment>
 #include <QPainter>
 #include <QStyleOptionMenuItem>
+#include <QToolTip>
 #include <QtTest>
 
 using namespace gyro;
@@ -473,6 +474,7 @@ void TestPresentation::theStatusLineKeepsTheLessonsNumbers() {
     QVERIFY2(whole(precession), precession ? qPrintable(QString("'%1' %2 of %3 px").arg(precession->text()).arg(precession->width()).arg(precession->sizeHint().width())) : "no precession line");
     QVERIFY(nutation->text().contains("measured 0."));
     QCOMPARE(px(nutation->font()), text);
+    QCOMPARE(px(QToolTip::font()), text);  // the whole text of a cut read-out, as large
     QLabel* end = statusLabel(w, "end of Case 1");
     QVERIFY(end && dynamic_cast<ElidedLabel*>(end));
     // Cut, it says where the run is whole ("end of Case 1 (2 s)..."), not half of how to go on.
@@ -494,6 +496,7 @@ void TestPresentation::theStatusLineKeepsTheLessonsNumbers() {
     QTest::keyClick(&w, Qt::Key_Escape);
     QTRY_VERIFY(!w.presentation()->presenting());
     QVERIFY(statusLabel(w, "H change since start"));
+    QVERIFY(px(QToolTip::font()) < 24);
 }
 
 void TestPresentation::menusHoldTheirItemsWhole() {

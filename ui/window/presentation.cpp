@@ -25,6 +25,7 @@
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTimer>
+#include <QToolTip>
 
 #include <algorithm>
 #include <cmath>
@@ -319,6 +320,7 @@ void Presentation::remember() {
         m_looks.push_back(look);
     }
     for (QWidget* w : m_scaled) m_scaledFonts.push_back(w->font());
+    m_tooltipFont = QToolTip::font();
 }
 
 // Titles and legends inside their plots at any size of text: a title wider than its plot gets
@@ -410,6 +412,8 @@ void Presentation::apply() {
         plot->replot();
     }
     for (std::size_t i = 0; i < m_scaled.size() && i < m_scaledFonts.size(); ++i) m_scaled[i]->setFont(text(m_scaledFonts[i]));
+    // Tooltips too: the whole text of a cut read-out on the status line had been 10 px high.
+    QToolTip::setFont(text(m_tooltipFont));
     // The status line's labels apart by half a line's height: at 30 px they read as one
     // ("t = 0.00 spaused (speed 1x)").
     const int apart = m_presenting ? px / 2 : 0;

@@ -98,6 +98,7 @@ private:
     std::vector<QFont> m_titleFonts, m_legendFonts;  // each plot's as apply() sets them: fitting starts from them
     std::vector<int> m_tickCounts;  // each plot's tick count as apply() sets it: the most that fitting leaves
     std::vector<QFont> m_scaledFonts;
+    QFont m_tooltipFont;  // the desktop's
     QLabel* m_caption = nullptr;
     QTimer* m_captionTimer = nullptr;
     void placeCaption();
