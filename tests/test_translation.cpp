@@ -260,10 +260,21 @@ void TestTranslation::theWaypointsBoxWritesGermanNumbers() {
     type("(1; zwei)");
     QTest::qWait(100);
     QCOMPARE(points()[0], Vec3(0.2, 0.1, 0));
-    bool named = false;
+    QString refusal;
     for (QLabel* l : w.findChildren<QLabel*>())
-        named = named || (l->isVisible() && l->text().contains("(1; zwei)") && l->text().contains("(0,2; 0,1) (0,3; 0,4)"));
-    QVERIFY2(named, "the refusal names the text and the points in force");
+        if (l->isVisible() && l->text().contains("(1; zwei)")) refusal = l->text();
+    QVERIFY2(refusal.contains("(0,2; 0,1) (0,3; 0,4)") && refusal.contains("erlaubt: 1 bis 64 Punkte (x; y)"),
+             qPrintable("the refusal names the text, what is allowed in the box's form and the points in force: " + refusal));
+    QVERIFY2(!refusal.contains("parameter waypoints") && !refusal.contains("separated"), qPrintable(refusal));
+    // A point as a Ctrl+Shift+click gives it, to the micrometre in the box; the box left as it
+    // is shown changes nothing.
+    type("(0,1559966802597046; -0,3340979218482971)");
+    QTRY_COMPARE(box->text(), QString("(0,155997; -0,334098)"));
+    const Vec3 clicked(0.1559966802597046, -0.3340979218482971, 0);
+    QTRY_VERIFY((points()[0] - clicked).norm() < 1e-12);
+    emit box->editingFinished();
+    QTest::qWait(100);
+    QVERIFY2((points()[0] - clicked).norm() < 1e-12, "the box as shown changed the point to its micrometres");
 }
 
 void TestTranslation::theEventsSpeakGerman() {
@@ -277,6 +288,7 @@ void TestTranslation::theEventsSpeakGerman() {
     worker.setLockstep(true);
     worker.stepTo(1.0);
     p.K1 = 0.25;
+    p.R1 = Vec3(0, 0, -0.0020000000000000018);  // a slider's step
     worker.applyEdit(p);
     worker.stepTo(6.0);
     const std::vector<RunEvent> events = runEvents(worker.sessionRecord(), worker.eventLog(), 6.0);
@@ -296,7 +308,7 @@ void TestTranslation::theEventsSpeakGerman() {
     for (const RunEvent& e : events) {
         if (e.kind == RunEventKind::SetPointStep)
             QCOMPARE(ui::eventDetailText(e), QString("t_d: die Soll-Drehrate der Schale springt von (0; 1; 0) rad/s auf null"));
-        if (e.kind == RunEventKind::ParameterChange) QCOMPARE(ui::eventDetailText(e), QString("Parameter: K1 = 0,25"));
+        if (e.kind == RunEventKind::ParameterChange) QCOMPARE(ui::eventDetailText(e), QString("Parameter: R1 = (0; 0; -0,002); K1 = 0,25"));
     }
     qInfo("%zu events, e.g. '%s'", events.size(), qPrintable(ui::eventDetailText(events.front())));
 }

@@ -1453,7 +1453,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::EventMarkers</name>
     <message>
-        <location filename="../ui/timeline/eventmarkers.cpp" line="+75"/>
+        <location filename="../ui/timeline/eventmarkers.cpp" line="+93"/>
         <source>impulse τ₂ = %1 N m (gyro-case frame) for %2 s</source>
         <translation>Impuls τ₂ = %1 N m (System des Kreiselgehäuses) für %2 s</translation>
     </message>
@@ -1566,12 +1566,17 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::FrameGrabber</name>
     <message>
-        <location filename="../ui/window/framegrabber.cpp" line="+104"/>
+        <location filename="../ui/window/framegrabber.cpp" line="+109"/>
+        <source>%1: %2 frames, t = %3 s</source>
+        <translation>%1: %2 Bilder, t = %3 s</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>%1: %2 frames, %3, t = %4 s</source>
         <translation>%1: %2 Bilder, %3, t = %4 s</translation>
     </message>
     <message>
-        <location line="+191"/>
+        <location line="+195"/>
         <source>the window&apos;s 3D view and plots (%1x%2) cannot hold every plot whole with the text a %3x%4 frame needs (2 % of its height): make the window larger, or choose a smaller size</source>
         <translation>die 3D-Ansicht und die Diagramme des Fensters (%1x%2) fassen nicht jedes Diagramm ganz mit der Schrift, die ein Bild von %3x%4 braucht (2 % seiner Höhe): vergrößern Sie das Fenster oder wählen Sie eine kleinere Größe</translation>
     </message>
@@ -2089,7 +2094,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::ParameterPanel</name>
     <message>
-        <location filename="../ui/widgets/parameterpanel.cpp" line="+96"/>
+        <location filename="../ui/widgets/parameterpanel.cpp" line="+98"/>
         <source>above %1, up to %2</source>
         <translation>über %1, bis %2</translation>
     </message>
@@ -2174,7 +2179,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
         <translation>unbegrenzt</translation>
     </message>
     <message>
-        <location line="+73"/>
+        <location line="+78"/>
         <source>Controller</source>
         <translation>Regler</translation>
     </message>
@@ -2210,18 +2215,23 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
     </message>
     <message>
         <location line="+68"/>
-        <location line="+38"/>
+        <location line="+42"/>
         <source>%1 = %2 was not applied (%3). %1 stays %4.</source>
         <translation>%1 = %2 wurde nicht übernommen (%3). %1 bleibt %4.</translation>
     </message>
     <message>
-        <location line="-33"/>
-        <location line="+41"/>
+        <location line="-37"/>
+        <location line="+45"/>
         <source>%1 = %2 (was %3)</source>
         <translation>%1 = %2 (war %3)</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="-10"/>
+        <source>%1 = %2 was not applied (allowed: %3). %1 stays %4.</source>
+        <translation>%1 = %2 wurde nicht übernommen (erlaubt: %3). %1 bleibt %4.</translation>
+    </message>
+    <message>
+        <location line="+21"/>
         <source>on</source>
         <translation>an</translation>
     </message>
@@ -2252,7 +2262,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::PlotPanel</name>
     <message>
-        <location filename="../ui/plots/plotpanel.cpp" line="+176"/>
+        <location filename="../ui/plots/plotpanel.cpp" line="+179"/>
         <source>Position of the centre</source>
         <translation>Lage des Mittelpunkts</translation>
     </message>
@@ -2391,7 +2401,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::Presentation</name>
     <message>
-        <location filename="../ui/window/presentation.cpp" line="+133"/>
+        <location filename="../ui/window/presentation.cpp" line="+149"/>
         <source>Presentation</source>
         <translation>Präsentation</translation>
     </message>
@@ -2846,7 +2856,7 @@ und öffnen Sie diesen Dialog erneut; oder nehmen Sie jetzt einen Ordner mit PNG
 <context>
     <name>gyro::ui::StatusLine</name>
     <message>
-        <location filename="../ui/window/statusline.cpp" line="+143"/>
+        <location filename="../ui/window/statusline.cpp" line="+145"/>
         <source>t = %1 s</source>
         <translation>t = %1 s</translation>
     </message>

@@ -47,6 +47,24 @@ QString localVector(const QString& x, const QString& y, const QString& z) {
     return "(" + localNumber(x) + apart + localNumber(y) + apart + localNumber(z) + ")";
 }
 
+// A value of an assignment: a number, a vector "0,0,-0.002" (as files write it, "(0; 0; -0,002)"
+// in German), or a word, as it is. Six digits, as the panel's boxes show them: a slider's
+// -0.0020000000000000018 is -0.002.
+QString localValue(const QString& value) {
+    const QStringList parts = value.split(',');
+    QStringList shown;
+    QLocale here;
+    here.setNumberOptions(QLocale::OmitGroupSeparator);
+    for (const QString& part : parts) {
+        bool ok = false;
+        const double v = part.trimmed().toDouble(&ok);
+        if (!ok) return value;
+        shown << here.toString(v, 'g', 6);
+    }
+    if (shown.size() == 1) return shown.front();
+    return "(" + shown.join(here.decimalPoint() == QStringLiteral(",") ? QStringLiteral("; ") : QStringLiteral(", ")) + ")";
+}
+
 // "mu = 0.02, K1 = 0.2": the names as the files and the command line give them, the values the
 // window's numbers, one assignment from the next apart by "; " where numbers have commas.
 QString localAssignments(const QString& text) {
@@ -54,7 +72,7 @@ QString localAssignments(const QString& text) {
     static const QRegularExpression assignment(QStringLiteral("^\\s*([^=]+?) = (.*)$"));
     for (const QString& part : text.split(QStringLiteral(", "))) {
         const QRegularExpressionMatch m = assignment.match(part);
-        parts << (m.hasMatch() ? m.captured(1) + " = " + localNumber(m.captured(2)) : part);
+        parts << (m.hasMatch() ? m.captured(1) + " = " + localValue(m.captured(2)) : part);
     }
     return parts.join(QLocale().decimalPoint() == QStringLiteral(",") ? QStringLiteral("; ") : QStringLiteral(", "));
 }

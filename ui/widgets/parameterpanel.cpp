@@ -54,16 +54,18 @@ bool decimalComma() { return QLocale().decimalPoint() == QStringLiteral(","); }
 // A list of points as the list box shows it: as files write it ("0.5,0; 0.5,0.5") where numbers
 // have decimal points, and "(0,5; 0) (0,5; 0,5)" where they have commas (the German window had
 // shown its one list with points among boxes with commas).
+// Each number to the micrometre: a Ctrl+Shift+click's point had shown 16 digits
+// ("0,1559966802597046"); the point itself keeps all of them until the box is edited.
 QString listShown(const std::string& file) {
     const QString text = QString::fromStdString(file);
-    if (!decimalComma()) return QString(text).replace(";", "; ");
     QStringList points;
+    const auto shown = [](const QString& v) { return localNumber(std::round(v.toDouble() * 1e6) / 1e6); };
     for (const QString& point : text.split(';', Qt::SkipEmptyParts)) {
         const QStringList xy = point.split(',');
         if (xy.size() != 2) return text;  // not a list of points: as it is
-        points << QString("(%1; %2)").arg(localNumber(xy[0].toDouble()), localNumber(xy[1].toDouble()));
+        points << (decimalComma() ? QString("(%1; %2)").arg(shown(xy[0]), shown(xy[1])) : shown(xy[0]) + "," + shown(xy[1]));
     }
-    return points.join(' ');
+    return points.join(decimalComma() ? " " : "; ");
 }
 
 // The list box's text as files write it: "(x; y) (x; y)" in the window's numbers, or the files'
@@ -408,13 +410,17 @@ void ParameterPanel::listEdited(const Editor& e) {
     const std::string file = listRead(e.line->text());
     const QString text = e.line->text().simplified();
     const QString before = listShown(formatParameter(m_current, *e.spec));
-    if (file == formatParameter(m_current, *e.spec)) return;
+    if (file == formatParameter(m_current, *e.spec) || text == before) return;  // as shown: nothing changed
     try {
         setParameter(candidate, e.spec->name, file);  // the one reader of the rows' text
         validate(candidate);
     } catch (const InputError& err) {
-        showRefusal(e, tr("%1 = %2 was not applied (%3). %1 stays %4.")
-                           .arg(e.spec->name, text, QString::fromStdString(err.what()), before));
+        // In the window's words and the box's own form (the rule table's English described the
+        // files' "x,y;x,y" to a German window that writes "(x; y)").
+        showRefusal(e, decimalComma() ? tr("%1 = %2 was not applied (allowed: %3). %1 stays %4.")
+                                            .arg(e.spec->name, text, allowedWords(*e.spec), before)
+                                      : tr("%1 = %2 was not applied (%3). %1 stays %4.")
+                                            .arg(e.spec->name, text, QString::fromStdString(err.what()), before));
         return;
     }
     hideMessages();
