@@ -8,6 +8,7 @@
 #include "core/files/sessionfile.h"
 #include "ui/window/mainwindow.h"
 #include "ui/widgets/parameterpanel.h"
+#include "ui/plots/plotpanel.h"
 #include "ui/window/runfiles.h"
 #include "windowsupport.h"
 
@@ -132,6 +133,7 @@ private slots:
     void windowIsUsableFrom1024x700();
     void windowIsUsableFrom1024x700_data();
     void fileDialogsStartInAFolderThatIsThere();
+    void aClickOnAPlotGivesTheKeysBack();
 };
 
 // Scrolling the panel over a slider or a box moves the panel, not the parameter; once clicked
@@ -1066,6 +1068,32 @@ void TestGui::fileDialogsStartInAFolderThatIsThere() {
     QVERIFY(QDir(home.path()).mkdir("gone"));
     QCOMPARE(w.files()->startFolder(), home.filePath("gone"));
     qputenv("HOME", ownHome);
+}
+
+// mu typed into its box (Enter), then a click on a plot: Space plays the run and pauses it again
+// (the box had kept the keyboard, and Space and R did nothing).
+void TestGui::aClickOnAPlotGivesTheKeysBack() {
+    MainWindow w(options("case2"));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    auto* mu = w.findChild<QDoubleSpinBox*>("param-mu");
+    QVERIFY(mu);
+    mu->setFocus();
+    QTRY_VERIFY(mu->hasFocus());
+    mu->selectAll();
+    QTest::keyClicks(mu, "0.7");
+    QTest::keyClick(mu, Qt::Key_Return);
+    QTRY_COMPARE(w.worker()->currentParameters().mu, 0.7);
+    QCustomPlot* plot = w.plots()->plots()[0];
+    QTest::mouseClick(plot, Qt::LeftButton, Qt::NoModifier, plot->rect().center());
+    QTRY_VERIFY(plot->hasFocus());
+    QVERIFY(!w.lastSnapshot().running);
+    QTest::keyClick(QApplication::focusWidget(), Qt::Key_Space);
+    QTRY_VERIFY(w.lastSnapshot().running);
+    QTest::keyClick(QApplication::focusWidget(), Qt::Key_Space);
+    QTRY_VERIFY(!w.lastSnapshot().running);
 }
 
 QTEST_MAIN(TestGui)

@@ -75,6 +75,9 @@ void styleAxes(QCustomPlot* plot, const QString& title, const QString& xLabel, c
     plot->setNoAntialiasingOnDrag(true);
     plot->setNotAntialiasedElements(QCP::aePlottables | QCP::aeGrid | QCP::aeAxes);  // 3x cheaper replots
     plot->setMinimumSize(300, 190);
+    // A click on a plot takes the keyboard from a value box typed into: Space and R act on the
+    // run again (the box had kept them, and the run went on to its end).
+    plot->setFocusPolicy(Qt::ClickFocus);
 }
 
 namespace {
