@@ -27,6 +27,7 @@
 #include <QProcess>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QRegularExpression>
 #include <QSplitter>
 #include <QScrollBar>
 #include <QTemporaryDir>
@@ -356,6 +357,9 @@ void TestVideo::closingMidRecordingLeavesNoFile() {
         QVERIFY(w.startRecording(s, &error));
         QTRY_VERIFY_WITH_TIMEOUT(w.recording()->frames() >= 3, 30000);
         QCOMPARE(partFiles(dir.path()), QStringList{"cut.mp4.part"});
+        // Its progress gives no size while ffmpeg holds the file at 48 bytes.
+        QVERIFY2(QRegularExpression("^cut\\.mp4: \\d+ frames, t = [0-9.]+ s$").match(w.recording()->progressText()).hasMatch(),
+                 qPrintable(w.recording()->progressText()));
     }
     QVERIFY(QDir(dir.path()).entryList(QDir::Files).isEmpty());
 }
@@ -502,6 +506,9 @@ void TestVideo::recordedLayoutHoldsEveryPlot() {
     auto* progress = w.statusBar()->findChild<QLabel*>("recording");
     auto* time = w.statusBar()->findChild<QLabel*>("statusTime");
     QVERIFY(progress && time && progress->isVisible());
+    // A folder of pictures grows with each: its size is part of the progress (an MP4's is not
+    // until ffmpeg has finished it).
+    QVERIFY2(w.recording()->progressText().contains(QRegularExpression("frames, [0-9.]+ (KiB|MiB), t = ")), qPrintable(w.recording()->progressText()));
     QVERIFY2(progress->x() + progress->width() <= time->x(), qPrintable(QString("progress at %1, time at %2").arg(progress->x()).arg(time->x())));
     for (QLabel* l : w.statusBar()->findChildren<QLabel*>())
         QVERIFY2(!l->isVisible() || l->mapTo(w.statusBar(), QPoint(l->width(), 0)).x() <= w.statusBar()->width(), qPrintable(l->text()));

@@ -101,12 +101,13 @@ qint64 FrameGrabber::bytes() const { return m_encoder.bytesWritten(); }
 const WriteError& FrameGrabber::error() const { return m_encoder.error(); }
 
 QString FrameGrabber::progressText() const {
-    return tr("%1: %2 frames, %3, t = %4 s")
-        .arg(m_settings.format == VideoFormat::PngSequence ? QDir(m_settings.path).dirName() + "/"
-                                                           : QFileInfo(m_settings.path).fileName())
-        .arg(frames())
-        .arg(QLocale().formattedDataSize(bytes(), 1))
-        .arg(QLocale().toString(m_window->lastSnapshot().t, 'f', 2));
+    const bool pictures = m_settings.format == VideoFormat::PngSequence;
+    const QString name = pictures ? QDir(m_settings.path).dirName() + "/" : QFileInfo(m_settings.path).fileName();
+    const QString t = QLocale().toString(m_window->lastSnapshot().t, 'f', 2);
+    // An MP4 or GIF has its size only once ffmpeg has finished it (while recording, its file
+    // held 48 bytes); a folder of pictures grows with each.
+    if (m_active && !pictures) return tr("%1: %2 frames, t = %3 s").arg(name).arg(frames()).arg(t);
+    return tr("%1: %2 frames, %3, t = %4 s").arg(name).arg(frames()).arg(QLocale().formattedDataSize(bytes(), 1)).arg(t);
 }
 
 void FrameGrabber::request() {
