@@ -570,9 +570,18 @@ void TestPresentation::leavingGivesTheControlsTheirRows() {
     QTest::qWait(200);
     QStringList tall = tallRows();
     QVERIFY2(tall.isEmpty(), qPrintable("before: " + tall.join("; ")));
+    // View > Show the Controls Panel (F9) is ticked while the panel shows.
+    QAction* showControls = w.findChild<QAction*>("show-controls");
+    QVERIFY(showControls && showControls->isCheckable() && showControls->isChecked());
     QVERIFY(presentByF11(w));
+    QTRY_VERIFY(!showControls->isChecked());
+    QTest::keyClick(&w, Qt::Key_F9);
+    QTRY_VERIFY(showControls->isChecked());
+    QTest::keyClick(&w, Qt::Key_F9);
+    QTRY_VERIFY(!showControls->isChecked());
     QTest::keyClick(&w, Qt::Key_Escape);
     QTRY_VERIFY(!w.presentation()->presenting());
+    QTRY_VERIFY(showControls->isChecked());
     QTest::qWait(600);
     tall = tallRows();
     qputenv("XDG_CONFIG_HOME", ownConfig);

@@ -157,6 +157,10 @@ void Presentation::addActions(QMenu* view) {
     });
     controls->setObjectName("show-controls");
     controls->setShortcut(Qt::Key_F9);
+    // Ticked while the panel shows (its words had stayed "Show" with the panel shown).
+    controls->setCheckable(true);
+    controls->setChecked(!m_controls->isHidden());
+    connect(m_controls, &QDockWidget::visibilityChanged, controls, [this, controls] { controls->setChecked(!m_controls->isHidden()); });
     QMenu* chosen = view->addMenu(tr("Plots in Presentation"));
     const auto& plots = m_plots->plots();
     for (std::size_t i = 0; i < plots.size(); ++i) {
