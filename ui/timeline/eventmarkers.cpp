@@ -31,42 +31,44 @@ void putAt(QCPItemStraightLine* line, double t) {
     line->point2->setCoords(t, 1);
 }
 
+// The window's numbers: the locale's decimal separator, no group separator.
+QLocale windowLocale() {
+    QLocale here;
+    here.setNumberOptions(QLocale::OmitGroupSeparator);
+    return here;
+}
+
+// Between the numbers of a vector, or two assignments: "; " where numbers have decimal commas.
+QString apart() { return QLocale().decimalPoint() == QStringLiteral(",") ? QStringLiteral("; ") : QStringLiteral(", "); }
+
 // A number as the window writes it (decimal commas in German), to core's nine digits.
 QString localNumber(const QString& text) {
     bool ok = false;
     const double v = text.trimmed().toDouble(&ok);  // core writes the C locale's numbers
-    if (!ok) return text;
-    QLocale here;
-    here.setNumberOptions(QLocale::OmitGroupSeparator);
-    return here.toString(v, 'g', 9);
+    return ok ? windowLocale().toString(v, 'g', 9) : text;
 }
 
 // "(0, 1, 0)" as the window writes a vector: "(0; 1; 0)" where the decimal separator is a comma.
 QString localVector(const QString& x, const QString& y, const QString& z) {
-    const QString apart = QLocale().decimalPoint() == QStringLiteral(",") ? QStringLiteral("; ") : QStringLiteral(", ");
-    return "(" + localNumber(x) + apart + localNumber(y) + apart + localNumber(z) + ")";
+    return "(" + localNumber(x) + apart() + localNumber(y) + apart() + localNumber(z) + ")";
 }
 
 // A value of an assignment: a number, a vector "0,0,-0.002" (as files write it, "(0; 0; -0,002)"
 // in German), or a word, as it is. Six digits, as the panel's boxes show them: a slider's
 // -0.0020000000000000018 is -0.002.
 QString localValue(const QString& value) {
-    const QStringList parts = value.split(',');
     QStringList shown;
-    QLocale here;
-    here.setNumberOptions(QLocale::OmitGroupSeparator);
-    for (const QString& part : parts) {
+    for (const QString& part : value.split(',')) {
         bool ok = false;
         const double v = part.trimmed().toDouble(&ok);
         if (!ok) return value;
-        shown << here.toString(v, 'g', 6);
+        shown << windowLocale().toString(v, 'g', 6);
     }
-    if (shown.size() == 1) return shown.front();
-    return "(" + shown.join(here.decimalPoint() == QStringLiteral(",") ? QStringLiteral("; ") : QStringLiteral(", ")) + ")";
+    return shown.size() == 1 ? shown.front() : "(" + shown.join(apart()) + ")";
 }
 
 // "mu = 0.02, K1 = 0.2": the names as the files and the command line give them, the values the
-// window's numbers, one assignment from the next apart by "; " where numbers have commas.
+// window's numbers, one assignment from the next apart as a vector's numbers are.
 QString localAssignments(const QString& text) {
     QStringList parts;
     static const QRegularExpression assignment(QStringLiteral("^\\s*([^=]+?) = (.*)$"));
@@ -74,7 +76,7 @@ QString localAssignments(const QString& text) {
         const QRegularExpressionMatch m = assignment.match(part);
         parts << (m.hasMatch() ? m.captured(1) + " = " + localValue(m.captured(2)) : part);
     }
-    return parts.join(QLocale().decimalPoint() == QStringLiteral(",") ? QStringLiteral("; ") : QStringLiteral(", "));
+    return parts.join(apart());
 }
 
 }  // namespace
