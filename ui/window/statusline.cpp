@@ -157,13 +157,16 @@ void StatusLine::show(const Snapshot& s, double shownTime, const QString& speed,
 }
 
 void StatusLine::showLive(bool live) {
+    if (m_time->isHidden() != live) return;
     m_time->setVisible(live);
     m_contact->setVisible(live);
     fit();
 }
 
+// Each frame, after show(): the bar is shared out again only when the goal's words change.
 void StatusLine::showGoal(const QString& text) {
-    if (text != m_goal->text()) m_goal->setText(text);
+    if (text == m_goal->text() && m_goal->isHidden() == text.isEmpty()) return;
+    m_goal->setText(text);
     m_goal->setVisible(!text.isEmpty());
     fit();
 }
